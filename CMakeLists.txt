@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(proppant VERSION 0.1.0 LANGUAGES CXX)
+
+# Proppant transport in fracture networks: D3Q19 LBM (lbm/) + Hertz-Mindlin DEM (dem/),
+# composed only in coupling/. See README.md and docs/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# -march=native makes binaries non-portable: on for ./run demo, off for CI.
+option(PROPPANT_NATIVE "Compile with -march=native" OFF)
+option(PROPPANT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PROPPANT_TSAN "Build with ThreadSanitizer" OFF)
+option(PROPPANT_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-O3)
+endif()
+if(PROPPANT_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(PROPPANT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PROPPANT_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
+add_subdirectory(lbm)
+add_subdirectory(dem)
+add_subdirectory(coupling)
+
+if(PROPPANT_TESTS)
+  find_package(doctest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
