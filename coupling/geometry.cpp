@@ -1,0 +1,240 @@
+#include "coupling/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "coupling/vtk_io.hpp"
+
+namespace proppant::geom {
+
+using lbm::Label;
+using lbm::LabelGrid;
+
+bool parse_face(const std::string& face, int& axis, int& side) {
+  if (face.size() != 2 || face[0] < 'x' || face[0] > 'z' || (face[1] != '-' && face[1] != '+'))
+    return false;
+  axis = face[0] - 'x';
+  side = face[1] == '-' ? -1 : 1;
+  return true;
+}
+
+std::string face_name(int axis, int side) {
+  return std::string(1, static_cast<char>('x' + axis)) + (side < 0 ? "-" : "+");
+}
+
+namespace {
+
+// Box coordinate -> voxel boundary index; boxes must lie on voxel boundaries so that areas
+// and volumes are exact.
+int snap(double x, double origin, double dx, const std::string& what, int index) {
+  const double t = (x - origin) / dx;
+  const double r = std::round(t);
+  if (std::abs(t - r) > 1e-6 * std::max(1.0, std::abs(t)))
+    throw GeometryError("box", index,
+                        what + " = " + std::to_string(x) + " m is not a multiple of the voxel size " +
+                            std::to_string(dx) + " m");
+  return static_cast<int>(r);
+}
+
+}  // namespace
+
+LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patch>& patches,
+                           double dx) {
+  if (!(dx > 0)) throw GeometryError("geometry", 0, "voxel size must be > 0");
+  if (boxes.empty()) throw GeometryError("box", 0, "at least one fluid box is needed");
+  std::array<double, 3> lo{}, hi{};
+  lo.fill(std::numeric_limits<double>::max());
+  hi.fill(std::numeric_limits<double>::lowest());
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+    for (int a = 0; a < 3; ++a) {
+      if (!(boxes[b].hi[a] > boxes[b].lo[a]))
+        throw GeometryError("box", static_cast<int>(b),
+                            "box '" + boxes[b].name + "' has max." + std::string(1, 'x' + a) +
+                                " <= min." + std::string(1, 'x' + a) + " (a box needs a positive size)");
+      lo[a] = std::min(lo[a], boxes[b].lo[a]);
+      hi[a] = std::max(hi[a], boxes[b].hi[a]);
+    }
+  // Boxes lie on the global lattice x = i dx; the grid is their bounding box plus one halo layer.
+  std::vector<std::array<int, 6>> range(boxes.size());
+  for (std::size_t b = 0; b < boxes.size(); ++b)
+    for (int a = 0; a < 3; ++a) {
+      const std::string ax(1, 'x' + a);
+      const int bi = static_cast<int>(b);
+      range[b][a] = snap(boxes[b].lo[a], 0.0, dx, "box '" + boxes[b].name + "' min." + ax, bi);
+      range[b][3 + a] = snap(boxes[b].hi[a], 0.0, dx, "box '" + boxes[b].name + "' max." + ax, bi);
+    }
+  std::array<int, 3> lo_i{}, n{};
+  for (int a = 0; a < 3; ++a) {
+    lo_i[a] = std::round(lo[a] / dx);
+    n[a] = static_cast<int>(std::round((hi[a] - lo[a]) / dx)) + 2;
+    for (auto& r : range) {
+      r[a] -= lo_i[a] - 1;
+      r[3 + a] -= lo_i[a] - 1;
+    }
+  }
+  const double cells = static_cast<double>(n[0]) * n[1] * n[2];
+  if (cells > 2e9) throw GeometryError("geometry", 0, "the grid would have " + std::to_string(cells) + " voxels (limit 2e9): use a larger voxel size");
+  LabelGrid g(n, dx, lbm::kSolid);
+  g.origin = {(lo_i[0] - 1) * dx, (lo_i[1] - 1) * dx, (lo_i[2] - 1) * dx};
+  for (const auto& r : range)
+    for (int k = r[2]; k < r[5]; ++k)
+      for (int j = r[1]; j < r[4]; ++j)
+        for (int i = r[0]; i < r[3]; ++i) g.at(i, j, k) = lbm::kFluid;
+
+  int n_in = 0, n_out = 0;
+  for (std::size_t p = 0; p < patches.size(); ++p) {
+    const Patch& pa = patches[p];
+    const std::string kind = pa.inlet ? "inlet" : "outlet";
+    const int idx = pa.inlet ? n_in++ : n_out++;
+    if (idx >= lbm::kMaxPatches)
+      throw GeometryError(kind, idx, "more than " + std::to_string(lbm::kMaxPatches) + " " + kind + "s");
+    auto it = std::find_if(boxes.begin(), boxes.end(), [&](const Box& b) { return b.name == pa.box; });
+    if (it == boxes.end())
+      throw GeometryError(kind, idx, kind + " '" + pa.name + "' refers to box '" + pa.box + "', which does not exist");
+    const auto& r = range[static_cast<std::size_t>(it - boxes.begin())];
+    const int a = pa.axis, b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+    const int layer = pa.side < 0 ? r[a] - 1 : r[3 + a];
+    const Label lab = pa.inlet ? lbm::inlet_label(idx) : lbm::outlet_label(idx);
+    std::size_t covered = 0, taken = 0, total = 0;
+    for (int u = r[b1]; u < r[3 + b1]; ++u)
+      for (int v = r[b2]; v < r[3 + b2]; ++v) {
+        std::array<int, 3> c{};
+        c[a] = layer;
+        c[b1] = u;
+        c[b2] = v;
+        Label& cell = g.at(c[0], c[1], c[2]);
+        ++total;
+        if (cell == lbm::kFluid) ++covered;
+        else if (cell != lbm::kSolid) ++taken;
+        else cell = lab;
+      }
+    const std::string where = kind + " '" + pa.name + "' on face " + face_name(a, pa.side) +
+                              " of box '" + pa.box + "'";
+    if (covered)
+      throw GeometryError(kind, idx, where + " is not on a boundary of the fluid: " +
+                                         std::to_string(covered) + " of its " + std::to_string(total) +
+                                         " voxels face other fluid boxes");
+    if (taken)
+      throw GeometryError(kind, idx, where + " overlaps another patch on " + std::to_string(taken) + " voxels");
+  }
+  return g;
+}
+
+std::vector<Box> t_boxes(double L, double H, double e, double W) {
+  return {{"primary", {0, 0, 0}, {L, e, H}}, {"secondary", {L, -W, 0}, {L + e, e + W, H}}};
+}
+
+LabelGrid planar_slot(double L, double H, double e, double dx) {
+  return build_label_grid({{"slot", {0, 0, 0}, {L, e, H}}},
+                          {{"inlet", "slot", 0, -1, true}, {"outlet", "slot", 0, +1, false}}, dx);
+}
+
+LabelGrid t_fracture(double L, double H, double e, double W, double dx) {
+  return build_label_grid(t_boxes(L, H, e, W),
+                          {{"inlet", "primary", 0, -1, true},
+                           {"wing_south", "secondary", 1, -1, false},
+                           {"wing_north", "secondary", 1, +1, false}},
+                          dx);
+}
+
+LabelGrid bypass_fracture(double L, double H, double e, double W, double dx) {
+  return build_label_grid(t_boxes(L, H, e, W),
+                          {{"inlet", "secondary", 1, -1, true},
+                           {"wing_north", "secondary", 1, +1, false},
+                           {"bypass", "primary", 0, -1, false}},
+                          dx);
+}
+
+namespace {
+
+bool valid_label(double v) {
+  if (v != std::floor(v) || v < 0 || v > 191) return false;
+  const int l = static_cast<int>(v);
+  return l == lbm::kSolid || l == lbm::kFluid || l >= 64;
+}
+
+void check_labels(const LabelGrid& g, const std::string& path) {
+  if (g.count(lbm::kFluid) == 0) throw GeometryError("file", 0, path + ": the voxel file has no fluid voxel (label 1)");
+}
+
+}  // namespace
+
+LabelGrid read_label_vti(const std::string& path, const std::string& array_name) {
+  io::ImageRead img;
+  try {
+    img = io::read_vti(path);
+  } catch (const std::exception& e) {
+    throw GeometryError("file", 0, e.what());
+  }
+  auto f = std::find_if(img.cell_fields.begin(), img.cell_fields.end(),
+                        [&](const io::Field& x) { return x.name == array_name; });
+  if (f == img.cell_fields.end()) {
+    std::string names;
+    for (const auto& x : img.cell_fields) names += (names.empty() ? "" : ", ") + x.name;
+    throw GeometryError("file", 0, path + ": no array named '" + array_name + "' (arrays present: " +
+                                       (names.empty() ? "none" : names) + ")");
+  }
+  if (f->components != 1) throw GeometryError("file", 0, path + ": array '" + array_name + "' must have 1 component");
+  LabelGrid g(img.n, img.dx);
+  g.origin = img.origin;
+  if (f->values.size() != g.size())
+    throw GeometryError("file", 0, path + ": array '" + array_name + "' has " + std::to_string(f->values.size()) +
+                                       " values for " + std::to_string(g.size()) + " voxels");
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (!valid_label(f->values[i]))
+      throw GeometryError("file", 0, path + ": voxel " + std::to_string(i) + " has label " + std::to_string(f->values[i]) +
+                                         " (expected 0 solid, 1 fluid, 64+k inlet k, 128+k outlet k)");
+    g.label[i] = static_cast<Label>(f->values[i]);
+  }
+  check_labels(g, path);
+  return g;
+}
+
+LabelGrid read_label_raw(const std::string& path, std::array<int, 3> n, double dx,
+                         std::array<double, 3> origin) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw GeometryError("file", 0, path + ": cannot read (" + ec.message() + ")");
+  const std::size_t expect = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+  if (bytes != expect)
+    throw GeometryError("file", 0, path + ": raw voxel file has " + std::to_string(bytes) + " bytes but dims " +
+                                       std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " +
+                                       std::to_string(n[2]) + " need " + std::to_string(expect));
+  LabelGrid g(n, dx);
+  g.origin = origin;
+  std::ifstream f(path, std::ios::binary);
+  f.read(reinterpret_cast<char*>(g.label.data()), static_cast<std::streamsize>(expect));
+  if (!f) throw GeometryError("file", 0, path + ": short read");
+  for (std::size_t i = 0; i < g.size(); ++i)
+    if (!valid_label(g.label[i]))
+      throw GeometryError("file", 0, path + ": voxel " + std::to_string(i) + " has label " + std::to_string(g.label[i]) +
+                                         " (expected 0 solid, 1 fluid, 64+k inlet k, 128+k outlet k)");
+  check_labels(g, path);
+  return g;
+}
+
+void write_label_vti(const std::string& path, const LabelGrid& grid) {
+  io::Field f{"labels", 1, std::vector<double>(grid.label.begin(), grid.label.end())};
+  io::write_vti(path, grid.n, grid.dx, grid.origin, {f});
+}
+
+std::size_t patch_cells(const LabelGrid& g, Label label) {
+  static constexpr int nb[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::size_t c = 0;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        if (g.at(i, j, k) != label) continue;
+        for (const auto& d : nb)
+          if (g.inside(i + d[0], j + d[1], k + d[2]) && g.at(i + d[0], j + d[1], k + d[2]) == lbm::kFluid) {
+            ++c;
+            break;
+          }
+      }
+  return c;
+}
+
+}  // namespace proppant::geom

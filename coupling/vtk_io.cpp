@@ -1,0 +1,200 @@
+#include "coupling/vtk_io.hpp"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkCellArray.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLImageDataWriter.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace proppant::io {
+
+namespace {
+
+std::string temp_name(const std::string& path) {
+  return path + ".tmp" + std::to_string(::getpid());
+}
+
+void finish_atomic(const std::string& tmp, const std::string& path) {
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp);
+    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
+  }
+}
+
+vtkSmartPointer<vtkDoubleArray> to_vtk(const Field& f, std::size_t tuples) {
+  if (f.components < 1 || f.values.size() != tuples * static_cast<std::size_t>(f.components))
+    throw std::runtime_error("field '" + f.name + "' has " + std::to_string(f.values.size()) +
+                             " values, expected " + std::to_string(tuples) + " x " +
+                             std::to_string(f.components));
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(f.name.c_str());
+  a->SetNumberOfComponents(f.components);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
+  std::copy(f.values.begin(), f.values.end(), a->GetPointer(0));
+  return a;
+}
+
+std::vector<Field> from_vtk(vtkDataSetAttributes* attrs) {
+  std::vector<Field> out;
+  for (int i = 0; i < attrs->GetNumberOfArrays(); ++i) {
+    vtkDataArray* a = attrs->GetArray(i);
+    if (!a) continue;
+    Field f;
+    f.name = a->GetName() ? a->GetName() : "";
+    f.components = a->GetNumberOfComponents();
+    f.values.resize(static_cast<std::size_t>(a->GetNumberOfTuples()) * f.components);
+    for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+      for (int c = 0; c < f.components; ++c)
+        f.values[static_cast<std::size_t>(t) * f.components + c] = a->GetComponent(t, c);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+template <class Writer>
+void write_with(Writer* w, const std::string& path) {
+  w->SetDataModeToAppended();
+  w->EncodeAppendedDataOff();
+  w->SetCompressorTypeToZLib();
+  const std::string tmp = temp_name(path);
+  w->SetFileName(tmp.c_str());
+  if (w->Write() != 1) {
+    fs::remove(tmp);
+    throw std::runtime_error("VTK could not write " + path);
+  }
+  finish_atomic(tmp, path);
+}
+
+void require_readable(const std::string& path) {
+  if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
+}
+
+}  // namespace
+
+void write_vti(const std::string& path, std::array<int, 3> n, double dx,
+               std::array<double, 3> origin, const std::vector<Field>& cell_fields) {
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(n[0] + 1, n[1] + 1, n[2] + 1);
+  img->SetSpacing(dx, dx, dx);
+  img->SetOrigin(origin[0], origin[1], origin[2]);
+  const std::size_t cells = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+  for (const auto& f : cell_fields) img->GetCellData()->AddArray(to_vtk(f, cells));
+  vtkNew<vtkXMLImageDataWriter> w;
+  w->SetInputData(img);
+  write_with(w.Get(), path);
+}
+
+void write_vtp(const std::string& path, const std::vector<double>& xyz,
+               const std::vector<Field>& point_fields) {
+  if (xyz.size() % 3) throw std::runtime_error("write_vtp: xyz size not a multiple of 3");
+  const std::size_t np = xyz.size() / 3;
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(np));
+  for (std::size_t i = 0; i < np; ++i)
+    pts->SetPoint(static_cast<vtkIdType>(i), xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+  vtkNew<vtkCellArray> verts;
+  for (std::size_t i = 0; i < np; ++i) {
+    vtkIdType id = static_cast<vtkIdType>(i);
+    verts->InsertNextCell(1, &id);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(pts);
+  poly->SetVerts(verts);
+  for (const auto& f : point_fields) poly->GetPointData()->AddArray(to_vtk(f, np));
+  vtkNew<vtkXMLPolyDataWriter> w;
+  w->SetInputData(poly);
+  write_with(w.Get(), path);
+}
+
+ImageRead read_vti(const std::string& path) {
+  require_readable(path);
+  vtkNew<vtkXMLImageDataReader> r;
+  if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML image data (.vti) file");
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkImageData* img = r->GetOutput();
+  if (!img) throw std::runtime_error(path + ": VTK could not read the image");
+  int dims[3];
+  double sp[3], org[3];
+  img->GetDimensions(dims);
+  img->GetSpacing(sp);
+  img->GetOrigin(org);
+  ImageRead out;
+  out.dx = sp[0];
+  out.origin = {org[0], org[1], org[2]};
+  out.cell_fields = from_vtk(img->GetCellData());
+  if (out.cell_fields.empty()) {
+    // Point data: each point is a voxel centre.
+    out.n = {dims[0], dims[1], dims[2]};
+    out.origin = {org[0] - 0.5 * sp[0], org[1] - 0.5 * sp[1], org[2] - 0.5 * sp[2]};
+    out.cell_fields = from_vtk(img->GetPointData());
+  } else {
+    out.n = {std::max(dims[0] - 1, 1), std::max(dims[1] - 1, 1), std::max(dims[2] - 1, 1)};
+  }
+  return out;
+}
+
+PolyRead read_vtp(const std::string& path) {
+  require_readable(path);
+  vtkNew<vtkXMLPolyDataReader> r;
+  if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML poly data (.vtp) file");
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkPolyData* poly = r->GetOutput();
+  PolyRead out;
+  const vtkIdType np = poly->GetNumberOfPoints();
+  out.xyz.resize(static_cast<std::size_t>(np) * 3);
+  for (vtkIdType i = 0; i < np; ++i) poly->GetPoint(i, &out.xyz[3 * static_cast<std::size_t>(i)]);
+  out.point_fields = from_vtk(poly->GetPointData());
+  return out;
+}
+
+void write_text_atomic(const std::string& path, const std::string& text) {
+  const std::string tmp = temp_name(path);
+  {
+    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    f << text;
+    if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
+  }
+  finish_atomic(tmp, path);
+}
+
+// The .pvd format is a short XML list of (timestep, file); VTK 9.1 offers no writer for a growing
+// time series, so it is written here.
+PvdSeries::PvdSeries(std::string pvd_path) : path_(std::move(pvd_path)) {}
+
+void PvdSeries::add(double time, const std::string& file) {
+  const fs::path base = fs::absolute(path_).parent_path();
+  std::string rel = fs::absolute(file).lexically_relative(base).string();
+  if (rel.empty()) rel = file;
+  entries_.emplace_back(time, rel);
+  std::ostringstream s;
+  s.precision(12);
+  s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  for (const auto& [t, f] : entries_)
+    s << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << f << "\"/>\n";
+  s << "  </Collection>\n</VTKFile>\n";
+  write_text_atomic(path_, s.str());
+}
+
+}  // namespace proppant::io

@@ -1,0 +1,59 @@
+#pragma once
+// VTK XML output (and input for checks) through VTK's own writers: fluid fields as image data
+// (.vti, cell data), particles as poly data (.vtp, point data), and a .pvd collection so ParaView
+// opens a whole time series. Every file is written under a temporary name and renamed, so a
+// killed run never leaves a truncated file under the final name.
+#include <array>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace proppant::io {
+
+struct Field {
+  std::string name;
+  int components = 1;
+  std::vector<double> values;  // components interleaved, x-fastest cell order for images
+};
+
+// Cell data on an n[0] x n[1] x n[2] grid of cubes of edge dx whose low corner is at origin.
+void write_vti(const std::string& path, std::array<int, 3> n, double dx,
+               std::array<double, 3> origin, const std::vector<Field>& cell_fields);
+
+// Points (xyz interleaved) with point data, one vertex cell per point.
+void write_vtp(const std::string& path, const std::vector<double>& xyz,
+               const std::vector<Field>& point_fields);
+
+struct ImageRead {
+  std::array<int, 3> n{0, 0, 0};  // cells
+  double dx = 0;
+  std::array<double, 3> origin{0, 0, 0};
+  std::vector<Field> cell_fields;
+};
+// Reads cell data (and, if the file has none, point data treated as voxels) of a .vti file.
+// Throws std::runtime_error naming the file when it cannot be read.
+ImageRead read_vti(const std::string& path);
+
+struct PolyRead {
+  std::vector<double> xyz;
+  std::vector<Field> point_fields;
+};
+PolyRead read_vtp(const std::string& path);
+
+// A .pvd collection: each add() appends (time, file) and rewrites the .pvd atomically.
+// Files are referenced relative to the .pvd's directory.
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::string pvd_path);
+  void add(double time, const std::string& file);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+// Write a text file atomically (temporary name, then rename).
+void write_text_atomic(const std::string& path, const std::string& text);
+
+}  // namespace proppant::io
