@@ -1,6 +1,7 @@
 #include "coupling/geometry.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +28,12 @@ std::string face_name(int axis, int side) {
 
 namespace {
 
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
 // Box coordinate -> voxel boundary index; boxes must lie on voxel boundaries so that areas
 // and volumes are exact.
 int snap(double x, double origin, double dx, const std::string& what, int index) {
@@ -34,8 +41,7 @@ int snap(double x, double origin, double dx, const std::string& what, int index)
   const double r = std::round(t);
   if (std::abs(t - r) > 1e-6 * std::max(1.0, std::abs(t)))
     throw GeometryError("box", index,
-                        what + " = " + std::to_string(x) + " m is not a multiple of the voxel size " +
-                            std::to_string(dx) + " m");
+                        what + " = " + num(x) + " m is not a multiple of the voxel size " + num(dx) + " m");
   return static_cast<int>(r);
 }
 

@@ -1,0 +1,362 @@
+// Case file (TOML) -> validated Scene. The schema is written down in docs/case-format.md; every
+// key read here is listed there with its unit, default and range.
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "coupling/app/errors.hpp"
+#include "coupling/app/scene.hpp"
+#include "coupling/app/toml_reader.hpp"
+
+namespace proppant::app {
+
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// US standard sieve openings, ASTM E11 (shared/reference/sieve_us.csv), mm.
+const std::map<int, double>& sieve_table() {
+  static const std::map<int, double> t{
+      {8, 2.380},  {10, 2.000}, {12, 1.680}, {16, 1.190}, {20, 0.841},  {25, 0.707},
+      {30, 0.595}, {35, 0.500}, {40, 0.420}, {45, 0.354}, {50, 0.297},  {60, 0.250},
+      {70, 0.210}, {80, 0.177}, {100, 0.149}, {120, 0.125}, {140, 0.105}, {200, 0.074}};
+  return t;
+}
+
+std::string known_meshes() {
+  std::string s;
+  for (const auto& [m, d] : sieve_table()) s += (s.empty() ? "" : ", ") + std::to_string(m);
+  return s;
+}
+
+// "30/70" passes the 30 sieve and is retained on the 70: d in [opening(70), opening(30)].
+// 40 or "40": one sieve size, d = opening(40).
+SizeClass read_mesh(TableReader& r) {
+  const toml::node* n = r.get("mesh");
+  const std::string expect = "a US sieve mesh number (" + known_meshes() + ") or a range like \"30/70\"";
+  std::vector<std::string> parts;
+  if (n->is_integer()) {
+    parts.push_back(std::to_string(n->value<long long>().value()));
+  } else if (n->is_string()) {
+    std::stringstream ss(n->value<std::string>().value());
+    for (std::string p; std::getline(ss, p, '/');) parts.push_back(p);
+  } else {
+    r.fail("mesh", "expected " + expect);
+  }
+  if (parts.empty() || parts.size() > 2) r.fail("mesh", "expected " + expect);
+  std::vector<double> d;
+  std::string label;
+  for (const auto& p : parts) {
+    std::size_t used = 0;
+    int m = -1;
+    try {
+      m = std::stoi(p, &used);
+    } catch (const std::exception&) {
+    }
+    auto open = used == p.size() ? sieve_opening(m) : std::nullopt;
+    if (!open) r.fail("mesh", "expected " + expect + "; '" + p + "' is not in the sieve table");
+    d.push_back(*open);
+    label += (label.empty() ? "" : "/") + p;
+  }
+  SizeClass c;
+  c.d_min = std::min(d.front(), d.back());
+  c.d_max = std::max(d.front(), d.back());
+  if (d.size() == 2 && c.d_min == c.d_max) r.fail("mesh", "a mesh range needs two different sieves");
+  c.label = label + " mesh";
+  return c;
+}
+
+SizeClass read_size(TableReader& r) {
+  const bool has_d = r.has("diameter"), has_m = r.has("mesh");
+  if (has_d && has_m) r.fail("mesh", "give either 'diameter' or 'mesh', not both");
+  if (has_m) return read_mesh(r);
+  SizeClass c;
+  c.d_min = c.d_max = r.real("diameter", std::nullopt, 0, 0.05, "m", true);
+  std::ostringstream s;
+  s << c.d_min * 1e3 << " mm";
+  c.label = s.str();
+  return c;
+}
+
+void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
+                   std::vector<TableReader>& inlet_r, std::vector<TableReader>& outlet_r,
+                   const fs::path& case_dir) {
+  s.voxel_size = g.real("voxel_size", std::nullopt, 0, 1, "m", true);
+  auto boxes = g.tables("box");
+  const bool from_file = g.has("file");
+  if (from_file && !boxes.empty()) g.fail("file", "give either [[geometry.box]] entries or a voxel 'file', not both");
+  if (!from_file && boxes.empty())
+    g.fail("", "no geometry: add [[geometry.box]] entries (fluid boxes) or 'file' (a .vti or .raw voxel file)");
+  if (from_file) {
+    const std::string file = g.string("file", std::nullopt);
+    const std::string path = fs::path(file).is_absolute() ? file : (case_dir / file).string();
+    const std::string format = g.choice("format", fs::path(file).extension() == ".raw" ? "raw" : "vti", {"vti", "raw"});
+    try {
+      if (format == "vti") {
+        s.grid = geom::read_label_vti(path, g.string("label_array", "labels"));
+        g.finish({"dims", "origin"});
+        if (std::abs(s.grid.dx - s.voxel_size) > 1e-9 * s.voxel_size)
+          g.fail("voxel_size", "the voxel file's spacing is " + std::to_string(s.grid.dx) + " m but voxel_size = " +
+                                   std::to_string(s.voxel_size) + " m");
+      } else {
+        auto dims = g.integers("dims", 3, 1, 100000);
+        std::array<double, 3> origin{0, 0, 0};
+        if (g.has("origin")) {
+          auto o = g.reals("origin", 3, "m");
+          origin = {o[0], o[1], o[2]};
+        }
+        s.grid = geom::read_label_raw(path, {int(dims[0]), int(dims[1]), int(dims[2])}, s.voxel_size, origin);
+        g.finish({"label_array"});
+      }
+    } catch (const geom::GeometryError& e) {
+      g.fail("file", e.what());
+    }
+    for (std::size_t k = 0; k < inlet_r.size(); ++k)
+      if (geom::patch_cells(s.grid, lbm::inlet_label(int(k))) == 0)
+        inlet_r[k].fail("", "inlet " + std::to_string(k) + " ('" + s.inlets[k].name + "'): the voxel file has no voxel labelled " +
+                                std::to_string(lbm::inlet_label(int(k))) + " next to fluid");
+    for (std::size_t k = 0; k < outlet_r.size(); ++k)
+      if (geom::patch_cells(s.grid, lbm::outlet_label(int(k))) == 0)
+        outlet_r[k].fail("", "outlet " + std::to_string(k) + " ('" + s.outlets[k].name + "'): the voxel file has no voxel labelled " +
+                                 std::to_string(lbm::outlet_label(int(k))) + " next to fluid");
+    for (int k = 0; k < lbm::kMaxPatches; ++k) {
+      if (k >= int(inlet_r.size()) && s.grid.count(lbm::inlet_label(k)))
+        g.fail("file", "the voxel file has inlet voxels (label " + std::to_string(lbm::inlet_label(k)) +
+                           ") but the case defines only " + std::to_string(inlet_r.size()) + " [[boundaries.inlet]]");
+      if (k >= int(outlet_r.size()) && s.grid.count(lbm::outlet_label(k)))
+        g.fail("file", "the voxel file has outlet voxels (label " + std::to_string(lbm::outlet_label(k)) +
+                           ") but the case defines only " + std::to_string(outlet_r.size()) + " [[boundaries.outlet]]");
+    }
+    return;
+  }
+  std::set<std::string> names;
+  for (auto& b : boxes) {
+    geom::Box box;
+    box.name = b.string("name", "box" + std::to_string(s.boxes.size()));
+    if (!names.insert(box.name).second) b.fail("name", "duplicate box name '" + box.name + "'");
+    auto lo = b.reals("min", 3, "m"), hi = b.reals("max", 3, "m");
+    for (int a = 0; a < 3; ++a) {
+      box.lo[a] = lo[a];
+      box.hi[a] = hi[a];
+      if (!(hi[a] > lo[a]))
+        b.fail("max", "expected max > min on every axis (a box needs a positive size); on " +
+                          std::string(1, char('x' + a)) + " max <= min");
+    }
+    b.finish();
+    s.boxes.push_back(box);
+  }
+  g.finish();
+  try {
+    s.grid = geom::build_label_grid(s.boxes, patches, s.voxel_size);
+  } catch (const geom::GeometryError& e) {
+    if (e.item == "box") boxes.at(std::size_t(e.index)).fail("", e.what());
+    if (e.item == "inlet") inlet_r.at(std::size_t(e.index)).fail("", e.what());
+    if (e.item == "outlet") outlet_r.at(std::size_t(e.index)).fail("", e.what());
+    g.fail("", e.what());
+  }
+}
+
+// Patches: [[boundaries.inlet]] / [[boundaries.outlet]] with a box face (box geometry) or just a
+// name (voxel file geometry: the k-th entry is label 64+k / 128+k).
+void read_patch(TableReader& p, bool inlet, bool with_box, std::vector<geom::Patch>& patches,
+                std::set<std::string>& names, const std::string& default_name) {
+  geom::Patch pa;
+  pa.inlet = inlet;
+  pa.name = p.string("name", default_name);
+  if (!names.insert(pa.name).second) p.fail("name", "duplicate boundary name '" + pa.name + "'");
+  if (with_box) {
+    pa.box = p.string("box", std::nullopt);
+    const std::string face = p.string("face", std::nullopt);
+    if (!geom::parse_face(face, pa.axis, pa.side))
+      p.fail("face", "expected a box face: one of \"x-\", \"x+\", \"y-\", \"y+\", \"z-\", \"z+\", got \"" + face + "\"");
+  }
+  patches.push_back(pa);
+}
+
+}  // namespace
+
+std::optional<double> sieve_opening(int mesh) {
+  auto it = sieve_table().find(mesh);
+  if (it == sieve_table().end()) return std::nullopt;
+  return it->second * 1e-3;
+}
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  CaseSource src;
+  if (!fs::is_regular_file(path)) throw InputError(path + ": no such case file");
+  const toml::table root = parse_case(path, overrides, src);
+  TableReader top(root, "", src);
+  Scene s;
+  s.file = path;
+  const fs::path case_dir = fs::path(path).parent_path();
+
+  if (auto c = top.table("case")) {
+    s.name = c->string("name", fs::path(path).stem().string());
+    s.description = c->string("description", "");
+    c->finish();
+  } else {
+    s.name = fs::path(path).stem().string();
+  }
+
+  // Boundaries first: the geometry needs the patches.
+  auto geometry = top.table("geometry");
+  if (!geometry) top.fail("", "missing required table [geometry]");
+  const bool with_box = !geometry->has("file");
+  std::vector<geom::Patch> patches;
+  std::vector<TableReader> inlet_r, outlet_r;
+  if (auto b = top.table("boundaries")) {
+    inlet_r = b->tables("inlet");
+    outlet_r = b->tables("outlet");
+    b->finish();
+  }
+  std::set<std::string> names;
+  for (auto& p : inlet_r) {
+    read_patch(p, true, with_box, patches, names, "inlet" + std::to_string(s.inlets.size()));
+    InletSpec in;
+    in.name = patches.back().name;
+    in.velocity = p.real("velocity", std::nullopt, 0, 100, "m/s", true);
+    in.profile = p.choice("profile", "plug", {"plug", "power_law"});
+    p.finish();
+    s.inlets.push_back(in);
+  }
+  for (auto& p : outlet_r) {
+    read_patch(p, false, with_box, patches, names, "outlet" + std::to_string(s.outlets.size()));
+    OutletSpec out;
+    out.name = patches.back().name;
+    out.pressure = p.real("pressure", 0.0, -1e7, 1e7, "Pa (gauge)");
+    p.finish();
+    s.outlets.push_back(out);
+  }
+  if (!s.inlets.empty() && s.outlets.empty())
+    top.fail("boundaries", "there is an inlet but no outlet: add a [[boundaries.outlet]] so fluid and particles can leave");
+  if (s.inlets.size() > std::size_t(lbm::kMaxPatches) || s.outlets.size() > std::size_t(lbm::kMaxPatches))
+    top.fail("boundaries", "at most " + std::to_string(lbm::kMaxPatches) + " inlets and outlets each");
+  read_geometry(*geometry, s, patches, inlet_r, outlet_r, case_dir);
+
+  if (auto f = top.table("fluid")) {
+    s.fluid.density = f->real("density", 1000.0, 0, 1e5, "kg/m^3", true);
+    const std::string rheo = f->choice("rheology", "power_law", {"power_law", "newtonian"});
+    s.fluid.power_law = rheo == "power_law";
+    if (s.fluid.power_law) {
+      s.fluid.consistency = f->real("consistency", 0.0122, 0, 1e4, "Pa s^n", true);
+      s.fluid.flow_index = f->real("flow_index", 0.727, 0, 2, "", true);
+      s.fluid.mu_min = f->real("mu_min", 1e-3, 0, 1e4, "Pa s", true);
+      s.fluid.mu_max = f->real("mu_max", 0.6, 0, 1e4, "Pa s", true);
+      if (s.fluid.mu_max < s.fluid.mu_min) f->fail("mu_max", "expected mu_max >= mu_min");
+      f->finish({"viscosity"});
+      if (f->has("viscosity")) f->fail("viscosity", "'viscosity' is for rheology = \"newtonian\"; the power law uses consistency, flow_index, mu_min, mu_max");
+    } else {
+      s.fluid.viscosity = f->real("viscosity", 1e-3, 0, 1e4, "Pa s", true);
+      f->finish();
+    }
+  }
+
+  if (auto l = top.table("lattice")) {
+    s.lattice.collision = l->choice("collision", "trt", {"bgk", "trt", "regularized"});
+    s.lattice.trt_magic = l->real("trt_magic", 3.0 / 16.0, 0, 10, "", true);
+    s.lattice.u_lattice_max = l->real("u_lattice_max", 0.1, 0, 0.5, "", true);
+    s.lattice.dt = l->opt_real("dt", 0, 10, "s", true);
+    s.lattice.velocity_scale = l->opt_real("velocity_scale", 0, 1e3, "m/s", true);
+    s.lattice.precision = l->choice("precision", "double", {"double", "single"});
+    l->finish();
+  }
+  if (s.inlets.empty() && !s.lattice.dt && !s.lattice.velocity_scale)
+    top.fail("lattice", "no inlet sets the velocity scale: give lattice.velocity_scale (m/s) or lattice.dt (s)");
+
+  if (auto p = top.table("particles")) {
+    auto& P = s.particles;
+    P.enabled = p->boolean("enabled", true);
+    auto& M = P.material;
+    M.density = p->real("density", 2660.0, 0, 1e5, "kg/m^3", true);
+    M.youngs_modulus = p->real("youngs_modulus", 2.5e7, 0, 1e13, "Pa", true);
+    M.poisson_ratio = p->real("poisson_ratio", 0.25, -1, 0.5, "", true);
+    M.restitution = p->real("restitution", 0.5, 0, 1, "", true);
+    M.friction = p->real("friction", 0.1, 0, 10, "");
+    M.rolling_friction = p->real("rolling_friction", 0.01, 0, 10, "");
+    M.cohesion_energy_density = p->real("cohesion_energy_density", 0.0, 0, 1e9, "J/m^3");
+    P.coarse_graining = p->real("coarse_graining", 1.0, 1, 100, "");
+    auto classes = p->tables("size_class");
+    if (!classes.empty()) {
+      if (p->has("diameter") || p->has("mesh"))
+        p->fail(p->has("mesh") ? "mesh" : "diameter", "give the size either here or as [[particles.size_class]] entries, not both");
+      double sum = 0;
+      for (auto& c : classes) {
+        SizeClass sc = read_size(c);
+        sc.mass_fraction = c.real("mass_fraction", std::nullopt, 0, 1, "", true);
+        c.finish();
+        sum += sc.mass_fraction;
+        P.sizes.push_back(sc);
+      }
+      if (std::abs(sum - 1) > 1e-6) p->fail("size_class", "mass fractions must sum to 1, they sum to " + std::to_string(sum));
+    } else if (P.enabled) {
+      P.sizes.push_back(read_size(*p));
+    }
+    const bool has_rate = p->has("rate"), has_load = p->has("loading_lb_per_gal");
+    if (has_rate && has_load) p->fail("rate", "give either 'rate' (particles/s) or 'loading_lb_per_gal', not both");
+    P.rate = p->opt_real("rate", 0, 1e9, "particles/s");
+    P.loading_lb_per_gal = p->opt_real("loading_lb_per_gal", 0, 30, "lb/gal");
+    if (P.enabled && (has_rate || has_load)) {
+      if (s.inlets.empty()) p->fail(has_rate ? "rate" : "loading_lb_per_gal", "particles are injected through an inlet, but the case has no [[boundaries.inlet]]");
+      P.inlet = p->string("inlet", s.inlets.front().name);
+      bool found = false;
+      for (const auto& in : s.inlets) found |= in.name == P.inlet;
+      if (!found) p->fail("inlet", "no inlet named '" + P.inlet + "' (see [[boundaries.inlet]])");
+    }
+    p->finish({"diameter", "mesh", "inlet"});
+  }
+
+  if (auto w = top.table("walls")) {
+    s.walls.shear_modulus = w->real("shear_modulus", 1e10, 0, 1e13, "Pa", true);
+    s.walls.poisson_ratio = w->real("poisson_ratio", 0.25, -1, 0.5, "", true);
+    s.walls.friction = w->real("friction", s.particles.material.friction, 0, 10, "");
+    s.walls.rolling_friction = w->real("rolling_friction", s.particles.material.rolling_friction, 0, 10, "");
+    s.walls.restitution = w->real("restitution", s.particles.material.restitution, 0, 1, "", true);
+    w->finish();
+  } else {
+    s.walls.friction = s.particles.material.friction;
+    s.walls.rolling_friction = s.particles.material.rolling_friction;
+    s.walls.restitution = s.particles.material.restitution;
+  }
+
+  if (auto d = top.table("dem")) {
+    s.dem.timestep_fraction = d->real("timestep_fraction", 0.2, 0, 1, "", true);
+    s.dem.timestep = d->opt_real("timestep", 0, 1, "s", true);
+    s.dem.max_impact_speed = d->opt_real("max_impact_speed", 0, 1e3, "m/s", true);
+    s.dem.skin = d->real("skin", 0.3, 0, 10, "diameters", true);
+    d->finish();
+  }
+
+  if (auto c = top.table("coupling")) {
+    s.coupling.drag = c->choice("drag", "gidaspow", {"gidaspow", "gidaspow_blend", "di_felice", "beetstra"});
+    s.coupling.kernel_width = c->real("kernel_width", 3.0, 0, 100, "particle diameters", true);
+    s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
+    c->finish();
+  }
+
+  auto run = top.table("run");
+  if (!run) top.fail("", "missing required table [run] (at least run.end_time)");
+  s.run.end_time = run->real("end_time", std::nullopt, 0, 1e6, "s", true);
+  s.run.output_interval = run->real("output_interval", 0.0, 0, inf, "s");
+  s.run.monitor_interval = run->real("monitor_interval", 0.0, 0, inf, "s");
+  s.run.seed = run->integer("seed", 1, 0, std::numeric_limits<int>::max());
+  s.run.threads = int(run->integer("threads", 0, 0, 1024));
+  run->finish();
+
+  s.output.dir = "runs/" + s.name;
+  if (auto o = top.table("output")) {
+    s.output.dir = o->string("dir", s.output.dir);
+    if (s.output.dir.empty()) o->fail("dir", "expected a non-empty directory path");
+    s.output.fluid = o->boolean("fluid", true);
+    s.output.particles = o->boolean("particles", true);
+    s.output.geometry = o->boolean("geometry", true);
+    o->finish();
+  }
+  top.finish();
+  return s;
+}
+
+}  // namespace proppant::app

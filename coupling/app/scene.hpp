@@ -1,0 +1,120 @@
+#pragma once
+// A validated scene, in SI units, as read from a case file (docs/case-format.md). Nothing here is
+// in lattice units; coupling/units.hpp converts.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling/geometry.hpp"
+#include "lbm/labels.hpp"
+
+namespace proppant::app {
+
+struct InletSpec {
+  std::string name;
+  double velocity = 0;          // m/s, mean normal velocity into the domain
+  std::string profile = "plug"; // "plug" or "power_law" (developed across the aperture)
+};
+
+struct OutletSpec {
+  std::string name;
+  double pressure = 0;          // Pa, gauge
+};
+
+struct FluidSpec {
+  double density = 1000;        // kg/m^3
+  bool power_law = true;
+  double viscosity = 1e-3;      // Pa s (Newtonian)
+  double consistency = 0.0122;  // k, Pa s^n
+  double flow_index = 0.727;    // n
+  double mu_min = 1e-3, mu_max = 0.6;  // Pa s, clamp of the power law
+};
+
+struct LatticeSpec {
+  std::string collision = "trt";  // "bgk", "trt", "regularized"
+  double trt_magic = 3.0 / 16.0;
+  double u_lattice_max = 0.1;
+  std::optional<double> dt;         // s; else from u_lattice_max / velocity_scale
+  std::optional<double> velocity_scale;  // m/s, largest expected velocity
+  std::string precision = "double";
+};
+
+struct SizeClass {
+  double d_min = 0, d_max = 0;  // m; equal for a single sieve size
+  double mass_fraction = 1;
+  std::string label;            // as written: "30/70", "40", "0.65 mm"
+};
+
+struct MaterialSpec {
+  double density = 2660, youngs_modulus = 2.5e7, poisson_ratio = 0.25;
+  double restitution = 0.5, friction = 0.1, rolling_friction = 0.01;
+  double cohesion_energy_density = 0;  // J/m^3; 0 = no cohesion (none of its code runs)
+};
+
+struct ParticleSpec {
+  bool enabled = false;
+  MaterialSpec material;
+  std::vector<SizeClass> sizes;     // monodisperse: one class with d_min == d_max
+  std::optional<double> rate;       // particles/s
+  std::optional<double> loading_lb_per_gal;
+  std::string inlet;                // name of the inlet patch particles enter through
+  double coarse_graining = 1;
+};
+
+struct WallSpec {
+  double shear_modulus = 1e10, poisson_ratio = 0.25;
+  double friction = 0.1, rolling_friction = 0.01, restitution = 0.5;
+};
+
+struct DemSpec {
+  double timestep_fraction = 0.2;
+  std::optional<double> timestep;   // s
+  std::optional<double> max_impact_speed;  // m/s; default: the largest inlet velocity
+  double skin = 0.3;                // Verlet skin, in smallest-particle diameters
+};
+
+struct CouplingSpec {
+  std::string drag = "gidaspow";   // "gidaspow", "gidaspow_blend", "di_felice", "beetstra"
+  double kernel_width = 3;         // smoothing half-width, in particle diameters
+  std::string slurry_viscosity = "none";  // "none", "krieger_dougherty"
+};
+
+struct RunSpec {
+  double end_time = 0;          // s
+  double output_interval = 0;   // s; 0 = only at the end
+  double monitor_interval = 0;  // s; 0 = every output
+  long long seed = 1;
+  int threads = 0;
+};
+
+struct OutputSpec {
+  std::string dir;              // default: runs/<case name>
+  bool fluid = true, particles = true, geometry = true;
+};
+
+struct Scene {
+  std::string name, description, file;
+  double voxel_size = 0;
+  std::vector<geom::Box> boxes;     // empty if read from a voxel file
+  lbm::LabelGrid grid;              // built or read; labels final
+  std::vector<InletSpec> inlets;    // index k = inlet label 64 + k
+  std::vector<OutletSpec> outlets;  // index k = outlet label 128 + k
+  FluidSpec fluid;
+  LatticeSpec lattice;
+  ParticleSpec particles;
+  WallSpec walls;
+  DemSpec dem;
+  CouplingSpec coupling;
+  RunSpec run;
+  OutputSpec output;
+};
+
+// Reads, validates and builds the scene; throws InputError (exit 2) with file:line:column,
+// key path and expectation on any problem.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// US standard sieve opening (ASTM E11) in m for a mesh number, or nullopt if not in the table.
+std::optional<double> sieve_opening(int mesh);
+
+}  // namespace proppant::app

@@ -1,0 +1,168 @@
+#include "coupling/app/setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+namespace proppant::app {
+
+namespace {
+constexpr double kLbPerGal = 119.83;  // kg/m^3 of proppant per lb/gal of clean fluid
+constexpr double kPi = 3.14159265358979323846;
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+}  // namespace
+
+StabilityLimits stability_limits(const std::string& collision) {
+  // Smallest tau - 1/2 at which each operator ran the thesis T-fracture without diverging, and
+  // the lattice-speed cap; see docs/stability.md for the runs behind these numbers.
+  if (collision == "bgk") return {5e-3, 0.3};
+  return {5e-4, 0.3};
+}
+
+Setup make_setup(const Scene& s) {
+  Setup st;
+  const auto& F = s.fluid;
+  // Primary fracture: the first box, aperture its smallest extent, height its z extent.
+  std::array<double, 3> ext{};
+  if (!s.boxes.empty())
+    for (int a = 0; a < 3; ++a) ext[a] = s.boxes.front().hi[a] - s.boxes.front().lo[a];
+  else
+    for (int a = 0; a < 3; ++a) ext[a] = (s.grid.n[a] - 2) * s.grid.dx;
+  st.aperture = std::min({ext[0], ext[1], ext[2]});
+  st.height = ext[2];
+  st.length = std::max(ext[0], ext[1]);
+
+  double v_in = 0;
+  for (const auto& in : s.inlets) v_in = std::max(v_in, in.velocity);
+  const double n = F.power_law ? F.flow_index : 1.0;
+  // Largest expected speed: the peak of the developed slot profile, u_max = v (2n+1)/(n+1).
+  st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : v_in * (2 * n + 1) / (n + 1);
+  if (s.lattice.dt) st.units = Units(s.voxel_size, *s.lattice.dt, F.density);
+  else st.units = Units::from_velocity_cap(s.voxel_size, st.u_max, s.lattice.u_lattice_max, F.density);
+  const Units& U = st.units;
+  st.u_max_lattice = U.velocity_to_lattice(st.u_max);
+  st.mach = st.u_max_lattice * std::sqrt(3.0);
+  const double mu_lo = F.power_law ? F.mu_min : F.viscosity, mu_hi = F.power_law ? F.mu_max : F.viscosity;
+  st.nu_min_lat = U.dynamic_viscosity_to_lattice(mu_lo);
+  st.nu_max_lat = U.dynamic_viscosity_to_lattice(mu_hi);
+  st.tau_min = 3 * st.nu_min_lat + 0.5;
+  st.tau_max = 3 * st.nu_max_lat + 0.5;
+  st.fluid_cells = s.grid.count(lbm::kFluid);
+  st.grid_cells = s.grid.size();
+  // Two population sets of 19 plus 8 numbers per fluid cell (issue 3's memory rule), doubles.
+  const double word = s.lattice.precision == "single" ? 4 : 8;
+  st.lbm_bytes = double(st.fluid_cells) * (2 * 19 + 8) * word + double(st.grid_cells);
+  st.lbm_steps = std::llround(std::ceil(s.run.end_time / U.dt()));
+
+  st.wall_shear_rate = slot_wall_shear_rate(std::max(v_in, 1e-12), st.aperture, n);
+  st.mu_groups = F.power_law ? power_law_viscosity(F.consistency, n, st.wall_shear_rate, F.mu_min, F.mu_max)
+                             : F.viscosity;
+  const auto& P = s.particles;
+  FlowScales fs{F.density, P.material.density, st.mu_groups, v_in, 0, st.aperture, st.height, st.length, 9.81};
+  if (P.enabled && !P.sizes.empty()) {
+    // Mass-weighted mean of the class midpoints.
+    double dm = 0;
+    st.min_diameter = 1e9;
+    for (const auto& c : P.sizes) {
+      dm += c.mass_fraction * 0.5 * (c.d_min + c.d_max);
+      st.min_diameter = std::min(st.min_diameter, c.d_min);
+      st.max_diameter = std::max(st.max_diameter, c.d_max);
+    }
+    st.mean_diameter = dm;
+    st.cell_to_particle = s.voxel_size / dm;
+    fs.d = dm;
+    for (std::size_t k = 0; k < s.inlets.size(); ++k)
+      if (s.inlets[k].name == P.inlet)
+        st.inlet_flow_rate = s.inlets[k].velocity * double(s.grid.count(lbm::inlet_label(int(k)))) * s.voxel_size * s.voxel_size;
+    if (P.rate) st.particle_rate = *P.rate;
+    if (P.loading_lb_per_gal) {
+      // Mass rate = loading (kg/m^3 of clean fluid) x fluid flow rate, per the mean particle mass.
+      const double mass_rate = *P.loading_lb_per_gal * kLbPerGal * st.inlet_flow_rate;
+      double mean_mass = 0;
+      for (const auto& c : P.sizes) {
+        const double d = 0.5 * (c.d_min + c.d_max);
+        // Number fraction of class c is proportional to its mass fraction over its particle mass.
+        mean_mass += c.mass_fraction / (P.material.density * kPi * d * d * d / 6);
+      }
+      st.particle_rate = mass_rate * mean_mass;
+    }
+  }
+  st.groups = dimensionless_groups(fs);
+  FlowScales fs_min = fs;
+  fs_min.mu = mu_lo;
+  st.groups_mu_min = dimensionless_groups(fs_min);
+  if (!P.enabled) {
+    auto drop = [](std::vector<Group>& g) {
+      std::erase_if(g, [](const Group& x) { return x.name == "Re_p" || x.name == "Shields" || x.name == "St/Fr"; });
+    };
+    drop(st.groups);
+    drop(st.groups_mu_min);
+  }
+
+  const auto lim = stability_limits(s.lattice.collision);
+  if (st.tau_min - 0.5 < lim.tau_minus_half_min)
+    st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
+                          fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
+                          " operator is known to survive (docs/stability.md); use lattice.collision = \"trt\" or "
+                          "\"regularized\", a smaller voxel_size, a larger lattice.dt, or a larger fluid.mu_min");
+  if (st.u_max_lattice > lim.u_lattice_max)
+    st.refusals.push_back("the largest lattice speed " + fmt("%.3g", st.u_max_lattice) + " (Mach " + fmt("%.3g", st.mach) +
+                          ") exceeds " + fmt("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");
+  return st;
+}
+
+void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
+  char b[512];
+  auto line = [&](const char* f, auto... a) {
+    std::snprintf(b, sizeof b, f, a...);
+    os << b << "\n";
+  };
+  const Units& U = st.units;
+  line("case            %s (%s)", s.name.c_str(), s.file.c_str());
+  if (!s.description.empty()) line("                %s", s.description.c_str());
+  line("grid            %d x %d x %d voxels, dx = %.4g m; %zu fluid cells (%.1f%%)", s.grid.n[0], s.grid.n[1],
+       s.grid.n[2], U.dx(), st.fluid_cells, 100.0 * double(st.fluid_cells) / double(st.grid_cells));
+  line("primary         L = %.4g m, H = %.4g m, aperture e = %.4g m (%.1f cells)", st.length, st.height,
+       st.aperture, st.aperture / U.dx());
+  for (std::size_t k = 0; k < s.inlets.size(); ++k)
+    line("inlet %zu         '%s': %.4g m/s %s, area %.4g m^2", k, s.inlets[k].name.c_str(), s.inlets[k].velocity,
+         s.inlets[k].profile.c_str(), double(s.grid.count(lbm::inlet_label(int(k)))) * U.dx() * U.dx());
+  for (std::size_t k = 0; k < s.outlets.size(); ++k)
+    line("outlet %zu        '%s': %.4g Pa gauge, area %.4g m^2", k, s.outlets[k].name.c_str(), s.outlets[k].pressure,
+         double(s.grid.count(lbm::outlet_label(int(k)))) * U.dx() * U.dx());
+  line("fluid           %s, rho = %.4g kg/m^3", s.fluid.power_law ? "power law" : "Newtonian", s.fluid.density);
+  if (s.fluid.power_law)
+    line("                eta = %.4g gamma^(%.4g - 1) Pa s, clamped to [%.4g, %.4g] Pa s", s.fluid.consistency,
+         s.fluid.flow_index, s.fluid.mu_min, s.fluid.mu_max);
+  line("lattice         %s, dt = %.4g s, u_max = %.4g m/s -> %.4g lattice (Mach %.3g)", s.lattice.collision.c_str(),
+       U.dt(), st.u_max, st.u_max_lattice, st.mach);
+  line("                lattice viscosity [%.4g, %.4g], tau in [%.6g, %.6g] (tau_min - 1/2 = %.3g)", st.nu_min_lat,
+       st.nu_max_lat, st.tau_min, st.tau_max, st.tau_min - 0.5);
+  line("                %lld LBM steps for end_time = %.4g s", st.lbm_steps, s.run.end_time);
+  if (s.particles.enabled) {
+    line("particles       %zu size class(es), d in [%.4g, %.4g] mm, mass-mean %.4g mm; dx/d = %.3g",
+         s.particles.sizes.size(), st.min_diameter * 1e3, st.max_diameter * 1e3, st.mean_diameter * 1e3,
+         st.cell_to_particle);
+    if (st.particle_rate > 0)
+      line("                %.6g particles/s through '%s' (inlet flow %.4g m^3/s)", st.particle_rate,
+           s.particles.inlet.c_str(), st.inlet_flow_rate);
+  } else {
+    line("particles       none (fluid only: no DEM objects are built)");
+  }
+  line("memory          LBM %.1f MiB", st.lbm_bytes / 1048576.0);
+  line("groups          (viscosity %.4g Pa s at the slot wall shear rate %.4g 1/s; in brackets at mu_min = %.4g Pa s, the thesis's convention)",
+       st.mu_groups, st.wall_shear_rate, s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity);
+  for (std::size_t i = 0; i < st.groups.size(); ++i)
+    line("  %-12s %12.5g  [%12.5g]  %s", st.groups[i].name.c_str(), st.groups[i].value, st.groups_mu_min[i].value,
+         st.groups[i].definition.c_str());
+  if (st.refusals.empty()) line("stability       within the stable range of the %s operator", s.lattice.collision.c_str());
+  for (const auto& r : st.refusals) line("REFUSED         %s", r.c_str());
+}
+
+}  // namespace proppant::app

@@ -1,0 +1,46 @@
+#pragma once
+// What a scene becomes before it runs (PHYSICS.md section 1): units, lattice parameters, their
+// stability check, the dimensionless groups, sizes and memory. `proppant check` prints it;
+// `proppant run` prints it and refuses the same setups unless --force.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "coupling/app/scene.hpp"
+#include "coupling/dimensionless.hpp"
+#include "coupling/units.hpp"
+
+namespace proppant::app {
+
+struct StabilityLimits {
+  double tau_minus_half_min;  // smallest tau - 1/2 the operator survives (docs/stability.md)
+  double u_lattice_max;       // largest lattice speed (Mach = u sqrt(3))
+};
+StabilityLimits stability_limits(const std::string& collision);
+
+struct Setup {
+  Units units{1, 1, 1};
+  double u_max = 0;              // m/s, largest expected fluid speed
+  double u_max_lattice = 0;
+  double mach = 0;
+  double nu_min_lat = 0, nu_max_lat = 0;
+  double tau_min = 0, tau_max = 0;
+  double aperture = 0, height = 0, length = 0;  // m, of the primary fracture
+  std::size_t fluid_cells = 0, grid_cells = 0;
+  double lbm_bytes = 0;
+  double mean_diameter = 0, min_diameter = 0, max_diameter = 0;  // m (0 if no particles)
+  double particle_rate = 0;      // particles/s injected (0 if none)
+  double inlet_flow_rate = 0;    // m^3/s through the particle inlet
+  double cell_to_particle = 0;   // dx / d_mean
+  double mu_groups = 0;          // viscosity used for the groups (wall shear rate)
+  double wall_shear_rate = 0;
+  std::vector<Group> groups;          // at mu_groups
+  std::vector<Group> groups_mu_min;   // at mu_min (the thesis's convention)
+  long long lbm_steps = 0;
+  std::vector<std::string> refusals;  // why the setup is outside the stable range
+};
+
+Setup make_setup(const Scene& s);
+void print_setup(std::ostream& os, const Scene& s, const Setup& st);
+
+}  // namespace proppant::app

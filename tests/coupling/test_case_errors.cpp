@@ -1,0 +1,119 @@
+// The bad-input corpus: every file in tests/data/bad/ must be rejected with one clear message
+// that names the file (with line:column where the key has one) and contains the fragment given
+// on its first line ("# expect: ..."). The proppant executable must exit with code 2.
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "coupling/app/errors.hpp"
+#include "coupling/app/scene.hpp"
+
+namespace fs = std::filesystem;
+using proppant::app::InputError;
+using proppant::app::load_scene;
+
+namespace {
+
+std::string expectation(const fs::path& p) {
+  std::ifstream f(p);
+  std::string first;
+  std::getline(f, first);
+  const std::string tag = "# expect: ";
+  REQUIRE(first.rfind(tag, 0) == 0);
+  return first.substr(tag.size());
+}
+
+std::string load_error(const std::string& path, const std::vector<std::string>& sets = {}) {
+  try {
+    load_scene(path, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+struct Result { int code; std::string out; };
+Result run_cli(const std::string& args) {
+  const std::string cmd = std::string(PROPPANT_BINARY) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const std::string data = PROPPANT_TEST_DATA;
+
+}  // namespace
+
+TEST_CASE("the small good case loads") {
+  auto s = load_scene(data + "/good_small.toml");
+  CHECK(s.grid.count(proppant::lbm::kFluid) == 20u * 4u * 10u);
+  CHECK(s.particles.enabled);
+  CHECK(*s.particles.rate == 100.0);
+}
+
+TEST_CASE("every bad case file is rejected with its expected message, file and position") {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(data + "/bad")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++n;
+    const std::string path = entry.path().string();
+    const std::string expect = expectation(entry.path());
+    const std::string msg = load_error(path);
+    CAPTURE(path);
+    CAPTURE(msg);
+    CHECK_MESSAGE(msg.find(expect) != std::string::npos, "expected fragment: ", expect);
+    CHECK(msg.find(entry.path().filename().string()) != std::string::npos);
+    // Positioned messages look like file.toml:LINE:COL (all but the whole-file ones).
+    const bool whole_file = msg.find("missing required table") != std::string::npos ||
+                            msg.find("bytes but dims") != std::string::npos;
+    if (!whole_file) CHECK(std::regex_search(msg, std::regex(R"(\.toml:\d+:\d+: )")));
+  }
+  CHECK(n >= 20);
+}
+
+TEST_CASE("the command line exits with code 2 and prints the message for bad input") {
+  auto r = run_cli("check " + data + "/bad/unknown_key_typo.toml");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("did you mean 'particles.loading_lb_per_gal'") != std::string::npos);
+  r = run_cli("check " + data + "/no_such_file.toml");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("no such case file") != std::string::npos);
+}
+
+TEST_CASE("--set overrides keys, and a bad override is named as a command-line value") {
+  auto s = load_scene(data + "/good_small.toml", {"boundaries.inlet.0.velocity=0.2", "run.seed=7",
+                                                  "lattice.collision=bgk"});
+  CHECK(s.inlets[0].velocity == 0.2);
+  CHECK(s.run.seed == 7);
+  CHECK(s.lattice.collision == "bgk");
+  std::string msg = load_error(data + "/good_small.toml", {"particles.restitution=2"});
+  CHECK(msg.find("command line --set particles.restitution") != std::string::npos);
+  CHECK(msg.find("expected a number in (0, 1]") != std::string::npos);
+  msg = load_error(data + "/good_small.toml", {"particles.restitutoin=0.4"});
+  CHECK(msg.find("did you mean 'particles.restitution'") != std::string::npos);
+  msg = load_error(data + "/good_small.toml", {"nonsense"});
+  CHECK(msg.find("expected key.path=value") != std::string::npos);
+}
+
+TEST_CASE("all shipped cases load and pass the stability check") {
+  int n = 0;
+  for (const auto& entry : fs::directory_iterator(PROPPANT_CASES_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++n;
+    CAPTURE(entry.path().string());
+    CHECK(load_error(entry.path().string()).empty());
+    auto r = run_cli("check " + entry.path().string());
+    CHECK(r.code == 0);
+  }
+  CHECK(n >= 2);
+}
