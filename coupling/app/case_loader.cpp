@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "coupling/app/errors.hpp"
-#include "coupling/app/scene.hpp"
+#include "coupling/app/case_loader.hpp"
 #include "coupling/app/toml_reader.hpp"
 
 namespace proppant::app {
@@ -220,6 +220,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     in.name = patches.back().name;
     in.velocity = p.real("velocity", std::nullopt, 0, 100, "m/s", true);
     in.profile = p.choice("profile", "plug", {"plug", "power_law"});
+    in.ramp_time = p.real("ramp_time", 0.02, 0, 1e6, "s");
     p.finish();
     s.inlets.push_back(in);
   }

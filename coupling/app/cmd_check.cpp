@@ -5,6 +5,7 @@
 
 #include "coupling/app/commands.hpp"
 #include "coupling/app/errors.hpp"
+#include "coupling/app/case_loader.hpp"
 #include "coupling/app/setup.hpp"
 
 namespace proppant::app {

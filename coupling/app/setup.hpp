@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "coupling/app/scene.hpp"
+#include "coupling/scene.hpp"
 #include "coupling/dimensionless.hpp"
 #include "coupling/units.hpp"
 

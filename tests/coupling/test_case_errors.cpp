@@ -11,7 +11,7 @@
 #include <string>
 
 #include "coupling/app/errors.hpp"
-#include "coupling/app/scene.hpp"
+#include "coupling/app/case_loader.hpp"
 
 namespace fs = std::filesystem;
 using proppant::app::InputError;

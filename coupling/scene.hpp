@@ -1,5 +1,5 @@
 #pragma once
-// A validated scene, in SI units, as read from a case file (docs/case-format.md). Nothing here is
+// A validated scene, in SI units, as read from a case file by coupling/app/case_loader (docs/case-format.md). Nothing here is
 // in lattice units; coupling/units.hpp converts.
 #include <array>
 #include <optional>
@@ -9,12 +9,13 @@
 #include "coupling/geometry.hpp"
 #include "lbm/labels.hpp"
 
-namespace proppant::app {
+namespace proppant {
 
 struct InletSpec {
   std::string name;
   double velocity = 0;          // m/s, mean normal velocity into the domain
   std::string profile = "plug"; // "plug" or "power_law" (developed across the aperture)
+  double ramp_time = 0.02;      // s; velocity rises as (1 - cos(pi t / ramp)) / 2, no impulsive start
 };
 
 struct OutletSpec {
@@ -110,11 +111,5 @@ struct Scene {
   OutputSpec output;
 };
 
-// Reads, validates and builds the scene; throws InputError (exit 2) with file:line:column,
-// key path and expectation on any problem.
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
-// US standard sieve opening (ASTM E11) in m for a mesh number, or nullopt if not in the table.
-std::optional<double> sieve_opening(int mesh);
-
-}  // namespace proppant::app
+}  // namespace proppant
