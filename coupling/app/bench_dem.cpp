@@ -1,10 +1,97 @@
-// `proppant bench dem`.
-#include "coupling/app/report.hpp"
-
+// `proppant bench dem [--particles N] [--threads N] [--steps N] [--json]`: particle-steps per
+// second while N particles of the thesis sand (0.65 mm, Hertz-Mindlin + EDEM rolling friction,
+// dt = 0.2 Rayleigh time) settle in the 0.2 x 0.1 m x 8 mm slot, and the memory per particle.
+// The scene is dem/scenes.hpp's SlotScene; --write-liggghts DIR writes the same initial state
+// for LIGGGHTS (bench/liggghts/run.sh compares the two from one run).
 #include <CLI/CLI.hpp>
+#include <iostream>
+#include <omp.h>
+
+#include "coupling/app/errors.hpp"
+#include "coupling/app/report.hpp"
+#include "dem/scenes.hpp"
+#include "dem/timestep.hpp"
 
 namespace proppant::app {
 
-void add_dem_bench(CLI::App& bench) { (void)bench; }
+namespace {
+
+struct DemBenchOptions {
+  std::vector<std::size_t> particles{20000, 100000};
+  std::vector<int> threads{1, 2};
+  int steps = 0;          // 0: 4e7 particle-steps per run, at least 200 steps
+  int warmup = 200;
+  int repeat = 1;
+  bool json = false;
+  std::string liggghts_dir;
+};
+
+dem::MaterialTable thesis_table() {
+  return dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall());
+}
+
+std::vector<BenchRecord> run_dem_bench(const DemBenchOptions& o) {
+  std::vector<BenchRecord> out;
+  const auto table = thesis_table();
+  const auto ts = dem::auto_timestep(table, 0.325e-3, 0.0);  // Rayleigh rule only, as LIGGGHTS
+  for (std::size_t n : o.particles) {
+    dem::SlotScene scene;
+    scene.particles = n;
+    const int steps = o.steps > 0 ? o.steps : std::max(200, static_cast<int>(4e7 / n));
+    if (!o.liggghts_dir.empty()) {
+      dem::DemConfig cfg;
+      cfg.dt = ts.dt_rayleigh;
+      auto sys = dem::make_slot_system(scene, table, cfg);
+      const std::string path = o.liggghts_dir + "/data_" + std::to_string(n) + ".settle";
+      dem::write_liggghts_data(sys, scene, path);
+      std::cerr << "wrote " << path << " (dt = " << cfg.dt << " s, skin = " << 0.2 * scene.diameter
+                << " m, warmup " << o.warmup << " + " << steps << " steps)\n";
+    }
+    for (int t : o.threads) {
+      for (int rep = 0; rep < o.repeat; ++rep) {
+        dem::DemConfig cfg;
+        cfg.dt = ts.dt_rayleigh;
+        cfg.threads = t;
+        auto sys = dem::make_slot_system(scene, table, cfg);
+        sys.run(static_cast<std::uint64_t>(o.warmup));
+        const auto rebuilds0 = sys.counters().rebuilds;
+        const double wall = time_call([&] { sys.run(static_cast<std::uint64_t>(steps)); });
+        const double ps = static_cast<double>(n) * steps / wall;
+        const std::string v = "settle-slot-" + std::to_string(n);
+        out.push_back({"dem", v, t, ps, "particle-steps/s", {}, {}});
+        if (rep == 0 && t == o.threads.front()) {
+          out.push_back({"dem", v + "-memory", t,
+                         static_cast<double>(sys.bytes()) / static_cast<double>(n),
+                         "bytes/particle", {}, {}});
+          if (!o.json)
+            std::cerr << "n = " << n << ": dt = " << cfg.dt << " s, " << steps << " steps, "
+                      << sys.counters().rebuilds - rebuilds0 << " rebuilds, "
+                      << sys.counters().pair_contacts << " pair + " << sys.counters().wall_contacts
+                      << " wall contacts at the end\n";
+        }
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_dem_bench(CLI::App& bench) {
+  auto* cmd = bench.add_subcommand("dem", "DEM particle-steps/s settling thesis sand in the slot");
+  auto o = std::make_shared<DemBenchOptions>();
+  cmd->add_option("--particles", o->particles, "Particle counts (default 20000 100000)");
+  cmd->add_option("--threads", o->threads, "OpenMP thread counts (default 1 2)");
+  cmd->add_option("--steps", o->steps, "Timed steps per run (default: 4e7 particle-steps)");
+  cmd->add_option("--warmup", o->warmup, "Untimed steps before timing (default 200)");
+  cmd->add_option("--repeat", o->repeat, "Runs per setting, to show the spread (default 1)");
+  cmd->add_flag("--json", o->json, "Print one JSON array of records");
+  cmd->add_option("--write-liggghts", o->liggghts_dir, "Also write the initial states as LIGGGHTS data files into DIR");
+  cmd->callback([o] {
+    for (int t : o->threads)
+      if (t < 1) throw InputError("bench dem: --threads must be >= 1");
+    print_bench(std::cout, run_dem_bench(*o), o->json);
+  });
+}
 
 }  // namespace proppant::app

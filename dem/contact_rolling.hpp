@@ -1,0 +1,25 @@
+#pragma once
+// Rolling friction, EDEM's standard model ("type A", constant directional torque):
+//   tau_i = -mu_r |F_n| R_i omega_rel / |omega_rel|,  omega_rel = omega_i - omega_j
+// (PHYSICS.md section 3). A constant torque would overshoot and reverse the spin once the
+// rolling has stopped; the magnitude is therefore capped at what brings omega_rel exactly to
+// zero within one step: dt k (R_i/I_i + R_j/I_j) <= |omega_rel|, with k the torque per radius.
+#include "dem/vec3.hpp"
+
+namespace proppant::dem {
+
+struct RollingEdemA {
+  // Torque per unit lever arm (torque on i = -k R_i w_hat, on j = +k R_j w_hat), where
+  // inv_arm_inertia = R_i/I_i + R_j/I_j (R_j/I_j = 0 for a wall or a fixed particle).
+  static double torque_per_radius(double mu_r, double fn_abs, const Vec3& omega_rel,
+                                  double inv_arm_inertia, double dt, Vec3& w_hat) {
+    const double w = norm(omega_rel);
+    if (w == 0) return 0;
+    w_hat = (1.0 / w) * omega_rel;
+    const double k = mu_r * fn_abs;
+    const double stop = inv_arm_inertia > 0 ? w / (dt * inv_arm_inertia) : k;
+    return k < stop ? k : stop;
+  }
+};
+
+}  // namespace proppant::dem

@@ -1,0 +1,236 @@
+#include "dem/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <omp.h>
+
+namespace proppant::dem {
+
+std::size_t PairList::bytes() const {
+  return offset.capacity() * 4 + partner.capacity() * 4 + history.capacity() * sizeof(Vec3);
+}
+std::size_t WallList::bytes() const {
+  return offset.capacity() * 4 + surface.capacity() * 4 + history.capacity() * sizeof(Vec3);
+}
+std::size_t CellGrid::bytes() const { return start.capacity() * 4 + rank.capacity() * 4; }
+
+namespace {
+
+// Tiled Morton order: 4x4x4 tiles in x-fastest order, Z-order inside a tile. Computed
+// arithmetically, so the cell sort is a counting sort with no comparison sort.
+constexpr int kTile = 4;
+std::uint32_t tile_morton(int x, int y, int z) {
+  std::uint32_t m = 0;
+  for (int b = 0; b < 2; ++b)
+    m |= (((x >> b) & 1u) << (3 * b)) | (((y >> b) & 1u) << (3 * b + 1)) |
+         (((z >> b) & 1u) << (3 * b + 2));
+  return m;
+}
+
+struct RankMap {
+  std::array<int, 3> tiles;
+  std::uint32_t operator()(int x, int y, int z) const {
+    const std::uint32_t t = static_cast<std::uint32_t>(
+        x / kTile + tiles[0] * (y / kTile + tiles[1] * (z / kTile)));
+    return t * (kTile * kTile * kTile) + tile_morton(x % kTile, y % kTile, z % kTile);
+  }
+  std::size_t size() const {
+    return static_cast<std::size_t>(tiles[0]) * tiles[1] * tiles[2] * kTile * kTile * kTile;
+  }
+};
+
+RankMap rank_map(const CellGrid& g) {
+  return RankMap{{(g.n[0] + kTile - 1) / kTile, (g.n[1] + kTile - 1) / kTile,
+                  (g.n[2] + kTile - 1) / kTile}};
+}
+
+std::array<int, 3> cell_of(const CellGrid& g, const Vec3& x) {
+  std::array<int, 3> c;
+  for (int a = 0; a < 3; ++a)
+    c[a] = std::clamp(static_cast<int>((x[a] - g.origin[a]) / g.cell), 0, g.n[a] - 1);
+  return c;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> cell_sort_order(const ParticleData& pd, double cell, CellGrid& grid,
+                                           int threads) {
+  const std::size_t n = pd.size();
+  Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], pd.pos[i][a]);
+      hi[a] = std::max(hi[a], pd.pos[i][a]);
+    }
+  if (n == 0) lo = hi = Vec3{};
+  // Keep the number of cells O(N): a stray particle far away coarsens the grid, it cannot make
+  // the grid explode.
+  const double max_cells = 8.0 * static_cast<double>(n) + 4096;
+  for (;;) {
+    double cells = 1;
+    for (int a = 0; a < 3; ++a) cells *= std::floor((hi[a] - lo[a]) / cell) + 1;
+    if (cells <= max_cells) break;
+    cell *= 1.25;
+  }
+  grid.cell = cell;
+  grid.origin = lo;
+  for (int a = 0; a < 3; ++a) grid.n[a] = static_cast<int>(std::floor((hi[a] - lo[a]) / cell)) + 1;
+  const RankMap rm = rank_map(grid);
+  const std::size_t nr = rm.size();
+  grid.rank.resize(n);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = cell_of(grid, pd.pos[i]);
+    grid.rank[i] = rm(c[0], c[1], c[2]);
+  }
+  // Counting sort by rank; grid.start[r] = first sorted index in rank r.
+  grid.start.assign(nr + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++grid.start[grid.rank[i] + 1];
+  for (std::size_t r = 0; r < nr; ++r) grid.start[r + 1] += grid.start[r];
+  std::vector<std::uint32_t> order(n), fill(grid.start.begin(), grid.start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[fill[grid.rank[i]]++] = static_cast<std::uint32_t>(i);
+  return order;
+}
+
+void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, PairList& list,
+                     int threads) {
+  const std::size_t n = pd.size();
+  const RankMap rm = rank_map(grid);
+  list.offset.assign(n + 1, 0);
+  const int nt = threads > 0 ? threads : omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> local(nt);
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int tn = omp_get_num_threads();
+    const std::size_t b = n * t / tn, e = n * (t + 1) / tn;
+    auto& out = local[t];
+    out.clear();
+    for (std::size_t i = b; i < e; ++i) {
+      const Vec3 xi = pd.pos[i];
+      const double ri = pd.radius[i];
+      const bool fixed_i = pd.inv_mass[i] == 0;
+      const auto c = cell_of(grid, xi);
+      const std::size_t before = out.size();
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int z = c[2] + dz;
+        if (z < 0 || z >= grid.n[2]) continue;
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int y = c[1] + dy;
+          if (y < 0 || y >= grid.n[1]) continue;
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int x = c[0] + dx;
+            if (x < 0 || x >= grid.n[0]) continue;
+            const std::uint32_t r = rm(x, y, z);
+            for (std::uint32_t j = std::max<std::uint32_t>(grid.start[r], i + 1);
+                 j < grid.start[r + 1]; ++j) {
+              if (fixed_i && pd.inv_mass[j] == 0) continue;  // two fixed bodies never interact
+              const double cut = ri + pd.radius[j] + skin;
+              if (norm2(pd.pos[j] - xi) < cut * cut) out.push_back(j);
+            }
+          }
+        }
+      }
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
+      list.offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
+  list.partner.resize(list.offset[n]);
+  list.history.assign(list.offset[n], Vec3{});
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    const int tn = omp_get_num_threads();
+    const std::size_t b = n * t / tn;
+    std::copy(local[t].begin(), local[t].end(), list.partner.begin() + list.offset[b]);
+  }
+}
+
+SurfaceIndex::SurfaceIndex(const WallSet& walls) {
+  const auto& p = walls.primitives();
+  offset.assign(walls.surface_count() + 1, 0);
+  for (const auto& w : p) ++offset[w.surface + 1];
+  for (int s = 0; s < walls.surface_count(); ++s) offset[s + 1] += offset[s];
+  prim.resize(p.size());
+  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (std::size_t k = 0; k < p.size(); ++k) prim[fill[p[k].surface]++] = static_cast<std::uint32_t>(k);
+}
+
+void build_wall_list(const ParticleData& pd, const WallSet& walls, const SurfaceIndex& surfaces,
+                     double skin, WallList& list, int threads) {
+  const std::size_t n = pd.size();
+  const int ns = walls.surface_count();
+  const auto& prims = walls.primitives();
+  list.offset.assign(n + 1, 0);
+  // Two passes (count, fill) keep the rows in particle order without per-thread copies.
+  for (int pass = 0; pass < 2; ++pass) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (pd.inv_mass[i] == 0) continue;
+      const double reach = pd.radius[i] + skin;
+      std::uint32_t k = pass ? list.offset[i] : 0;
+      for (int s = 0; s < ns; ++s) {
+        bool near = false;
+        for (std::uint32_t q = surfaces.offset[s]; q < surfaces.offset[s + 1] && !near; ++q)
+          near = wall_reach_distance(prims[surfaces.prim[q]], pd.pos[i]) < reach;
+        if (!near) continue;
+        if (pass) list.surface[k] = s;
+        ++k;
+      }
+      if (!pass) list.offset[i + 1] = k;
+    }
+    if (!pass) {
+      for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
+      list.surface.resize(list.offset[n]);
+      list.history.assign(list.offset[n], Vec3{});
+    }
+  }
+}
+
+std::vector<SavedContact> save_pair_contacts(const PairList& list) {
+  std::vector<SavedContact> saved;
+  const std::size_t n = list.offset.empty() ? 0 : list.offset.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k)
+      if (norm2(list.history[k]) > 0)
+        saved.push_back({static_cast<std::uint32_t>(i), list.partner[k], list.history[k]});
+  return saved;
+}
+
+std::vector<SavedContact> save_wall_contacts(const WallList& list) {
+  std::vector<SavedContact> saved;
+  const std::size_t n = list.offset.empty() ? 0 : list.offset.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k)
+      if (norm2(list.history[k]) > 0)
+        saved.push_back({static_cast<std::uint32_t>(i), list.surface[k], list.history[k]});
+  return saved;
+}
+
+void restore_pair_contacts(const std::vector<SavedContact>& saved,
+                           const std::vector<std::int64_t>& old_to_new, PairList& list) {
+  for (const auto& s : saved) {
+    const std::int64_t a = old_to_new[s.a], b = old_to_new[s.b];
+    if (a < 0 || b < 0) continue;
+    // The half list stores the pair under the lower index; xi_ji = -xi_ij.
+    const std::uint32_t i = static_cast<std::uint32_t>(std::min(a, b));
+    const std::uint32_t j = static_cast<std::uint32_t>(std::max(a, b));
+    const auto first = list.partner.begin() + list.offset[i];
+    const auto last = list.partner.begin() + list.offset[i + 1];
+    const auto it = std::lower_bound(first, last, j);
+    if (it != last && *it == j) list.history[it - list.partner.begin()] = a < b ? s.h : -s.h;
+  }
+}
+
+void restore_wall_contacts(const std::vector<SavedContact>& saved,
+                           const std::vector<std::int64_t>& old_to_new, WallList& list) {
+  for (const auto& s : saved) {
+    const std::int64_t a = old_to_new[s.a];
+    if (a < 0) continue;
+    for (std::uint32_t k = list.offset[a]; k < list.offset[a + 1]; ++k)
+      if (list.surface[k] == s.b) list.history[k] = s.h;
+  }
+}
+
+}  // namespace proppant::dem

@@ -1,0 +1,77 @@
+#include "dem/particles.hpp"
+
+#include <numbers>
+
+namespace proppant::dem {
+
+std::size_t ParticleData::add(const Vec3& x, const Vec3& v, double r, double density, int mat,
+                              std::uint32_t pid, double time, bool fixed) {
+  const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  pos.push_back(x);
+  vel.push_back(fixed ? Vec3{} : v);
+  omega.push_back({});
+  force.push_back({});
+  torque.push_back({});
+  dvel.push_back({});
+  domega.push_back({});
+  radius.push_back(r);
+  mass.push_back(m);
+  inv_mass.push_back(fixed ? 0.0 : 1 / m);
+  inv_inertia.push_back(fixed ? 0.0 : 1 / (0.4 * m * r * r));  // I = 2/5 m R^2
+  insert_time.push_back(time);
+  id.push_back(pid);
+  material.push_back(static_cast<std::uint16_t>(mat));
+  zone.push_back(0);
+  parked.push_back(0);
+  return pos.size() - 1;
+}
+
+namespace {
+template <class T>
+void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::size_t n) {
+  std::vector<T> b(n);
+  for (std::size_t k = 0; k < n; ++k) b[k] = a[order[k]];
+  a.swap(b);
+}
+}  // namespace
+
+void ParticleData::permute(const std::vector<std::uint32_t>& order) {
+  const std::size_t n = order.size();
+  apply_order(pos, order, n); apply_order(vel, order, n); apply_order(omega, order, n);
+  apply_order(force, order, n); apply_order(torque, order, n);
+  apply_order(dvel, order, n); apply_order(domega, order, n); apply_order(radius, order, n);
+  apply_order(mass, order, n); apply_order(inv_mass, order, n); apply_order(inv_inertia, order, n);
+  apply_order(insert_time, order, n); apply_order(id, order, n); apply_order(material, order, n);
+  apply_order(zone, order, n); apply_order(parked, order, n);
+}
+
+void ParticleData::compact(std::vector<std::int64_t>& old_to_new) {
+  const std::size_t n = size();
+  old_to_new.assign(n, -1);
+  std::vector<std::uint32_t> keep;
+  keep.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!parked[i]) {
+      old_to_new[i] = static_cast<std::int64_t>(keep.size());
+      keep.push_back(static_cast<std::uint32_t>(i));
+    }
+  if (keep.size() != n) permute(keep);
+}
+
+void ParticleData::park(std::size_t i) {
+  // Far from everything and from each other (no contact can form), not integrated.
+  pos[i] = {1e6 + 10.0 * static_cast<double>(i), 1e6, 1e6};
+  vel[i] = omega[i] = force[i] = torque[i] = dvel[i] = domega[i] = {};
+  inv_mass[i] = inv_inertia[i] = 0;
+  parked[i] = 1;
+}
+
+std::size_t ParticleData::bytes() const {
+  return (pos.capacity() + vel.capacity() + omega.capacity() + force.capacity() +
+          torque.capacity() + dvel.capacity() + domega.capacity()) * sizeof(Vec3) +
+         (radius.capacity() + mass.capacity() + inv_mass.capacity() + inv_inertia.capacity() +
+          insert_time.capacity()) * sizeof(double) +
+         id.capacity() * 4 + material.capacity() * 2 + zone.capacity() + parked.capacity();
+}
+
+}  // namespace proppant::dem

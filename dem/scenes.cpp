@@ -1,0 +1,74 @@
+#include "dem/scenes.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace proppant::dem {
+
+void add_slot_walls(const SlotScene& s, WallSet& walls) {
+  walls.add_box_container({0, 0, 0}, {s.length, s.aperture, s.height});
+}
+
+std::size_t fill_slot(const SlotScene& s, DemSystem& system, int material) {
+  const double d = s.diameter, r = 0.5 * d, sp = s.spacing * d;
+  Random rng(s.seed);
+  double z0 = r + sp * 0.5 * (s.spacing - 1) + s.z_lo;
+  if (s.rough_floor) {
+    const int nx = static_cast<int>(std::floor(s.length / d)), ny = static_cast<int>(std::floor(s.aperture / d));
+    const double ox = 0.5 * (s.length - nx * d) + r, oy = 0.5 * (s.aperture - ny * d) + r;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) system.add_particle({ox + i * d, oy + j * d, r}, {}, r, material, true);
+    z0 += d;
+  }
+  const double x_hi = s.x_hi > s.x_lo ? s.x_hi : s.length;
+  const int nx = static_cast<int>(std::floor((x_hi - s.x_lo - d - 2 * s.jitter * d) / sp)) + 1;
+  const int ny = static_cast<int>(std::floor((s.aperture - d - 2 * s.jitter * d) / sp)) + 1;
+  const double ox = s.x_lo + 0.5 * (x_hi - s.x_lo - (nx - 1) * sp);
+  const double oy = 0.5 * (s.aperture - (ny - 1) * sp);
+  std::size_t added = 0;
+  for (int k = 0; added < s.particles; ++k) {
+    const double z = z0 + k * sp;
+    if (z + r > s.height) throw std::runtime_error("fill_slot: the particles do not fit in the slot");
+    for (int j = 0; j < ny && added < s.particles; ++j)
+      for (int i = 0; i < nx && added < s.particles; ++i) {
+        const Vec3 x{ox + i * sp + s.jitter * d * (2 * rng.uniform() - 1),
+                     oy + j * sp + s.jitter * d * (2 * rng.uniform() - 1),
+                     z + s.jitter * d * (2 * rng.uniform() - 1)};
+        const Vec3 v{s.speed * (2 * rng.uniform() - 1), s.speed * (2 * rng.uniform() - 1),
+                     s.speed * (2 * rng.uniform() - 1)};
+        system.add_particle(x, v, r, material);
+        ++added;
+      }
+  }
+  return added;
+}
+
+DemSystem make_slot_system(const SlotScene& s, const MaterialTable& table, const DemConfig& cfg) {
+  WallSet walls;
+  add_slot_walls(s, walls);
+  DemSystem sys(table, std::move(walls), cfg);
+  fill_slot(s, sys);
+  return sys;
+}
+
+void write_liggghts_data(const DemSystem& system, const SlotScene& s, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  const auto& pd = system.particles();
+  f.precision(17);
+  f << "LIGGGHTS data file written by proppant (dem/scenes.cpp)\n\n"
+    << pd.size() << " atoms\n3 atom types\n\n"
+    << "0 " << s.length << " xlo xhi\n0 " << s.aperture << " ylo yhi\n0 " << s.height
+    << " zlo zhi\n\nAtoms\n\n";
+  for (std::size_t i = 0; i < pd.size(); ++i)
+    f << pd.id[i] + 1 << " " << (pd.inv_mass[i] == 0 ? 3 : 1) << " " << 2 * pd.radius[i] << " "
+      << pd.mass[i] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(pd.radius[i], 3)) << " "
+      << pd.pos[i].x << " " << pd.pos[i].y << " " << pd.pos[i].z << "\n";
+  f << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < pd.size(); ++i)
+    f << pd.id[i] + 1 << " " << pd.vel[i].x << " " << pd.vel[i].y << " " << pd.vel[i].z << " "
+      << pd.omega[i].x << " " << pd.omega[i].y << " " << pd.omega[i].z << "\n";
+}
+
+}  // namespace proppant::dem
