@@ -18,6 +18,12 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 // US standard sieve openings, ASTM E11 (shared/reference/sieve_us.csv), mm.
 const std::map<int, double>& sieve_table() {
   static const std::map<int, double> t{
@@ -100,8 +106,8 @@ void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
         s.grid = geom::read_label_vti(path, g.string("label_array", "labels"));
         g.finish({"dims", "origin"});
         if (std::abs(s.grid.dx - s.voxel_size) > 1e-9 * s.voxel_size)
-          g.fail("voxel_size", "the voxel file's spacing is " + std::to_string(s.grid.dx) + " m but voxel_size = " +
-                                   std::to_string(s.voxel_size) + " m");
+          g.fail("voxel_size", "the voxel file's spacing is " + num(s.grid.dx) + " m but voxel_size = " +
+                                   num(s.voxel_size) + " m");
       } else {
         auto dims = g.integers("dims", 3, 1, 100000);
         std::array<double, 3> origin{0, 0, 0};
@@ -292,7 +298,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
         sum += sc.mass_fraction;
         P.sizes.push_back(sc);
       }
-      if (std::abs(sum - 1) > 1e-6) p->fail("size_class", "mass fractions must sum to 1, they sum to " + std::to_string(sum));
+      if (std::abs(sum - 1) > 1e-6) p->fail("size_class", "mass fractions must sum to 1, they sum to " + num(sum));
     } else if (P.enabled) {
       P.sizes.push_back(read_size(*p));
     }

@@ -117,3 +117,12 @@ TEST_CASE("all shipped cases load and pass the stability check") {
   }
   CHECK(n >= 2);
 }
+
+TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels") {
+  auto s = load_scene(data + "/good_voxel_file.toml");
+  CHECK(s.grid.n == std::array<int, 3>{6, 3, 3});
+  CHECK(s.grid.count(proppant::lbm::kFluid) == 4u);
+  CHECK(s.grid.count(proppant::lbm::inlet_label(0)) == 1u);
+  CHECK(s.grid.count(proppant::lbm::outlet_label(0)) == 1u);
+  CHECK(s.inlets.at(0).name == "inlet");
+}
