@@ -1,5 +1,6 @@
 #include "dem/verification.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -25,7 +26,7 @@ Material wall_with(double e, double mu_r) {
 }  // namespace
 
 ImpactResult normal_impact(double e, DampingModel model, double dt_fraction, double v,
-                           double radius, bool wall) {
+                           double radius, bool wall, double phase) {
   const Material sand = sand_with(e, 0.01);
   MaterialTable table({sand}, wall_with(e, 0.01), model);
   DemConfig cfg;
@@ -35,7 +36,7 @@ ImpactResult normal_impact(double e, DampingModel model, double dt_fraction, dou
   WallSet walls;
   if (wall) walls.add_plane({0, 0, 0}, {0, 0, 1});
   DemSystem sys(table, walls, cfg);
-  const double gap0 = 0.05 * radius;
+  const double gap0 = (10 + phase) * v * cfg.dt;
   if (wall) {
     sys.add_particle({0, 0, radius + gap0}, {0, 0, -v}, radius);
   } else {
@@ -73,6 +74,22 @@ ImpactResult normal_impact(double e, DampingModel model, double dt_fraction, dou
                       : hertz_contact_time(0.5 * m, 0.5 * radius, pp.e_star, v);
   r.steps_per_contact = r.hertz_time / cfg.dt;
   return r;
+}
+
+ImpactSpread normal_impact_phases(double e, DampingModel model, double dt_fraction, double v,
+                                  double radius, bool wall, int phases) {
+  ImpactSpread s;
+  for (int k = 0; k < phases; ++k) {
+    const ImpactResult r = normal_impact(e, model, dt_fraction, v, radius, wall, (k + 0.5) / phases);
+    const double err = std::abs(r.restitution / e - 1);
+    s.mean_rel_err += err / phases;
+    s.max_rel_err = std::max(s.max_rel_err, err);
+    s.mean.restitution += r.restitution / phases;
+    s.mean.contact_time += r.contact_time / phases;
+    s.mean.hertz_time = r.hertz_time;
+    s.mean.steps_per_contact = r.steps_per_contact;
+  }
+  return s;
 }
 
 namespace {

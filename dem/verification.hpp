@@ -13,9 +13,18 @@ struct ImpactResult {
   double steps_per_contact = 0;
 };
 // Normal impact of two equal spheres (relative speed v) or of a sphere on a flat wall (speed v),
-// timestep = fraction x Rayleigh time of the sphere.
+// timestep = fraction x Rayleigh time of the sphere. `phase` in [0, 1) sets where in a step
+// the first touch falls (the initial gap is (10 + phase) v dt): the discrete result depends on
+// it, so verification averages over phases.
 ImpactResult normal_impact(double e, DampingModel model, double dt_fraction, double v,
-                           double radius, bool wall);
+                           double radius, bool wall, double phase = 0.5);
+// Mean and largest |restitution/e - 1| over `phases` evenly spaced phases, and the mean result.
+struct ImpactSpread {
+  ImpactResult mean;
+  double mean_rel_err = 0, max_rel_err = 0;
+};
+ImpactSpread normal_impact_phases(double e, DampingModel model, double dt_fraction, double v,
+                                  double radius, bool wall, int phases = 8);
 
 // Oblique impact of a non-spinning sphere on a wall (thesis sand and wall, e = 0.5 calibrated,
 // v_n = 0.5 m/s). psi1 = 2 v_t / (7 mu (1+e) v_n) is the normalised incidence (the tangential
