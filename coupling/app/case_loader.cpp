@@ -3,13 +3,13 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <set>
 #include <sstream>
 
 #include "coupling/app/errors.hpp"
 #include "coupling/app/case_loader.hpp"
 #include "coupling/app/toml_reader.hpp"
+#include "dem/size_distribution.hpp"
 
 namespace proppant::app {
 
@@ -24,18 +24,10 @@ std::string num(double v) {
   return s.str();
 }
 
-// US standard sieve openings, ASTM E11 (shared/reference/sieve_us.csv), mm.
-const std::map<int, double>& sieve_table() {
-  static const std::map<int, double> t{
-      {8, 2.380},  {10, 2.000}, {12, 1.680}, {16, 1.190}, {20, 0.841},  {25, 0.707},
-      {30, 0.595}, {35, 0.500}, {40, 0.420}, {45, 0.354}, {50, 0.297},  {60, 0.250},
-      {70, 0.210}, {80, 0.177}, {100, 0.149}, {120, 0.125}, {140, 0.105}, {200, 0.074}};
-  return t;
-}
-
 std::string known_meshes() {
   std::string s;
-  for (const auto& [m, d] : sieve_table()) s += (s.empty() ? "" : ", ") + std::to_string(m);
+  for (int m = 1; m <= 400; ++m)
+    if (dem::sieve_opening(m)) s += (s.empty() ? "" : ", ") + std::to_string(m);
   return s;
 }
 
@@ -63,7 +55,7 @@ SizeClass read_mesh(TableReader& r) {
       m = std::stoi(p, &used);
     } catch (const std::exception&) {
     }
-    auto open = used == p.size() ? sieve_opening(m) : std::nullopt;
+    auto open = used == p.size() ? dem::sieve_opening(m) : std::nullopt;
     if (!open) r.fail("mesh", "expected " + expect + "; '" + p + "' is not in the sieve table");
     d.push_back(*open);
     label += (label.empty() ? "" : "/") + p;
@@ -184,12 +176,6 @@ void read_patch(TableReader& p, bool inlet, bool with_box, std::vector<geom::Pat
 }
 
 }  // namespace
-
-std::optional<double> sieve_opening(int mesh) {
-  auto it = sieve_table().find(mesh);
-  if (it == sieve_table().end()) return std::nullopt;
-  return it->second * 1e-3;
-}
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   CaseSource src;

@@ -12,7 +12,4 @@ namespace proppant::app {
 // key path and expectation on any problem.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
-// US standard sieve opening (ASTM E11) in m for a mesh number, or nullopt if not in the table.
-std::optional<double> sieve_opening(int mesh);
-
 }  // namespace proppant::app

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <ostream>
 
+#include "coupling/dem_materials.hpp"
+
 namespace proppant::app {
 
 namespace {
@@ -93,6 +95,20 @@ Setup make_setup(const Scene& s) {
       st.particle_rate = mass_rate * mean_mass;
     }
   }
+  if (P.enabled && !P.sizes.empty()) {
+    const double cg = P.coarse_graining;
+    double v_max = v_in;
+    if (s.dem.max_impact_speed) v_max = *s.dem.max_impact_speed;
+    st.dem_dt = dem::auto_timestep(material_table(s), 0.5 * st.min_diameter * cg, std::max(v_max, 1e-3),
+                                   s.dem.timestep_fraction);
+    if (s.dem.timestep) {
+      st.dem_dt.dt = *s.dem.timestep;
+      st.dem_dt.limited_by = "dem.timestep";
+    }
+    st.dem_substeps = std::ceil(st.units.dt() / st.dem_dt.dt);
+    st.particles_estimate = st.particle_rate / (cg * cg * cg) * s.run.end_time;
+    st.dem_bytes = st.particles_estimate * 1024.0;
+  }
   st.groups = dimensionless_groups(fs);
   FlowScales fs_min = fs;
   fs_min.mu = mu_lo;
@@ -152,10 +168,16 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
     if (st.particle_rate > 0)
       line("                %.6g particles/s through '%s' (inlet flow %.4g m^3/s)", st.particle_rate,
            s.particles.inlet.c_str(), st.inlet_flow_rate);
+    line("DEM             dt = %.4g s (limited by %s): Rayleigh time %.4g s x %.3g = %.4g s; Hertz contact time %.4g s / 20 = %.4g s",
+         st.dem_dt.dt, st.dem_dt.limited_by, st.dem_dt.rayleigh_time, s.dem.timestep_fraction, st.dem_dt.dt_rayleigh,
+         st.dem_dt.contact_time, st.dem_dt.dt_contact);
+    line("                %.0f DEM sub-steps per LBM step; coarse graining %.3g", st.dem_substeps, s.particles.coarse_graining);
+    line("memory          LBM %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
+         st.lbm_bytes / 1048576.0, st.dem_bytes / 1048576.0, st.particles_estimate);
   } else {
     line("particles       none (fluid only: no DEM objects are built)");
+    line("memory          LBM %.1f MiB", st.lbm_bytes / 1048576.0);
   }
-  line("memory          LBM %.1f MiB", st.lbm_bytes / 1048576.0);
   line("groups          (viscosity %.4g Pa s at the slot wall shear rate %.4g 1/s; in brackets at mu_min = %.4g Pa s, the thesis's convention)",
        st.mu_groups, st.wall_shear_rate, s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity);
   for (std::size_t i = 0; i < st.groups.size(); ++i)

@@ -9,6 +9,7 @@
 #include "coupling/scene.hpp"
 #include "coupling/dimensionless.hpp"
 #include "coupling/units.hpp"
+#include "dem/timestep.hpp"
 
 namespace proppant::app {
 
@@ -34,6 +35,10 @@ struct Setup {
   double cell_to_particle = 0;   // dx / d_mean
   double mu_groups = 0;          // viscosity used for the groups (wall shear rate)
   double wall_shear_rate = 0;
+  dem::TimestepInfo dem_dt;      // automatic DEM step (or the fixed one in dem_dt.dt)
+  double dem_substeps = 0;       // DEM steps per LBM step
+  double particles_estimate = 0; // upper bound of particles inside: rate x end_time
+  double dem_bytes = 0;          // at 1 KiB per particle (issue 4's bound)
   std::vector<Group> groups;          // at mu_groups
   std::vector<Group> groups_mu_min;   // at mu_min (the thesis's convention)
   long long lbm_steps = 0;
