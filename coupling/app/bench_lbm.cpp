@@ -1,10 +1,265 @@
-// `proppant bench lbm`.
-#include "coupling/app/report.hpp"
-
+// `proppant bench lbm`: MLUPS of the LBM kernel variants (issue 3) on a periodic box and on the
+// thesis T at 1 mm voxels, with a STREAM-like triad probe measured in the same run; roofline
+// MLUPS = triad bandwidth / bytes moved per fluid-cell update of the layout (docs/lbm.md).
+// `proppant bench lbm-stability`: the thesis T-fracture flow run for a given physical time per
+// collision operator, reporting survival, tau_min and Mach (docs/stability.md).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <omp.h>
+
+#include "coupling/app/report.hpp"
+#include "coupling/geometry.hpp"
+#include "lbm/slot_flow.hpp"
+#include "lbm/solver.hpp"
 
 namespace proppant::app {
 
-void add_lbm_bench(CLI::App& bench) { (void)bench; }
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Triad a = b + s c over arrays far larger than cache; bytes counted as STREAM does (24/elem).
+double triad_gbs(int threads, std::size_t n, int repeats) {
+  std::vector<double> a(n), b(n), c(n);
+  omp_set_num_threads(threads);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) { a[i] = 0; b[i] = 1; c[i] = 2; }
+  double best = 0;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    double* pa = a.data(); const double* pb = b.data(); const double* pc = c.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) pa[i] = pb[i] + 3.0 * pc[i];
+    best = std::max(best, 24.0 * n / seconds_since(t0) / 1e9);
+  }
+  if (a[n / 2] != 7.0) std::cerr << "triad probe: wrong result\n";
+  return best;
+}
+
+// Thesis fluid (CASES.md) in lattice units for inlet speed u_si at voxel dx and lattice inlet
+// speed u_lat: dt = u_lat dx / u_si, nu_lat = nu dt / dx^2, k_lat = (k/rho) dt^(2-n) / dx^2.
+struct ThesisT {
+  lbm::LabelGrid grid;
+  lbm::SolverConfig cfg;
+  double dt = 0, u_lat = 0;
+};
+
+ThesisT thesis_t(double u_si, lbm::Collision c, double u_lat, double dx) {
+  ThesisT t;
+  t.grid = geom::t_fracture(0.2, 0.1, 0.008, 0.2, dx);
+  t.dt = u_lat * dx / u_si;
+  t.u_lat = u_lat;
+  const double rho = 1000, k = 0.0122, n = 0.727, s = t.dt / (dx * dx);
+  t.cfg.collision = c;
+  t.cfg.power_law = true;
+  t.cfg.power_law_params = {k / rho * std::pow(t.dt, 2 - n) / (dx * dx), n, 0.001 / rho * s, 0.6 / rho * s};
+  return t;
+}
+
+// Developed slot flow as the initial state of the T (primary along x, wings along y), so the
+// power-law kernels do their real shear-rate work from the first timed step.
+template <class Real>
+void init_t_flow(lbm::Solver<Real>& s, double u, double n) {
+  const auto& g = s.grid();
+  const double L = 0.2, e = 0.008;
+  s.initialize([&](int i, int j, int k, double& rho, lbm::Vec3& v) {
+    const double x = g.origin[0] + (i + 0.5) * g.dx, y = g.origin[1] + (j + 0.5) * g.dx;
+    rho = 1.0;
+    if (x < L) v = {lbm::power_law_slot_profile(n, u, 2 * y / e - 1), 0, 0};
+    else v = {0, (y > e / 2 ? 0.5 : -0.5) * lbm::power_law_slot_profile(n, u, 2 * (x - L) / e - 1), 0};
+  });
+  for (int p = 0; p < s.num_inlets(); ++p) s.set_inlet_velocity(p, {u, 0, 0});
+}
+
+struct Variant {
+  std::string name;
+  lbm::Collision c;
+  bool power_law, single;
+};
+
+template <class Real>
+std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge, const Variant& v) {
+  if (geo == "t1mm") {
+    ThesisT t = thesis_t(0.33, v.c, 0.1, 1e-3);
+    if (!v.power_law) { t.cfg.power_law = false; t.cfg.tau = 0.6; }
+    auto s = std::make_unique<lbm::Solver<Real>>(t.grid, t.cfg);
+    init_t_flow(*s, t.u_lat, v.power_law ? 0.727 : 1.0);
+    return s;
+  }
+  lbm::LabelGrid g({edge, edge, edge}, 1.0, lbm::kFluid);
+  g.periodic = {true, true, true};
+  lbm::SolverConfig cfg;
+  cfg.collision = v.c;
+  cfg.tau = 0.6;
+  // Power law whose Taylor-Green shear rates (~1e-3) sit on the unclamped branch.
+  cfg.power_law = v.power_law;
+  cfg.power_law_params = {0.01, 0.727, 1e-4, 1.0};
+  auto s = std::make_unique<lbm::Solver<Real>>(g, cfg);
+  const double w = 2 * M_PI / edge, U = 0.05;
+  s->initialize([&](int i, int j, int k, double& rho, lbm::Vec3& u) {
+    rho = 1.0;
+    u = {U * std::sin(w * i) * std::cos(w * j) * std::cos(w * k),
+         -U * std::cos(w * i) * std::sin(w * j) * std::cos(w * k), 0};
+  });
+  return s;
+}
+
+template <class Real>
+void bench_variant(const std::string& geo, int edge, const Variant& v, const std::vector<int>& threads,
+                   double bw_of(int), int repeats, double min_time, std::vector<BenchRecord>& out) {
+  auto s = make_solver<Real>(geo, edge, v);
+  for (int th : threads) {
+    omp_set_num_threads(th);
+    s->run(2);
+    auto t0 = Clock::now();
+    s->run(2);
+    const double per_step = seconds_since(t0) / 2;
+    const std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
+    double best = 0;
+    std::string all;
+    for (int r = 0; r < repeats; ++r) {
+      t0 = Clock::now();
+      s->run(steps);
+      const double m = static_cast<double>(s->num_fluid_cells()) * steps / seconds_since(t0) / 1e6;
+      best = std::max(best, m);
+      all += " " + std::to_string(m).substr(0, 6);
+    }
+    const auto d = s->check();
+    if (!d.ok) std::cerr << "bench: " << d.message() << "\n";
+    const double roof = bw_of(th) * 1e9 / s->bytes_per_update() / 1e6;
+    std::cerr << "  " << v.name << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
+              << s->bytes_per_update() << " B/update, " << s->num_fluid_cells() << " cells, "
+              << steps << " steps each)\n";
+    out.push_back({"lbm", v.name + "-" + geo, th, best, "MLUPS", roof, best / roof});
+  }
+}
+
+struct BenchOpts {
+  int threads = 0, edge = 128, repeats = 3;
+  double min_time = 0.6;
+  bool json = false;
+  std::string geometry = "both";
+};
+
+double g_bw[3] = {0, 0, 0};
+double bw_lookup(int th) { return g_bw[std::clamp(th, 1, 2)]; }
+
+void run_bench(const BenchOpts& o) {
+  std::vector<int> threads = o.threads > 0 ? std::vector<int>{o.threads} : std::vector<int>{1, 2};
+  std::vector<BenchRecord> out;
+  for (int th : threads) {
+    g_bw[std::clamp(th, 1, 2)] = triad_gbs(th, 40'000'000, 5);
+    out.push_back({"membw", "triad-3x320MB", th, g_bw[std::clamp(th, 1, 2)], "GB/s", std::nullopt, std::nullopt});
+    std::cerr << "  triad threads " << th << ": " << g_bw[std::clamp(th, 1, 2)] << " GB/s\n";
+  }
+  const std::vector<Variant> variants = {
+      {"bgk-newtonian-double", lbm::Collision::BGK, false, false},
+      {"bgk-newtonian-float", lbm::Collision::BGK, false, true},
+      {"trt-powerlaw-double", lbm::Collision::TRT, true, false},
+      {"trt-powerlaw-float", lbm::Collision::TRT, true, true},
+      {"regularized-powerlaw-double", lbm::Collision::Regularized, true, false},
+      {"regularized-powerlaw-float", lbm::Collision::Regularized, true, true},
+  };
+  std::vector<std::string> geos;
+  if (o.geometry == "box" || o.geometry == "both") geos.push_back("box" + std::to_string(o.edge));
+  if (o.geometry == "t" || o.geometry == "both") geos.push_back("t1mm");
+  for (const auto& geo : geos)
+    for (const auto& v : variants) {
+      if (v.single) bench_variant<float>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, out);
+      else bench_variant<double>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, out);
+    }
+  print_bench(std::cout, out, o.json);
+}
+
+struct StabilityOpts {
+  double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30;
+  std::string collision = "all";
+  int check_every = 200, threads = 0;
+  bool json = false;
+};
+
+void run_stability(const StabilityOpts& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  std::vector<std::pair<std::string, lbm::Collision>> ops;
+  for (auto [name, c] : {std::pair{"bgk", lbm::Collision::BGK}, std::pair{"trt", lbm::Collision::TRT},
+                         std::pair{"regularized", lbm::Collision::Regularized}})
+    if (o.collision == "all" || o.collision == name) ops.emplace_back(name, c);
+  std::vector<BenchRecord> out;
+  for (const auto& [name, c] : ops) {
+    ThesisT t = thesis_t(o.velocity, c, o.u_lat, 1e-3);
+    lbm::Solver<double> s(t.grid, t.cfg);
+    s.set_inlet_velocity(0, {t.u_lat, 0, 0});
+    s.initialize_uniform();
+    const auto steps = static_cast<std::int64_t>(std::ceil(o.time / t.dt));
+    const auto t0 = Clock::now();
+    lbm::Diagnosis d, last;
+    double tau_min = 1e300, mach_max = 0;
+    std::int64_t done = 0;
+    std::cerr << "stability " << name << " u=" << o.velocity << " m/s: dt=" << t.dt << " s, "
+              << steps << " steps, nu_lat in [" << t.cfg.power_law_params.nu_min << ", "
+              << t.cfg.power_law_params.nu_max << "], tau_min bound "
+              << 0.5 + 3 * t.cfg.power_law_params.nu_min << "\n";
+    while (done < steps && seconds_since(t0) < o.max_wall) {
+      const std::int64_t n = std::min<std::int64_t>(o.check_every, steps - done);
+      s.run(n);
+      done += n;
+      d = s.check();
+      if (!d.ok) break;
+      last = d;
+      tau_min = std::min(tau_min, d.min_tau);
+      mach_max = std::max(mach_max, d.max_mach);
+      if (done % (50 * o.check_every) == 0)
+        std::cerr << "  step " << done << " t=" << done * t.dt << " s: max Mach " << d.max_mach
+                  << ", tau in [" << d.min_tau << ", " << d.max_tau << "], outflow "
+                  << s.outlet_flux(0) << " / " << s.outlet_flux(1) << ", wall " << seconds_since(t0) << " s\n";
+    }
+    const double wall = seconds_since(t0);
+    const bool survived = d.ok && done == steps;
+    std::cerr << "  " << name << ": " << (survived ? "survived" : d.ok ? "stopped (wall limit)" : "DIVERGED")
+              << " after " << done << " steps = " << done * t.dt << " s physical, wall " << wall << " s\n";
+    if (!d.ok) std::cerr << "  " << d.message() << "\n  last good check: max Mach " << last.max_mach
+                         << ", tau_min " << last.min_tau << "\n";
+    const std::string v = name + "-u" + std::to_string(o.velocity).substr(0, 4);
+    out.push_back({"lbm-stability", v + (survived ? "-survived" : d.ok ? "-incomplete" : "-diverged"), omp_get_max_threads(),
+                   done * t.dt, "s simulated", o.time, done * t.dt / o.time});
+    out.push_back({"lbm-stability", v + "-tau_min", omp_get_max_threads(), d.ok ? tau_min : std::min(tau_min, d.tau), "lattice", std::nullopt, std::nullopt});
+    out.push_back({"lbm-stability", v + "-max_mach", omp_get_max_threads(), d.ok ? mach_max : d.max_mach, "lattice", std::nullopt, std::nullopt});
+    out.push_back({"lbm-stability", v + "-wall", omp_get_max_threads(), wall, "s", std::nullopt, std::nullopt});
+    out.push_back({"lbm-stability", v + "-mlups", omp_get_max_threads(), s.num_fluid_cells() * double(done) / wall / 1e6, "MLUPS", std::nullopt, std::nullopt});
+  }
+  print_bench(std::cout, out, o.json);
+}
+
+}  // namespace
+
+void add_lbm_bench(CLI::App& bench) {
+  auto* cmd = bench.add_subcommand("lbm", "LBM MLUPS per variant (box and thesis T) with triad roofline");
+  auto o = std::make_shared<BenchOpts>();
+  cmd->add_option("--threads", o->threads, "OpenMP threads (default: 1 and 2)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", o->json, "Print one JSON array of records");
+  cmd->add_option("--size", o->edge, "Periodic box edge in cells")->check(CLI::Range(8, 512));
+  cmd->add_option("--repeat", o->repeats, "Timed repetitions per variant (best is reported)")->check(CLI::Range(1, 50));
+  cmd->add_option("--min-time", o->min_time, "Seconds per timed repetition")->check(CLI::PositiveNumber);
+  cmd->add_option("--geometry", o->geometry, "box, t or both")->check(CLI::IsMember({"box", "t", "both"}));
+  cmd->callback([o] { run_bench(*o); });
+
+  auto* st = bench.add_subcommand("lbm-stability", "Thesis T-fracture flow for a physical time, per collision operator");
+  auto so = std::make_shared<StabilityOpts>();
+  st->add_option("--velocity", so->velocity, "Inlet velocity, m/s")->check(CLI::PositiveNumber);
+  st->add_option("--time", so->time, "Physical time to simulate, s")->check(CLI::PositiveNumber);
+  st->add_option("--u-lattice", so->u_lat, "Lattice inlet velocity (sets dt)")->check(CLI::Range(0.001, 0.3));
+  st->add_option("--collision", so->collision, "bgk, trt, regularized or all")
+      ->check(CLI::IsMember({"bgk", "trt", "regularized", "all"}));
+  st->add_option("--check-every", so->check_every, "Divergence check interval, steps")->check(CLI::PositiveNumber);
+  st->add_option("--max-wall", so->max_wall, "Stop each operator after this many wall seconds")->check(CLI::PositiveNumber);
+  st->add_option("--threads", so->threads, "OpenMP threads")->check(CLI::PositiveNumber);
+  st->add_flag("--json", so->json, "Print one JSON array of records");
+  st->callback([so] { run_stability(*so); });
+}
 
 }  // namespace proppant::app

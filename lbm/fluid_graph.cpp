@@ -1,0 +1,79 @@
+#include "lbm/fluid_graph.hpp"
+
+#include <limits>
+#include <stdexcept>
+
+#include "lbm/d3q19.hpp"
+
+namespace proppant::lbm {
+
+namespace {
+
+// Grid index of voxel (i,j,k) + c, wrapped on periodic axes; -1 outside a non-periodic edge.
+long long neighbour(const LabelGrid& g, int i, int j, int k, const std::array<int, 3>& c) {
+  int p[3] = {i + c[0], j + c[1], k + c[2]};
+  for (int a = 0; a < 3; ++a) {
+    if (p[a] >= 0 && p[a] < g.n[a]) continue;
+    if (!g.periodic[a]) return -1;
+    p[a] = (p[a] + g.n[a]) % g.n[a];
+  }
+  return static_cast<long long>(g.index(p[0], p[1], p[2]));
+}
+
+}  // namespace
+
+FluidGraph build_fluid_graph(const LabelGrid& grid) {
+  FluidGraph fg;
+  if (grid.label.size() != grid.size() || grid.size() == 0)
+    throw std::invalid_argument("build_fluid_graph: empty label grid");
+  fg.cell_of_grid.assign(grid.size(), -1);
+  for (std::size_t g = 0; g < grid.size(); ++g)
+    if (grid.label[g] == kFluid) {
+      fg.cell_of_grid[g] = static_cast<std::int32_t>(fg.grid_of_cell.size());
+      fg.grid_of_cell.push_back(static_cast<std::uint32_t>(g));
+    }
+  fg.n_fluid = fg.grid_of_cell.size();
+  if (fg.n_fluid == 0) throw std::invalid_argument("build_fluid_graph: no fluid voxel");
+  fg.n_pad = (fg.n_fluid + kLanes - 1) / kLanes * kLanes;
+  if (static_cast<double>(fg.n_pad) * kQ >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
+    throw std::invalid_argument("build_fluid_graph: too many fluid cells for 32-bit addresses");
+
+  const std::size_t np = fg.n_pad;
+  fg.addr.resize(18 * np);
+  // Dummy padding cells bounce everything back onto themselves: they stay at rest forever.
+  for (std::size_t x = fg.n_fluid; x < np; ++x)
+    for (int q = 1; q < kQ; ++q) fg.addr[(q - 1) * np + x] = static_cast<std::uint32_t>(q * np + x);
+
+  for (std::size_t x = 0; x < fg.n_fluid; ++x) {
+    const std::size_t g = fg.grid_of_cell[x];
+    const int i = static_cast<int>(g % grid.n[0]);
+    const int j = static_cast<int>((g / grid.n[0]) % grid.n[1]);
+    const int k = static_cast<int>(g / (static_cast<std::size_t>(grid.n[0]) * grid.n[1]));
+    BoundaryCell bc{static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(fg.links.size()), 0};
+    for (int q = 1; q < kQ; ++q) {
+      const auto& c = kC[q];
+      const long long nb = neighbour(grid, i, j, k, {-c[0], -c[1], -c[2]});
+      const Label l = nb < 0 ? kSolid : grid.label[nb];
+      std::uint32_t a;
+      if (l == kFluid) {
+        a = static_cast<std::uint32_t>(opposite(q) * np + fg.cell_of_grid[nb]);
+      } else {
+        a = static_cast<std::uint32_t>(q * np + x);
+        if (is_inlet(l) || is_outlet(l)) {
+          const int p = patch_index(l);
+          const bool out = is_outlet(l);
+          fg.links.push_back({static_cast<std::uint8_t>(q), static_cast<std::uint8_t>(out),
+                              static_cast<std::uint8_t>(p), static_cast<std::uint32_t>(nb)});
+          if (out) fg.n_outlets = std::max(fg.n_outlets, p + 1);
+          else fg.n_inlets = std::max(fg.n_inlets, p + 1);
+        }
+      }
+      fg.addr[(q - 1) * np + x] = a;
+    }
+    bc.count = static_cast<std::uint32_t>(fg.links.size()) - bc.first;
+    if (bc.count) fg.boundary_cells.push_back(bc);
+  }
+  return fg;
+}
+
+}  // namespace proppant::lbm

@@ -1,0 +1,45 @@
+#pragma once
+// Fluid cells only, indirect addressing (docs/lbm.md): the fluid voxels of a LabelGrid are
+// numbered in x-fastest scan order, padded to a multiple of kLanes with inert dummy cells, and
+// every cell gets, per moving direction q = 1..18, one 32-bit address into the population array
+// (q-major structure of arrays, f[q * n_pad + cell]). That address is what the AA pattern's odd
+// step reads for direction q (and writes for opposite(q)):
+//   neighbour x - c_q fluid:  opposite(q) * n_pad + cell(x - c_q)
+//   otherwise (wall/patch):    q * n_pad + x          (half-way bounce-back in place)
+// so the odd step needs no branch for walls. Links into inlet/outlet voxels are listed in
+// `boundary` and corrected after each step (lbm/boundary.hpp).
+#include <cstdint>
+#include <vector>
+
+#include "lbm/labels.hpp"
+
+namespace proppant::lbm {
+
+inline constexpr int kLanes = 8;  // cells per SIMD block in the kernel
+
+struct BoundaryLink {
+  std::uint8_t q;        // incoming direction: x - c_q is the patch voxel
+  std::uint8_t outlet;   // 0 inlet, 1 outlet
+  std::uint8_t patch;    // patch index k
+  std::uint32_t voxel;   // grid index of the patch voxel
+};
+
+struct BoundaryCell {
+  std::uint32_t cell;
+  std::uint32_t first, count;  // range in FluidGraph::links
+};
+
+struct FluidGraph {
+  std::size_t n_fluid = 0, n_pad = 0;
+  std::vector<std::uint32_t> grid_of_cell;  // n_fluid
+  std::vector<std::int32_t> cell_of_grid;   // grid size, -1 for non-fluid
+  std::vector<std::uint32_t> addr;          // 18 * n_pad, addr[(q-1) * n_pad + cell]
+  std::vector<BoundaryCell> boundary_cells;
+  std::vector<BoundaryLink> links;
+  int n_inlets = 0, n_outlets = 0;          // 1 + highest patch index seen
+};
+
+// Builds the graph; periodic axes wrap, a non-periodic grid edge acts as a wall.
+FluidGraph build_fluid_graph(const LabelGrid& grid);
+
+}  // namespace proppant::lbm

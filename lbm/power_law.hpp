@@ -1,0 +1,109 @@
+#pragma once
+// Power-law (Ostwald-de Waele) relaxation, PHYSICS.md section 2, in lattice units:
+//   nu(gamma) = k * gamma^(n-1), clamped to [nu_min, nu_max]   (kinematic, rho_f absorbed in k)
+//   tau = 1/2 + nu / c_s^2 = 1/2 + 3 nu.
+// The shear rate comes from the non-equilibrium second moment: with P = |Pi1|_F (Frobenius norm
+// of Pi^neq plus the Guo correction), S = -Pi1 / (2 rho c_s^2 tau) gives
+//   gamma = sqrt(2 S:S) = A / tau,   A = 3 P / (sqrt(2) rho).
+// tau depends on gamma, so gamma * tau(gamma) = A is implicit. For a general n it has no closed
+// form (only n = 1/2, 1, 2 do), so it is solved per cell by Newton's method on
+//   h(x) = e^x / 2 + 3 k e^(n x) - A,   x = ln gamma,
+// which is increasing and convex in x. Starting at or right of the root, Newton then decreases
+// monotonically to it; the start x0 = ln min(2A, (A / 3k)^(1/n)) is always >= the root (each term
+// alone is <= A) and within ln(2)/n of it (bracket()). The kernel warm-starts from the last
+// step's ln gamma clipped to the bracket, takes three vectorized steps, and finishes the rare cells
+// not yet converged (|dx| >= tol) with this scalar loop; a step from the left lands right of the
+// root (convexity), so all later steps are monotone.
+// The clamp is handled first: g(gamma) = gamma tau(gamma) is continuous and increasing, so
+// comparing A with g at the two clamp corners decides the branch without iterating.
+#include <algorithm>
+#include <cmath>
+
+#include "lbm/fast_math.hpp"
+
+namespace proppant::lbm {
+
+struct PowerLawParams {
+  double k = 1.0;         // lattice consistency (kinematic): nu = k gamma^(n-1)
+  double n = 1.0;         // flow index
+  double nu_min = 0.0;    // lattice kinematic viscosity clamp
+  double nu_max = 1e30;
+};
+
+// Precomputed corners of the clamped curve, built once per run.
+struct PowerLaw {
+  PowerLawParams p;
+  double gamma_lo = 0, gamma_hi = 0;  // shear rates at the clamp corners (lo < hi)
+  double tau_lo = 0, tau_hi = 0;      // tau on the clamped branches gamma <= lo, gamma >= hi
+  double g_lo = 0, g_hi = 0;          // gamma * tau at the corners
+  double three_k = 0, inv_n = 1, ln_3k = 0, ln_6k = 0;
+  int max_iter = 30;
+  // Stop when |dx| < tol: Newton is quadratic here, so the error left is about dx^2 / 2 < 1e-12.
+  double tol = 1e-6;
+
+  PowerLaw() = default;
+  explicit PowerLaw(const PowerLawParams& q) : p(q) {
+    three_k = 3.0 * p.k;
+    inv_n = 1.0 / p.n;
+    ln_3k = std::log(three_k);
+    ln_6k = std::log(2.0 * three_k);
+    const double ga = corner(p.nu_max), gb = corner(p.nu_min);
+    // For n < 1 viscosity falls with shear rate: nu_max is reached at the low corner.
+    const bool thinning = p.n < 1.0;
+    gamma_lo = std::min(ga, gb);
+    gamma_hi = std::max(ga, gb);
+    tau_lo = 0.5 + 3.0 * (thinning ? p.nu_max : p.nu_min);
+    tau_hi = 0.5 + 3.0 * (thinning ? p.nu_min : p.nu_max);
+    g_lo = gamma_lo * tau_lo;
+    g_hi = gamma_hi * tau_hi;
+  }
+
+  double corner(double nu) const {
+    if (nu <= 0) return p.n < 1.0 ? 1e300 : 0.0;
+    if (nu >= 1e29) return p.n < 1.0 ? 0.0 : 1e300;
+    return std::pow(nu / p.k, 1.0 / (p.n - 1.0));
+  }
+
+  double viscosity(double gamma) const {
+    return std::clamp(p.k * std::pow(gamma, p.n - 1.0), p.nu_min, p.nu_max);
+  }
+
+  // Root bracket in x = ln gamma for the unclamped branch: at the root one of the two terms of
+  // h is >= A/2, so  min(ln A, ln(A/6k)/n) <= x* <= min(ln 2A, ln(A/3k)/n) =: x0, a width of at
+  // most ln(2)/n.
+  [[gnu::always_inline]] void bracket(double A, double& xlo, double& x0) const { bracket_log(fast_log(A), xlo, x0); }
+  [[gnu::always_inline]] void bracket_log(double la, double& xlo, double& x0) const {
+    xlo = vmin(la, (la - ln_6k) * inv_n);
+    x0 = vmin(la + 0.6931471805599453, (la - ln_3k) * inv_n);
+  }
+  // One Newton step on h(x) = e^x/2 + 3k e^(nx) - A, kept <= x0; returns the step taken.
+  [[gnu::always_inline]] double newton_step(double A, double x0, double& x) const {
+    const double ex = fast_exp(x), enx = fast_exp(p.n * x);
+    const double dx = (0.5 * ex + three_k * enx - A) / (0.5 * ex + p.n * three_k * enx);
+    x = vmin(x - dx, x0);
+    return dx;
+  }
+  // tau on the clamped branches, or 0 when A lies on the power-law branch.
+  // (Members are read unconditionally so the selects if-convert and the kernel loop vectorizes.)
+  [[gnu::always_inline]] double clamped_tau(double A) const {
+    const double lo = tau_lo, hi = tau_hi, glo = g_lo, ghi = g_hi;
+    const double upper = vless(A, ghi) ? 0.0 : hi;
+    return vless(glo, A) ? upper : lo;
+  }
+
+  // Converged shear rate for A = 3 |Pi1| / (sqrt 2 rho); `guess` > 0 is a warm start.
+  // Sets tau = 1/2 + 3 nu(gamma) (clamped).
+  double shear_rate(double A, double guess, double& tau) const {
+    if (const double tc = clamped_tau(A); tc > 0) { tau = tc; return A / tc; }
+    double xlo, x0;
+    bracket(A, xlo, x0);
+    double x = guess > 0 ? std::clamp(std::log(guess), xlo, x0) : x0;
+    for (int it = 0; it < max_iter; ++it)
+      if (std::abs(newton_step(A, x0, x)) < tol) break;
+    const double gamma = fast_exp(x);
+    tau = A / gamma;
+    return gamma;
+  }
+};
+
+}  // namespace proppant::lbm

@@ -1,0 +1,368 @@
+#include "lbm/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <omp.h>
+#include <stdexcept>
+
+#include "lbm/boundary.hpp"
+#include "lbm/equilibrium.hpp"
+
+namespace proppant::lbm {
+
+std::string Diagnosis::message() const {
+  if (ok) return "ok";
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "LBM diverged at step %lld: %s at cell (%d, %d, %d): rho = %.6g, tau = %.6g, "
+                "Mach = %.4g, shear rate = %.4g (lattice); domain max Mach %.4g, tau in [%.6g, %.6g]",
+                static_cast<long long>(step), reason.c_str(), ijk[0], ijk[1], ijk[2], rho, tau,
+                mach, shear_rate, max_mach, min_tau, max_tau);
+  return buf;
+}
+
+template <class Real>
+Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
+    : grid_(grid), cfg_(cfg), g_(build_fluid_graph(grid)) {
+  power_law_ = cfg.power_law && cfg.power_law_params.n != 1.0;
+  if (cfg.power_law && !power_law_)
+    tau_ = 0.5 + 3.0 * std::clamp(cfg.power_law_params.k, cfg.power_law_params.nu_min,
+                                  cfg.power_law_params.nu_max);
+  else
+    tau_ = cfg.tau;
+  if (power_law_) {
+    const auto& p = cfg.power_law_params;
+    if (!(p.k > 0) || !(p.n > 0) || !(p.nu_min <= p.nu_max))
+      throw std::invalid_argument("lbm::Solver: power law needs k > 0, n > 0, nu_min <= nu_max");
+    pl_ = PowerLaw(p);
+  } else if (!(tau_ > 0.5)) {
+    throw std::invalid_argument("lbm::Solver: tau must exceed 1/2");
+  }
+  const std::size_t np = g_.n_pad;
+  f_.assign(kQ * np, Real(0));
+  if (power_law_) log_gamma_.assign(np, Real(-1e30));
+  if (cfg.epsilon_field) eps_.assign(np, 1.0);
+  if (cfg.force_field) force_.assign(3 * np, 0.0);
+  link_u_.assign(g_.links.size(), Vec3{0, 0, 0});
+  outlet_rho_.assign(g_.n_outlets, 1.0);
+  flux_.assign(g_.n_inlets + g_.n_outlets, 0.0);
+  kd_.f = f_.data();
+  kd_.addr = g_.addr.data();
+  kd_.np = np;
+  kd_.eps = eps_.empty() ? nullptr : eps_.data();
+  kd_.force = force_.empty() ? nullptr : force_.data();
+  kd_.gamma = log_gamma_.empty() ? nullptr : log_gamma_.data();
+  kd_.magic = cfg.trt_magic;
+  kd_.omega = 1.0 / tau_;
+  kd_.omega_minus = 1.0 / (0.5 + cfg.trt_magic / (tau_ - 0.5));
+  kd_.pl = &pl_;
+  select_kernels();
+  initialize_uniform();
+}
+
+template <class Real>
+void Solver<Real>::select_kernels() {
+  for (int a = 0; a < 3; ++a) kd_.fconst[a] = cfg_.body_force[a];
+  const bool any_const = cfg_.body_force[0] != 0 || cfg_.body_force[1] != 0 || cfg_.body_force[2] != 0;
+  const ForceMode fm = cfg_.force_field ? ForceMode::Field : any_const ? ForceMode::Constant : ForceMode::None;
+  for (int odd = 0; odd < 2; ++odd) {
+    switch (cfg_.collision) {
+      case Collision::BGK: kernel_[odd] = select_kernel<Real, BGK>(power_law_, fm, cfg_.epsilon_field, odd); break;
+      case Collision::TRT: kernel_[odd] = select_kernel<Real, TRT>(power_law_, fm, cfg_.epsilon_field, odd); break;
+      default: kernel_[odd] = select_kernel<Real, Regularized>(power_law_, fm, cfg_.epsilon_field, odd);
+    }
+  }
+}
+
+template <class Real>
+std::array<int, 3> Solver<Real>::ijk_of(std::size_t cell) const {
+  const std::size_t g = g_.grid_of_cell[cell];
+  const std::size_t nx = grid_.n[0], ny = grid_.n[1];
+  return {static_cast<int>(g % nx), static_cast<int>((g / nx) % ny), static_cast<int>(g / (nx * ny))};
+}
+
+template <class Real>
+void Solver<Real>::set_inlet_velocity(int patch, const Vec3& u) {
+  set_inlet_profile(patch, [&](int, int, int) { return u; });
+}
+
+template <class Real>
+void Solver<Real>::set_inlet_profile(int patch, const std::function<Vec3(int, int, int)>& u_at) {
+  if (patch < 0 || patch >= g_.n_inlets) throw std::out_of_range("lbm::Solver: no such inlet patch");
+  const std::size_t nx = grid_.n[0], ny = grid_.n[1];
+  for (std::size_t l = 0; l < g_.links.size(); ++l) {
+    const auto& lk = g_.links[l];
+    if (lk.outlet || lk.patch != patch) continue;
+    const std::size_t v = lk.voxel;
+    link_u_[l] = u_at(static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny)));
+  }
+}
+
+template <class Real>
+std::vector<std::size_t> Solver<Real>::inlet_voxels(int patch) const {
+  std::vector<std::size_t> v;
+  for (const auto& lk : g_.links)
+    if (!lk.outlet && lk.patch == patch) v.push_back(lk.voxel);
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+template <class Real>
+void Solver<Real>::set_outlet_density(int patch, double rho) {
+  if (patch < 0 || patch >= g_.n_outlets) throw std::out_of_range("lbm::Solver: no such outlet patch");
+  outlet_rho_[patch] = rho;
+}
+
+template <class Real>
+void Solver<Real>::set_body_force(const Vec3& f) {
+  cfg_.body_force = f;
+  select_kernels();
+}
+
+template <class Real>
+void Solver<Real>::initialize(const std::function<void(int, int, int, double&, Vec3&)>& state) {
+  const std::size_t np = g_.n_pad;
+  for (std::size_t x = 0; x < np; ++x) {
+    double rho = 1.0;
+    Vec3 u{0, 0, 0};
+    if (x < g_.n_fluid) {
+      const auto p = ijk_of(x);
+      state(p[0], p[1], p[2], rho, u);
+    }
+    const double ie = eps_.empty() ? 1.0 : 1.0 / eps_[x];
+    for (int q = 0; q < kQ; ++q) f_[q * np + x] = Real(equilibrium<double>(q, rho, u[0], u[1], u[2], ie));
+  }
+  if (!log_gamma_.empty()) std::fill(log_gamma_.begin(), log_gamma_.end(), Real(-1e30));
+  t_ = 0;
+}
+
+template <class Real>
+void Solver<Real>::initialize_uniform(double rho, const Vec3& u) {
+  initialize([&](int, int, int, double& r, Vec3& v) { r = rho; v = u; });
+}
+
+template <class Real>
+void Solver<Real>::step() {
+  const KernelFn<Real> fn = kernel_[t_ & 1];
+  const std::size_t nblocks = g_.n_pad / kLanes;
+#pragma omp parallel
+  {
+    const std::size_t nt = omp_get_num_threads(), id = omp_get_thread_num();
+    const std::size_t b0 = nblocks * id / nt, b1 = nblocks * (id + 1) / nt;
+    fn(kd_, b0 * kLanes, b1 * kLanes);
+  }
+  ++t_;
+  apply_boundaries();
+}
+
+template <class Real>
+Vec3 Solver<Real>::cell_force(std::size_t x) const {
+  Vec3 F = cfg_.body_force;
+  if (!force_.empty())
+    for (int a = 0; a < 3; ++a) F[a] += force_[a * g_.n_pad + x];
+  return F;
+}
+
+// Inlet/outlet links, after the kernel of step t_-1 (PHYSICS.md section 2, lbm/boundary.hpp).
+// The slot q*np + x holds the bounced value f*_opp(q)(x) on both parities; it is replaced by the
+// patch condition. The cell's post-collision populations give rho and u (u = (sum f* c - F/2)/rho).
+template <class Real>
+void Solver<Real>::apply_boundaries() {
+  const std::size_t np = g_.n_pad, nb = g_.boundary_cells.size();
+  const bool after_odd = (t_ & 1) == 0;
+  const int nflux = static_cast<int>(flux_.size());
+  if (nflux == 0) return;
+  std::vector<double> flux(nflux, 0.0);
+  double* fl = flux.data();
+  Real* f = f_.data();
+  const std::uint32_t* addr = g_.addr.data();
+#pragma omp parallel for schedule(static) reduction(+ : fl[:nflux])
+  for (std::size_t b = 0; b < nb; ++b) {
+    const auto& bc = g_.boundary_cells[b];
+    const std::size_t x = bc.cell;
+    double rho = 0, m[3] = {0, 0, 0};
+    for (int j = 0; j < kQ; ++j) {
+      const std::size_t a = j == 0 ? x : after_odd ? addr[(opposite(j) - 1) * np + x] : opposite(j) * np + x;
+      const double v = f[a];
+      rho += v;
+      for (int c = 0; c < 3; ++c) m[c] += kC[j][c] * v;
+    }
+    const Vec3 F = cell_force(x);
+    const double u[3] = {(m[0] - 0.5 * F[0]) / rho, (m[1] - 0.5 * F[1]) / rho, (m[2] - 0.5 * F[2]) / rho};
+    for (std::uint32_t l = bc.first; l < bc.first + bc.count; ++l) {
+      const auto& lk = g_.links[l];
+      Real& slot = f[lk.q * np + x];
+      const double old = slot;
+      const double nu = lk.outlet ? anti_bounce_back(lk.q, old, outlet_rho_[lk.patch], u)
+                                  : velocity_bounce_back(lk.q, old, link_u_[l].data());
+      slot = Real(nu);
+      fl[(lk.outlet ? g_.n_inlets : 0) + lk.patch] += old - nu;
+    }
+  }
+  flux_ = flux;
+}
+
+template <class Real>
+void Solver<Real>::load(std::size_t x, double* f) const {
+  const std::size_t np = g_.n_pad;
+  if ((t_ & 1) == 0) {
+    for (int q = 0; q < kQ; ++q) f[q] = f_[q * np + x];
+  } else {
+    f[0] = f_[x];
+    for (int q = 1; q < kQ; ++q) f[q] = f_[g_.addr[(q - 1) * np + x]];
+  }
+}
+
+template <class Real>
+CellState Solver<Real>::state_from(std::size_t x, const double* f) const {
+  CellState s;
+  double j[3] = {0, 0, 0};
+  for (int q = 0; q < kQ; ++q) {
+    s.rho += f[q];
+    for (int c = 0; c < 3; ++c) j[c] += kC[q][c] * f[q];
+  }
+  const Vec3 F = cell_force(x);
+  for (int c = 0; c < 3; ++c) s.u[c] = (j[c] + 0.5 * F[c]) / s.rho;
+  const double ie = eps_.empty() ? 1.0 : 1.0 / eps_[x];
+  double p[6] = {0, 0, 0, 0, 0, 0};
+  for (int q = 1; q < kQ; ++q) {
+    const double ne = f[q] - equilibrium<double>(q, s.rho, s.u[0], s.u[1], s.u[2], ie);
+    for (int m = 0; m < 6; ++m) p[m] += kC[q][kPiA[m]] * kC[q][kPiB[m]] * ne;
+  }
+  for (int m = 0; m < 6; ++m) p[m] += 0.5 * ie * (s.u[kPiA[m]] * F[kPiB[m]] + F[kPiA[m]] * s.u[kPiB[m]]);
+  const double P2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + 2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+  const double A = 3.0 / std::sqrt(2.0) * std::sqrt(P2) / s.rho;
+  if (power_law_) {
+    s.shear_rate = pl_.shear_rate(A, std::exp(double(log_gamma_[x])), s.tau);
+  } else {
+    s.tau = tau_;
+    s.shear_rate = A / tau_;
+  }
+  s.nu = (s.tau - 0.5) / 3.0;
+  return s;
+}
+
+template <class Real>
+CellState Solver<Real>::cell_state(std::size_t cell) const {
+  double f[kQ];
+  load(cell, f);
+  return state_from(cell, f);
+}
+
+template <class Real>
+GridFields Solver<Real>::grid_fields() const {
+  GridFields gf;
+  gf.n = grid_.n;
+  const std::size_t ng = grid_.size();
+  gf.density.assign(ng, 0.0);
+  gf.pressure.assign(ng, 0.0);
+  gf.velocity.assign(3 * ng, 0.0);
+  gf.viscosity.assign(ng, 0.0);
+  gf.shear_rate.assign(ng, 0.0);
+  gf.epsilon.assign(ng, 0.0);
+  gf.label.resize(ng);
+  for (std::size_t i = 0; i < ng; ++i) gf.label[i] = grid_.label[i];
+  const std::size_t nf = g_.n_fluid;
+#pragma omp parallel for schedule(static)
+  for (std::size_t x = 0; x < nf; ++x) {
+    double f[kQ];
+    load(x, f);
+    const CellState s = state_from(x, f);
+    const std::size_t gi = g_.grid_of_cell[x];
+    const double eps = eps_.empty() ? 1.0 : eps_[x];
+    gf.density[gi] = s.rho;
+    gf.pressure[gi] = kCs2 * (s.rho / eps - 1.0);
+    for (int c = 0; c < 3; ++c) gf.velocity[3 * gi + c] = s.u[c];
+    gf.viscosity[gi] = s.nu;
+    gf.shear_rate[gi] = s.shear_rate;
+    gf.epsilon[gi] = eps;
+  }
+  return gf;
+}
+
+template <class Real>
+Diagnosis Solver<Real>::check() const {
+  Diagnosis d;
+  d.step = t_;
+  const std::size_t nf = g_.n_fluid;
+  std::size_t bad = nf;
+  double max_mach = 0, min_tau = 1e300, max_tau = 0;
+#pragma omp parallel for schedule(static) reduction(min : bad, min_tau) reduction(max : max_mach, max_tau)
+  for (std::size_t x = 0; x < nf; ++x) {
+    double f[kQ];
+    load(x, f);
+    double rho = 0, j2 = 0, j[3] = {0, 0, 0};
+    bool finite = true;
+    for (int q = 0; q < kQ; ++q) {
+      finite = finite && std::isfinite(f[q]);
+      rho += f[q];
+      for (int c = 0; c < 3; ++c) j[c] += kC[q][c] * f[q];
+    }
+    for (int c = 0; c < 3; ++c) j2 += j[c] * j[c];
+    const double mach = std::sqrt(3.0 * j2) / rho;
+    const bool ok = finite && rho >= cfg_.rho_min && rho <= cfg_.rho_max && mach <= cfg_.mach_max;
+    if (!ok) { bad = std::min(bad, x); continue; }
+    const double tau = power_law_ ? 0.5 + 3.0 * pl_.viscosity(std::exp(double(log_gamma_[x]))) : tau_;
+    max_mach = std::max(max_mach, mach);
+    min_tau = std::min(min_tau, tau);
+    max_tau = std::max(max_tau, tau);
+  }
+  d.max_mach = max_mach;
+  d.min_tau = min_tau;
+  d.max_tau = max_tau;
+  if (bad == nf) return d;
+  d.ok = false;
+  d.ijk = ijk_of(bad);
+  double f[kQ];
+  load(bad, f);
+  bool finite = true;
+  for (int q = 0; q < kQ; ++q) finite = finite && std::isfinite(f[q]);
+  const CellState s = state_from(bad, f);
+  d.rho = s.rho;
+  d.tau = s.tau;
+  d.shear_rate = s.shear_rate;
+  d.mach = std::sqrt(3.0 * (s.u[0] * s.u[0] + s.u[1] * s.u[1] + s.u[2] * s.u[2]));
+  d.reason = !finite || !std::isfinite(s.rho) ? "NaN/Inf"
+             : (s.rho < cfg_.rho_min || s.rho > cfg_.rho_max) ? "density out of bounds"
+                                                              : "Mach above limit";
+  return d;
+}
+
+template <class Real>
+double Solver<Real>::total_mass() const {
+  double m = 0;
+  const std::size_t np = g_.n_pad, nf = g_.n_fluid;
+  for (int q = 0; q < kQ; ++q) {
+    double s = 0;
+    for (std::size_t x = 0; x < nf; ++x) s += f_[q * np + x];
+    m += s;
+  }
+  return m;
+}
+
+template <class Real>
+double Solver<Real>::bytes_per_cell() const {
+  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t);
+  if (!log_gamma_.empty()) b += sizeof(Real);
+  if (!eps_.empty()) b += sizeof(double);
+  if (!force_.empty()) b += 3 * sizeof(double);
+  return b;
+}
+
+// Average over an even and an odd step: both read and write 19 populations; the odd step also
+// reads the 18 addresses; fields are read (gamma also written) every step.
+template <class Real>
+double Solver<Real>::bytes_per_update() const {
+  double b = 2.0 * kQ * sizeof(Real) + 0.5 * 18 * sizeof(std::uint32_t);
+  if (!log_gamma_.empty()) b += 2 * sizeof(Real);
+  if (!eps_.empty()) b += sizeof(double);
+  if (!force_.empty()) b += 3 * sizeof(double);
+  return b;
+}
+
+template class Solver<double>;
+template class Solver<float>;
+
+}  // namespace proppant::lbm

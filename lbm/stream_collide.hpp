@@ -1,0 +1,196 @@
+#pragma once
+// The fused stream-collide kernel over fluid cells with the AA pattern (docs/lbm.md), one array
+// of 19 populations per cell, updated in place:
+//   even step: read f_q from the cell's own slot q, collide, write f*_q to its own slot opposite(q)
+//              (no neighbour access at all);
+//   odd step:  read f_q from addr[q] (the neighbour's slot opposite(q), or the own slot q at a
+//              wall = half-way bounce-back), collide, write f*_q to addr[opposite(q)].
+// Every variant (operator, rheology, forcing, epsilon, parity, precision) is its own template
+// instance, chosen once per run. Cells are processed in blocks of kLanes with lane-array stages
+// so the compiler vectorizes the arithmetic (gathers/scatters on odd steps).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "lbm/collision.hpp"
+#include "lbm/fast_math.hpp"
+#include "lbm/power_law.hpp"
+
+namespace proppant::lbm {
+
+enum class ForceMode { None, Constant, Field };
+
+template <class Real>
+struct KernelData {
+  Real* f = nullptr;
+  const std::uint32_t* addr = nullptr;
+  std::size_t np = 0;
+  const double* eps = nullptr;    // n_pad (kEps)
+  const double* force = nullptr;  // 3 * n_pad, SoA fx | fy | fz (ForceMode::Field)
+  Real* gamma = nullptr;          // n_pad: ln of the last shear rate (power law warm start)
+  double fconst[3] = {0, 0, 0};
+  double omega = 1, omega_minus = 1;  // Newtonian rates
+  double magic = 3.0 / 16;            // TRT Lambda
+  const PowerLaw* pl = nullptr;
+};
+
+template <class Real>
+using KernelFn = void (*)(const KernelData<Real>&, std::size_t, std::size_t);
+
+template <class Real, class Op, bool kPowerLaw, ForceMode kFM, bool kEps, bool kOdd>
+void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
+  constexpr bool kForce = kFM != ForceMode::None;
+  constexpr bool kPi = kPowerLaw || Op::kNeedsPi;
+  const std::size_t np = d.np;
+  Real* __restrict f = d.f;
+  const std::uint32_t* __restrict addr = d.addr;
+  LaneBlock<Real> b;
+  for (std::size_t c0 = begin; c0 < end; c0 += kLanes) {
+    // Load (stream on odd steps).
+    if constexpr (!kOdd) {
+      static_for<0, kQ>([&](auto Q) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[Q * np + c0 + l];
+      });
+    } else {
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
+      static_for<1, kQ>([&](auto Q) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[addr[(Q - 1) * np + c0 + l]];
+      });
+    }
+    // Moments, force, velocity u = (sum f c + F/2) / rho.
+    Real rho_[kLanes], jx_[kLanes], jy_[kLanes], jz_[kLanes];
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) { rho_[l] = b.f[0][l]; jx_[l] = jy_[l] = jz_[l] = Real(0); }
+    static_for<1, kQ>([&](auto Q) {
+      constexpr int q = Q;
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) {
+        rho_[l] += b.f[q][l];
+        if constexpr (kC[q][0] != 0) jx_[l] += Real(kC[q][0]) * b.f[q][l];
+        if constexpr (kC[q][1] != 0) jy_[l] += Real(kC[q][1]) * b.f[q][l];
+        if constexpr (kC[q][2] != 0) jz_[l] += Real(kC[q][2]) * b.f[q][l];
+      }
+    });
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+      const Real rho = rho_[l], jx = jx_[l], jy = jy_[l], jz = jz_[l];
+      Real fx = 0, fy = 0, fz = 0;
+      if constexpr (kForce) {
+        fx = Real(d.fconst[0]); fy = Real(d.fconst[1]); fz = Real(d.fconst[2]);
+        if constexpr (kFM == ForceMode::Field) {
+          fx += Real(d.force[c0 + l]);
+          fy += Real(d.force[np + c0 + l]);
+          fz += Real(d.force[2 * np + c0 + l]);
+        }
+      }
+      const Real ir = Real(1) / rho;
+      b.rho[l] = rho;
+      b.ux[l] = (jx + Real(0.5) * fx) * ir;
+      b.uy[l] = (jy + Real(0.5) * fy) * ir;
+      b.uz[l] = (jz + Real(0.5) * fz) * ir;
+      b.fx[l] = fx; b.fy[l] = fy; b.fz[l] = fz;
+      b.ieps[l] = kEps ? Real(1.0 / d.eps[c0 + l]) : Real(1);
+    }
+    static_for<0, kQ>([&](auto Q) {
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l)
+        b.feq[Q][l] = equilibrium<Real>(Q, b.rho[l], b.ux[l], b.uy[l], b.uz[l], b.ieps[l]);
+    });
+    if constexpr (kPi) {
+      static_for<0, 6>([&](auto M) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) b.pi[M][l] = Real(0);
+      });
+      static_for<1, kQ>([&](auto Q) {
+        constexpr int q = Q;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+          const Real ne = b.f[q][l] - b.feq[q][l];
+          static_for<0, 6>([&](auto M) {
+            constexpr int cc = kC[q][kPiA[M]] * kC[q][kPiB[M]];
+            if constexpr (cc != 0) b.pi[M][l] += Real(cc) * ne;
+          });
+        }
+      });
+    }
+    // Relaxation rate: constant, or the power-law tau from the implicit shear-rate relation
+    // (lbm/power_law.hpp) with Pi1 = Pi^neq + (uF + Fu) / (2 eps) (Guo correction).
+    if constexpr (kPowerLaw) {
+      const PowerLaw pl = *d.pl;  // local copy: loop-invariant parameters in registers
+      double A[kLanes], x[kLanes], dxl[kLanes], tau[kLanes];
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) {
+        double p[6];
+        static_for<0, 6>([&](auto M) { p[M] = b.pi[M][l]; });
+        if constexpr (kForce) {
+          const double u[3] = {b.ux[l], b.uy[l], b.uz[l]}, F[3] = {b.fx[l], b.fy[l], b.fz[l]};
+          static_for<0, 6>([&](auto M) {
+            p[M] += 0.5 * b.ieps[l] * (u[kPiA[M]] * F[kPiB[M]] + F[kPiA[M]] * u[kPiB[M]]);
+          });
+        }
+        const double P2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] +
+                          2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+        // ln A = ln(3/sqrt 2) + ln(P2)/2 - ln rho, through fast_log: a libm sqrt call (errno)
+        // would stop the loop from vectorizing.
+        const double la = 0.75203869120190940 + 0.5 * fast_log(vmax(P2, 1e-300)) - fast_log(double(b.rho[l]));
+        const double a = fast_exp(la);
+        double xlo, xhi;
+        pl.bracket_log(la, xlo, xhi);
+        double xi = vmin(vmax(double(d.gamma[c0 + l]), xlo), xhi);
+        pl.newton_step(a, xhi, xi);
+        pl.newton_step(a, xhi, xi);
+        const double dx = pl.newton_step(a, xhi, xi);
+        const double tc = pl.clamped_tau(a);
+        // On a clamped branch tau is the clamp value; the iterate xi is still kept as the warm
+        // start (the next step clips it into its own bracket).
+        const double tp = a / fast_exp(xi);
+        A[l] = a;
+        tau[l] = vless(0.0, tc) ? tc : tp;
+        x[l] = xi;
+        dxl[l] = vless(0.0, tc) ? 0.0 : dx;
+      }
+      for (int l = 0; l < kLanes; ++l)  // rare: cells whose Newton solve needs more steps
+        if (!(std::abs(dxl[l]) < pl.tol)) {
+          const double g = pl.shear_rate(A[l], fast_exp(x[l]), tau[l]);
+          x[l] = std::log(g);
+        }
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) {
+        d.gamma[c0 + l] = Real(x[l]);
+        b.omega[l] = Real(1.0 / tau[l]);
+        b.omega_minus[l] = Real(1.0 / (0.5 + d.magic / (tau[l] - 0.5)));
+      }
+    } else {
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) {
+        b.omega[l] = Real(d.omega);
+        b.omega_minus[l] = Real(d.omega_minus);
+      }
+    }
+    Op::template collide<Real, kForce>(b);
+    // Store (stream on odd steps).
+    if constexpr (!kOdd) {
+      static_for<0, kQ>([&](auto Q) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) f[opposite(Q) * np + c0 + l] = b.f[Q][l];
+      });
+    } else {
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) f[c0 + l] = b.f[0][l];
+      static_for<1, kQ>([&](auto Q) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) f[addr[(opposite(Q) - 1) * np + c0 + l]] = b.f[Q][l];
+      });
+    }
+  }
+}
+
+// Instance tables, one translation unit per operator (kernel_bgk.cpp, ...).
+template <class Real, class Op>
+KernelFn<Real> select_kernel(bool power_law, ForceMode fm, bool eps, bool odd);
+
+}  // namespace proppant::lbm
