@@ -1,5 +1,6 @@
 #include "coupling/progress.hpp"
 
+#include <algorithm>
 #include <unistd.h>
 
 namespace proppant {
@@ -23,7 +24,7 @@ void Progress::finish(double sim_time, const std::string& extra) { print(sim_tim
 
 void Progress::print(double sim_time, const std::string& extra, bool final) {
   const double w = wall();
-  const double frac = end_time_ > 0 ? sim_time / end_time_ : 1.0;
+  const double frac = end_time_ > 0 ? std::min(1.0, sim_time / end_time_) : 1.0;
   const double eta = frac > 0 ? w * (1 - frac) / frac : 0;
   char line[256];
   std::snprintf(line, sizeof line, "t = %.4g s / %.4g s (%5.1f%%)  wall %.1f s  ETA %.1f s%s%s", sim_time,

@@ -1,5 +1,63 @@
+// `proppant run CASE [--set k=v]... [--threads N] [--out DIR]`: load, print the setup (refusing an
+// unstable one unless --force), write the voxel geometry, then run the scene.
 #include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <omp.h>
+
+#include "coupling/app/case_loader.hpp"
 #include "coupling/app/commands.hpp"
+#include "coupling/app/errors.hpp"
+#include "coupling/app/setup.hpp"
+#include "coupling/fluid_run.hpp"
+#include "coupling/geometry.hpp"
+
 namespace proppant::app {
-void add_run_command(CLI::App& app) { app.add_subcommand("run", "Run a scene"); }
+
+void add_run_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "Run a scene: VTK output, monitor tables");
+  struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false; };
+  auto o = std::make_shared<Opts>();
+  cmd->add_option("case", o->file, "Case file (TOML)")->required();
+  cmd->add_option("--set", o->sets, "Override a key: --set run.end_time=0.05");
+  cmd->add_option("--threads", o->threads, "OpenMP threads (default: run.threads, else all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--out", o->out, "Output directory (default: output.dir, else runs/<case name>)");
+  cmd->add_flag("--force", o->force, "Run a setup outside the known stable range");
+  cmd->footer("Examples:\n  proppant run cases/quickstart.toml\n"
+              "  proppant run cases/case2_t.toml --set run.end_time=0.05 --set particles.enabled=false --out runs/smoke");
+  cmd->callback([o] {
+    Scene s = load_scene(o->file, o->sets);
+    if (!o->out.empty()) s.output.dir = o->out;
+    const int threads = o->threads ? o->threads : s.run.threads;
+    if (threads > 0) omp_set_num_threads(threads);
+    Setup st = make_setup(s);
+    print_setup(std::cout, s, st);
+    if (!st.refusals.empty() && !o->force) {
+      std::cerr << "error: " << o->file << ": setup outside the stable range (see REFUSED above; --force to run anyway)\n";
+      throw ExitRequest{2};
+    }
+    if (s.particles.enabled)
+      throw InputError(o->file + ": particles.enabled: the LBM-DEM coupled driver is not in this build yet; "
+                       "run the fluid alone with --set particles.enabled=false");
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(s.output.dir, ec);
+    if (ec) throw InputError(s.output.dir + ": cannot create the output directory (" + ec.message() + ")");
+    if (s.output.geometry) geom::write_label_vti((fs::path(s.output.dir) / "geometry.vti").string(), s.grid);
+    std::cout << "output          " << s.output.dir << "/ (geometry.vti, fluid.pvd, monitors.csv); "
+              << omp_get_max_threads() << " thread(s)\n";
+    Progress progress(s.run.end_time);
+    RunResult r = run_fluid(s, st.units, s.output.dir, progress);
+    if (r.diverged) {
+      std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
+                << "       output written so far is valid (" << r.outputs << " fluid files in " << s.output.dir << ")\n";
+      throw ExitRequest{3};
+    }
+    const double mlups = double(st.fluid_cells) * double(r.steps) / r.wall_s / 1e6;
+    std::printf("done            %lld steps, %.4g s simulated in %.1f s wall (%.1f MLUPS); %d fluid outputs\n",
+                r.steps, r.sim_time, r.wall_s, mlups, r.outputs);
+  });
 }
+
+}  // namespace proppant::app

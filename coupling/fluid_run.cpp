@@ -1,0 +1,229 @@
+#include "coupling/fluid_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "coupling/vtk_io.hpp"
+
+namespace proppant {
+
+namespace {
+
+constexpr int kFace[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+
+// Voxels of one patch label and, for each, the direction into the fluid.
+struct PatchGeometry {
+  std::vector<std::array<int, 3>> voxels;
+  std::array<int, 3> normal{0, 0, 0};  // inward (patch -> fluid)
+  std::vector<std::size_t> fluid_neighbours;  // grid indices of the fluid cells next to the patch
+};
+
+PatchGeometry patch_geometry(const lbm::LabelGrid& g, lbm::Label label) {
+  PatchGeometry p;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        if (g.at(i, j, k) != label) continue;
+        for (const auto& d : kFace) {
+          const int a = i + d[0], b = j + d[1], c = k + d[2];
+          if (!g.inside(a, b, c) || g.at(a, b, c) != lbm::kFluid) continue;
+          if (p.normal == std::array<int, 3>{0, 0, 0}) p.normal = {d[0], d[1], d[2]};
+          p.voxels.push_back({i, j, k});
+          p.fluid_neighbours.push_back(g.index(a, b, c));
+          break;
+        }
+      }
+  return p;
+}
+
+}  // namespace
+
+double power_law_profile_shape(double s_over_e, double n) {
+  return std::max(0.0, 1.0 - std::pow(std::abs(2.0 * s_over_e), (n + 1.0) / n));
+}
+
+lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
+  lbm::SolverConfig c;
+  c.collision = s.lattice.collision == "bgk" ? lbm::Collision::BGK
+              : s.lattice.collision == "regularized" ? lbm::Collision::Regularized : lbm::Collision::TRT;
+  c.trt_magic = s.lattice.trt_magic;
+  if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
+    c.power_law = true;
+    c.power_law_params.k = u.consistency_to_lattice(s.fluid.consistency, s.fluid.flow_index);
+    c.power_law_params.n = s.fluid.flow_index;
+    c.power_law_params.nu_min = u.dynamic_viscosity_to_lattice(s.fluid.mu_min);
+    c.power_law_params.nu_max = u.dynamic_viscosity_to_lattice(s.fluid.mu_max);
+  } else {
+    // n = 1 is Newtonian: no shear-rate work at all (PHYSICS.md section 2).
+    const double mu = s.fluid.power_law ? std::clamp(s.fluid.consistency, s.fluid.mu_min, s.fluid.mu_max) : s.fluid.viscosity;
+    c.tau = u.tau_of_viscosity(mu);
+  }
+  return c;
+}
+
+double ramp_factor(double t, double ramp_time) {
+  if (t >= ramp_time) return 1.0;
+  return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp_time));
+}
+
+template <class Real>
+void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u, double t) {
+  const auto& g = s.grid;
+  const double n = s.fluid.power_law ? s.fluid.flow_index : 1.0;
+  for (std::size_t k = 0; k < s.inlets.size(); ++k) {
+    const auto pg = patch_geometry(g, lbm::inlet_label(int(k)));
+    const double ul = u.velocity_to_lattice(s.inlets[k].velocity) * ramp_factor(t, s.inlets[k].ramp_time);
+    const int axis = pg.normal[0] ? 0 : pg.normal[1] ? 1 : 2;
+    const double sign = pg.normal[axis];
+    if (s.inlets[k].profile == "plug") {
+      lbm::Vec3 v{0, 0, 0};
+      v[axis] = sign * ul;
+      solver.set_inlet_velocity(int(k), v);
+      continue;
+    }
+    // Thin transverse axis = the aperture.
+    int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-1, -1, -1};
+    for (const auto& v : pg.voxels)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+    const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
+    const int thin = (hi[t1] - lo[t1]) <= (hi[t2] - lo[t2]) ? t1 : t2;
+    const double e = hi[thin] - lo[thin] + 1, centre = 0.5 * (lo[thin] + hi[thin]);
+    double mean = 0;
+    for (const auto& v : pg.voxels) mean += power_law_profile_shape((v[thin] - centre) / e, n);
+    mean /= double(pg.voxels.size());
+    solver.set_inlet_profile(int(k), [&](int i, int j, int kk) {
+      const int c[3] = {i, j, kk};
+      lbm::Vec3 w{0, 0, 0};
+      w[axis] = sign * ul * power_law_profile_shape((c[thin] - centre) / e, n) / mean;
+      return w;
+    });
+  }
+  for (std::size_t k = 0; k < s.outlets.size(); ++k)
+    solver.set_outlet_density(int(k), u.density_from_gauge_pressure(s.outlets[k].pressure));
+}
+
+template void apply_boundaries(lbm::Solver<double>&, const Scene&, const Units&, double);
+template void apply_boundaries(lbm::Solver<float>&, const Scene&, const Units&, double);
+
+namespace {
+
+template <class Real>
+std::vector<io::Field> si_fields(const lbm::Solver<Real>& solver, const Units& u) {
+  const auto f = solver.grid_fields();
+  auto scaled = [](std::vector<double> v, auto fn) {
+    for (auto& x : v) x = fn(x);
+    return v;
+  };
+  return {
+      {"velocity", 3, scaled(f.velocity, [&](double x) { return u.velocity_to_si(x); })},
+      {"pressure", 1, scaled(f.pressure, [&](double x) { return u.pressure_to_si(x); })},
+      {"viscosity", 1, scaled(f.viscosity, [&](double x) { return u.dynamic_viscosity_to_si(x); })},
+      {"shear_rate", 1, scaled(f.shear_rate, [&](double x) { return u.shear_rate_to_si(x); })},
+      {"epsilon", 1, f.epsilon},
+      {"labels", 1, f.label},
+  };
+}
+
+template <class Real>
+RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress) {
+  namespace fs = std::filesystem;
+  lbm::Solver<Real> solver(s.grid, fluid_config(s, u));
+  apply_boundaries(solver, s, u, 0.0);
+  solver.initialize_uniform();
+  double ramp_end = 0;
+  for (const auto& in : s.inlets) ramp_end = std::max(ramp_end, in.ramp_time);
+
+  std::vector<PatchGeometry> in_pg, out_pg;
+  for (std::size_t k = 0; k < s.inlets.size(); ++k) in_pg.push_back(patch_geometry(s.grid, lbm::inlet_label(int(k))));
+  for (std::size_t k = 0; k < s.outlets.size(); ++k) out_pg.push_back(patch_geometry(s.grid, lbm::outlet_label(int(k))));
+
+  const long long steps = std::llround(std::ceil(s.run.end_time / u.dt() - 1e-9));
+  const double out_dt = s.run.output_interval > 0 ? s.run.output_interval : s.run.end_time;
+  const double mon_dt = s.run.monitor_interval > 0 ? s.run.monitor_interval : out_dt / 10;
+  const long long out_every = std::max(1LL, std::llround(out_dt / u.dt()));
+  const long long mon_every = std::max(1LL, std::llround(mon_dt / u.dt()));
+  const long long check_every = std::min(mon_every, 200LL);
+
+  io::PvdSeries pvd((fs::path(out_dir) / "fluid.pvd").string());
+  const std::string mon_path = (fs::path(out_dir) / "monitors.csv").string();
+  std::ofstream mon(mon_path);
+  mon << "time_s,step";
+  for (const auto& in : s.inlets) mon << ",inflow_m3s_" << in.name << ",p_mean_Pa_" << in.name;
+  for (const auto& o : s.outlets) mon << ",outflow_m3s_" << o.name << ",p_mean_Pa_" << o.name;
+  mon << ",pressure_drop_Pa,mass_lattice\n";
+  const double flow_si = u.dx() * u.dx() * u.dx() / u.dt();  // lattice mass per step -> m^3/s (rho_lat ~ 1)
+
+  RunResult r;
+  auto write_output = [&](long long t) {
+    char name[64];
+    std::snprintf(name, sizeof name, "fluid_%06d.vti", r.outputs);
+    const std::string path = (fs::path(out_dir) / name).string();
+    io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, si_fields(solver, u));
+    pvd.add(double(t) * u.dt(), path);
+    ++r.outputs;
+  };
+  auto mean_pressure = [&](const PatchGeometry& pg) {
+    double p = 0;
+    for (std::size_t gi : pg.fluid_neighbours) {
+      const auto st = solver.cell_state(std::size_t(solver.cell_of(gi)));
+      p += u.gauge_pressure_from_density(st.rho);
+    }
+    return pg.fluid_neighbours.empty() ? 0.0 : p / double(pg.fluid_neighbours.size());
+  };
+  auto write_monitor = [&](long long t) {
+    mon << double(t) * u.dt() << "," << t;
+    double p_in = 0, p_out = 0;
+    for (std::size_t k = 0; k < in_pg.size(); ++k) {
+      const double p = mean_pressure(in_pg[k]);
+      p_in += p / double(in_pg.size());
+      mon << "," << -solver.inlet_flux(int(k)) * flow_si << "," << p;
+    }
+    for (std::size_t k = 0; k < out_pg.size(); ++k) {
+      const double p = mean_pressure(out_pg[k]);
+      p_out += p / double(out_pg.size());
+      mon << "," << solver.outlet_flux(int(k)) * flow_si << "," << p;
+    }
+    mon << "," << p_in - p_out << "," << solver.total_mass() << "\n";
+    mon.flush();
+  };
+
+  write_output(0);
+  for (long long t = 1; t <= steps; ++t) {
+    if (double(t - 1) * u.dt() <= ramp_end) apply_boundaries(solver, s, u, double(t - 1) * u.dt());
+    solver.step();
+    if (t % check_every == 0 || t == steps) {
+      const auto d = solver.check();
+      if (!d.ok) {
+        r.diverged = true;
+        char b[256];
+        std::snprintf(b, sizeof b, " at t = %.6g s (step %lld, dt = %.4g s, dx = %.4g m, collision %s)",
+                      double(t) * u.dt(), t, u.dt(), u.dx(), s.lattice.collision.c_str());
+        r.diagnosis = d.message() + b;
+        r.steps = t;
+        r.sim_time = double(t) * u.dt();
+        r.wall_s = progress.wall();
+        return r;
+      }
+    }
+    if (t % mon_every == 0) write_monitor(t);
+    if (t % out_every == 0 || t == steps) write_output(t);
+    progress.update(double(t) * u.dt());
+  }
+  r.steps = steps;
+  r.sim_time = double(steps) * u.dt();
+  progress.finish(r.sim_time);
+  r.wall_s = progress.wall();
+  return r;
+}
+
+}  // namespace
+
+RunResult run_fluid(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress) {
+  if (s.lattice.precision == "single") return run_fluid_impl<float>(s, u, out_dir, progress);
+  return run_fluid_impl<double>(s, u, out_dir, progress);
+}
+
+}  // namespace proppant

@@ -1,0 +1,39 @@
+#pragma once
+// A fluid-only run of a scene (no particles: no DEM objects exist): the LBM solver assembled
+// from the scene through Units, with velocity inlets (plug or developed power-law profile),
+// pressure outlets, .vti output series, a monitor table and the divergence guard.
+#include <string>
+
+#include "coupling/progress.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/units.hpp"
+#include "lbm/solver.hpp"
+
+namespace proppant {
+
+struct RunResult {
+  bool diverged = false;
+  std::string diagnosis;   // set when diverged: where, when, which parameter
+  double sim_time = 0;     // s
+  long long steps = 0;
+  double wall_s = 0;
+  int outputs = 0;
+};
+
+lbm::SolverConfig fluid_config(const Scene& s, const Units& u);
+
+// Developed power-law profile across the thin transverse axis of a patch, plug along the other,
+// normalised so the discrete mean equals the mean velocity: u(s) = u_max (1 - |2s/e|^((n+1)/n)).
+double power_law_profile_shape(double s_over_e, double n);
+
+// Sets inlet velocities (along the inward normal) at simulated time t, following each inlet's
+// start-up ramp, and the outlet densities.
+template <class Real>
+void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u, double t);
+double ramp_factor(double t, double ramp_time);
+
+// Runs to scene.run.end_time; writes out_dir/fluid_*.vti + fluid.pvd, out_dir/monitors.csv.
+// A divergence stops the run with a diagnosis; everything written so far stays valid.
+RunResult run_fluid(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress);
+
+}  // namespace proppant
