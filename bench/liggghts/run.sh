@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# DEM throughput against LIGGGHTS on the same scene, from one run:
+#   bench/liggghts/run.sh [--particles N] [--steps S] [--warmup W]
+# 1. installs the Debian `liggghts` package if it is missing (needs root, as on CI machines);
+# 2. `proppant bench dem` settles N thesis-sand particles in the slot at 1 and 2 threads and
+#    writes the identical initial state for LIGGGHTS (--write-liggghts);
+# 3. LIGGGHTS runs settle.in (same contact law: Hertz + history tangential + cdt rolling; same
+#    dt = 0.2 Rayleigh time; same skin; same warm-up and timed steps) on 1 and 2 MPI ranks;
+# 4. prints both throughputs (particle-steps/s) and the ratio ours(2 threads) / best LIGGGHTS.
+# Environment: PROPPANT (path of the binary, default build/proppant).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+particles=20000 steps=3000 warmup=200
+while (($#)); do
+  case "$1" in
+    --particles) particles=$2; shift 2 ;;
+    --steps) steps=$2; shift 2 ;;
+    --warmup) warmup=$2; shift 2 ;;
+    *) echo "usage: $0 [--particles N] [--steps S] [--warmup W]" >&2; exit 2 ;;
+  esac
+done
+proppant=${PROPPANT:-$top/build/proppant}
+[ -x "$proppant" ] || { echo "run.sh: no proppant binary at $proppant (build first or set PROPPANT)" >&2; exit 1; }
+if ! command -v liggghts >/dev/null 2>&1; then
+  echo "run.sh: installing the Debian liggghts package"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q && apt-get install -y -q liggghts
+fi
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+"$proppant" bench dem --particles "$particles" --threads 1 2 --steps "$steps" --warmup "$warmup" \
+  --json --write-liggghts "$work" > "$work/ours.json" 2> "$work/ours.log"
+data="$work/data_${particles}.settle"
+dt=$(sed -n 's/.*dt = \([^ ]*\) s, skin = \([^ ]*\) m.*/\1/p' "$work/ours.log")
+skin=$(sed -n 's/.*dt = \([^ ]*\) s, skin = \([^ ]*\) m.*/\2/p' "$work/ours.log")
+
+mpi=(mpirun --oversubscribe)
+[ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
+for np in 1 2; do
+  (cd "$work" && "${mpi[@]}" -np "$np" liggghts -in "$here/settle.in" -log none -screen "lig_$np.log" \
+     -var data "$data" -var dt "$dt" -var skin "$skin" -var warmup "$warmup" -var steps "$steps" \
+     -var mu 0.1 -var mur 0.01 > /dev/null)
+done
+
+python3 - "$work" "$particles" "$steps" <<'PY'
+import json, re, sys
+work, n, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+ours = {r["threads"]: r["value"] for r in json.load(open(f"{work}/ours.json"))
+        if r["unit"] == "particle-steps/s"}
+mem = [r["value"] for r in json.load(open(f"{work}/ours.json")) if r["unit"] == "bytes/particle"]
+lig = {}
+for np_ in (1, 2):
+    loops = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms",
+                       open(f"{work}/lig_{np_}.log").read())
+    t, p, s, a = loops[-1]          # the timed run (the first is the warm-up)
+    lig[np_] = int(a) * int(s) / float(t)
+best = max(lig, key=lig.get)
+print(f"scene: {n} particles settling in the slot, {steps} timed steps after the warm-up")
+for t, v in sorted(ours.items()):
+    print(f"proppant  {t} thread(s): {v/1e6:8.2f} M particle-steps/s")
+for p, v in sorted(lig.items()):
+    print(f"LIGGGHTS  {p} rank(s):   {v/1e6:8.2f} M particle-steps/s")
+if mem:
+    print(f"proppant memory: {mem[0]:.0f} bytes/particle")
+print(f"ratio proppant(2 threads) / LIGGGHTS(best, {best} rank(s)) = {ours[2]/lig[best]:.2f}")
+PY
