@@ -41,7 +41,7 @@ mpi=(mpirun --oversubscribe)
 for np in 1 2; do
   (cd "$work" && "${mpi[@]}" -np "$np" liggghts -in "$here/settle.in" -log none -screen "lig_$np.log" \
      -var data "$data" -var dt "$dt" -var skin "$skin" -var warmup "$warmup" -var steps "$steps" \
-     -var mu 0.1 -var mur 0.01 > /dev/null)
+     -var mu 0.1 -var mur 0.01 -var dumpfile "$work/bench_$np.dump" > /dev/null)
 done
 
 python3 - "$work" "$particles" "$steps" <<'PY'

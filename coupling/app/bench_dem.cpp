@@ -11,6 +11,7 @@
 #include "coupling/app/report.hpp"
 #include "dem/scenes.hpp"
 #include "dem/timestep.hpp"
+#include "dem/verification_bed.hpp"
 
 namespace proppant::app {
 
@@ -24,7 +25,43 @@ struct DemBenchOptions {
   int repeat = 1;
   bool json = false;
   std::string liggghts_dir;
+  std::string scene = "settle";
+  std::string measure;
 };
+
+// --scene bed|heap|heap-mur0|heap-rough: write that verification scene for LIGGGHTS, or
+// measure a LIGGGHTS dump of it, with the code `proppant verify` uses (dem/verification_bed.hpp).
+void slot_scene_io(const DemBenchOptions& o) {
+  dem::SlotVariant v;
+  if (!dem::parse_variant(o.scene, v))
+    throw InputError("bench dem: unknown --scene '" + o.scene + "' (settle, bed, heap, heap-mur0, heap-rough)");
+  const std::size_t n = o.particles.front();
+  const auto s = dem::variant_scene(v, n);
+  const auto table = dem::variant_materials(v);
+  if (!o.measure.empty()) {
+    std::vector<dem::Vec3> x;
+    std::vector<double> r;
+    std::string err;
+    if (!dem::read_liggghts_dump(o.measure, x, r, err)) throw InputError("bench dem: " + err);
+    if (v == dem::SlotVariant::bed) {
+      const auto m = dem::measure_bed(x, r, s);
+      std::cout << "solid_fraction " << m.solid_fraction << "\nbed_height " << m.height << "\n";
+    } else {
+      const auto m = dem::measure_heap(x, r, s);
+      std::cout << "angle " << m.angle << "\nangle_left " << m.angle_left << "\nangle_right "
+                << m.angle_right << "\npeak " << m.peak << "\n";
+    }
+    return;
+  }
+  dem::DemConfig cfg;
+  cfg.dt = dem::auto_timestep(table, 0.5 * s.diameter, 0.0).dt_rayleigh;
+  auto sys = dem::make_slot_system(s, table, cfg);
+  const std::string path = o.liggghts_dir + "/data_" + o.scene + ".settle";
+  dem::write_liggghts_data(sys, s, path);
+  std::cout << "data=" << path << " dt=" << cfg.dt << " skin=" << 0.2 * s.diameter
+            << " steps=" << static_cast<long>(dem::variant_end_time(v) / cfg.dt)
+            << " mu=" << table.with_wall(0).mu_s << " mur=" << table.with_wall(0).mu_r << "\n";
+}
 
 dem::MaterialTable thesis_table() {
   return dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall());
@@ -87,7 +124,15 @@ void add_dem_bench(CLI::App& bench) {
   cmd->add_option("--repeat", o->repeat, "Runs per setting, to show the spread (default 1)");
   cmd->add_flag("--json", o->json, "Print one JSON array of records");
   cmd->add_option("--write-liggghts", o->liggghts_dir, "Also write the initial states as LIGGGHTS data files into DIR");
+  cmd->add_option("--scene", o->scene, "settle (the benchmark) or a verification scene for --write-liggghts / --measure: bed, heap, heap-mur0, heap-rough");
+  cmd->add_option("--measure", o->measure, "Measure a LIGGGHTS dump of --scene (bed: solid fraction, height; heap: angle of repose)");
   cmd->callback([o] {
+    if (o->scene != "settle") {
+      if (o->liggghts_dir.empty() && o->measure.empty())
+        throw InputError("bench dem: --scene " + o->scene + " needs --write-liggghts DIR or --measure FILE");
+      slot_scene_io(*o);
+      return;
+    }
     for (int t : o->threads)
       if (t < 1) throw InputError("bench dem: --threads must be >= 1");
     print_bench(std::cout, run_dem_bench(*o), o->json);

@@ -4,12 +4,16 @@
 // sliding), and, in full mode only, the settled bed and poured heap in the thesis slot
 // (dem/verification_bed.cpp). Results are discussed in docs/verification_dem.md.
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <numbers>
 #include <string>
 
 #include "coupling/app/report.hpp"
 #include "dem/timestep.hpp"
 #include "dem/verification.hpp"
+#include "dem/verification_bed.hpp"
 
 namespace proppant::app {
 
@@ -115,6 +119,55 @@ std::vector<VerifyRecord> incline(const VerifyOptions& o) {
   return out;
 }
 
+// LIGGGHTS figures for the same scenes (bench/liggghts/scenes.sh): "scene metric value" lines.
+std::map<std::string, double> liggghts_results() {
+  std::map<std::string, double> m;
+  std::ifstream f(std::string(PROPPANT_SOURCE_DIR) + "/bench/liggghts/results_liggghts.txt");
+  std::string scene, metric;
+  double v = 0;
+  while (f >> scene >> metric >> v) m[scene + " " + metric] = v;
+  return m;
+}
+
+VerifyRecord info(std::string problem, std::string setting, std::string metric, double value,
+                  double wall) {
+  VerifyRecord r{std::move(problem), std::move(setting), "info:" + metric, value, NAN, true, wall};
+  return r;
+}
+
+// Full mode only: minutes of settling. Ours vs LIGGGHTS on identical initial states.
+std::vector<VerifyRecord> slot_bed_and_heap(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  if (o.quick) return out;
+  const auto lig = liggghts_results();
+  auto compare = [&](const std::string& problem, const std::string& scene, const std::string& metric,
+                     double ours, double tol, double wall) {
+    out.push_back(info(problem, scene + " proppant", metric, ours, wall));
+    const auto it = lig.find(scene + " " + metric);
+    if (it == lig.end()) return;
+    out.push_back(info(problem, scene + " LIGGGHTS", metric, it->second, 0));
+    out.push_back(rec(problem, scene + " vs LIGGGHTS", metric + "_rel_diff",
+                      std::abs(ours / it->second - 1), tol, wall));
+  };
+  SlotRun bed;
+  double w = time_call([&] { bed = run_slot_variant(SlotVariant::bed, 50000, o.threads); });
+  compare("slot_settled_bed", "bed", "solid_fraction", bed.bed.solid_fraction, 0.03, w);
+  compare("slot_settled_bed", "bed", "bed_height", bed.bed.height, 0.05, w);
+  double angle[3] = {0, 0, 0};
+  int k = 0;
+  for (auto v : {SlotVariant::heap, SlotVariant::heap_no_rolling, SlotVariant::heap_rough}) {
+    SlotRun h;
+    w = time_call([&] { h = run_slot_variant(v, 15000, o.threads); });
+    compare("slot_poured_heap", variant_name(v), "angle", h.heap.angle, 0.15, w);
+    out.push_back(info("slot_poured_heap", std::string(variant_name(v)) + " proppant", "peak_height", h.heap.peak, 0));
+    angle[k++] = h.heap.angle;
+  }
+  // Rolling friction is what holds a heap of spheres: without it the heap is flatter.
+  out.push_back(rec("slot_poured_heap", "angle(mu_r=0) < angle(thesis)", "angle_mur0/angle",
+                    angle[1] / angle[0], 1.0 - 1e-9, 0));
+  return out;
+}
+
 }  // namespace
 
 void add_dem_verify_problems(std::vector<VerifyProblem>& out) {
@@ -126,6 +179,8 @@ void add_dem_verify_problems(std::vector<VerifyProblem>& out) {
                  oblique_impact});
   out.push_back({"sphere_on_incline", "DEM: static / rolling / sliding sphere vs Coulomb + rolling friction",
                  incline});
+  out.push_back({"slot_bed_and_heap", "DEM (full mode only, minutes): settled bed and poured heaps in the thesis slot vs LIGGGHTS",
+                 slot_bed_and_heap});
 }
 
 }  // namespace proppant::app
