@@ -11,6 +11,7 @@
 #include <string>
 
 #include "coupling/app/errors.hpp"
+#include "run_cli.hpp"
 #include "coupling/app/case_loader.hpp"
 
 namespace fs = std::filesystem;
@@ -37,18 +38,6 @@ std::string load_error(const std::string& path, const std::vector<std::string>& 
   return "";
 }
 
-struct Result { int code; std::string out; };
-Result run_cli(const std::string& args) {
-  const std::string cmd = std::string(PROPPANT_BINARY) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 const std::string data = PROPPANT_TEST_DATA;
 

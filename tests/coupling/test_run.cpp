@@ -10,23 +10,12 @@
 #include <string>
 
 #include "coupling/vtk_io.hpp"
+#include "run_cli.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result { int code; std::string out; };
-Result run_cli(const std::string& args) {
-  const std::string cmd = std::string(PROPPANT_BINARY) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 int count_lines(const fs::path& p) {
   std::ifstream f(p);
