@@ -77,7 +77,7 @@ struct TRT {
 
 // Regularized (Latt & Chopard): the non-equilibrium part is replaced by its projection on the
 // second-order Hermite moments before relaxing, f* = feq + (1 - omega) f1 + (1 - omega/2) S,
-// f1_q = w_q / (2 c_s^4) Q_q : Pi^neq, Q_q = c_q c_q - c_s^2 I. Higher-order non-equilibrium
+// f1_q = w_q [c_q . J1 / c_s^2 + Q_q : Pi^neq / (2 c_s^4)], Q_q = c_q c_q - c_s^2 I, J1 = -F/2. Higher-order non-equilibrium
 // content (the ghost modes that destabilise BGK near tau = 1/2) is dropped every step.
 struct Regularized {
   static constexpr bool kNeedsPi = true;
@@ -92,7 +92,11 @@ struct Regularized {
         const Real qpi = cx * cx * b.pi[0][l] + cy * cy * b.pi[1][l] + cz * cz * b.pi[2][l] +
                          Real(2) * (cx * cy * b.pi[3][l] + cx * cz * b.pi[4][l] + cy * cz * b.pi[5][l]) -
                          tr * Real(kCs2);
-        const Real f1 = Real(kW[q] * 4.5) * qpi;
+        Real f1 = Real(kW[q] * 4.5) * qpi;
+        // First-order part of f - feq: sum (f - feq) c = j - rho u = -F/2 with Guo's velocity.
+        // Keeping it (relaxed like the rest) gives the post-collision momentum rho u + F/2 of
+        // BGK; dropping it would lose (1 - omega) F / 2 per step.
+        if constexpr (kForce) f1 -= Real(kW[q] * 1.5) * (cx * b.fx[l] + cy * b.fy[l] + cz * b.fz[l]);
         const Real om = b.omega[l];
         b.f[q][l] = b.feq[q][l] + (Real(1) - om) * f1 + (Real(1) - Real(0.5) * om) * source<Real, kForce>(b, q, l);
       }

@@ -11,6 +11,10 @@
 
 namespace proppant::lbm {
 
+namespace {
+constexpr std::size_t kParallelCells = 4096;
+}  // namespace
+
 std::string Diagnosis::message() const {
   if (ok) return "ok";
   char buf[512];
@@ -147,7 +151,9 @@ template <class Real>
 void Solver<Real>::step() {
   const KernelFn<Real> fn = kernel_[t_ & 1];
   const std::size_t nblocks = g_.n_pad / kLanes;
-#pragma omp parallel
+  // Small grids run on one thread: a fork/join per step costs more than it saves there, and
+  // far more when the cores are oversubscribed.
+#pragma omp parallel if (g_.n_pad >= kParallelCells)
   {
     const std::size_t nt = omp_get_num_threads(), id = omp_get_thread_num();
     const std::size_t b0 = nblocks * id / nt, b1 = nblocks * (id + 1) / nt;
@@ -178,7 +184,7 @@ void Solver<Real>::apply_boundaries() {
   double* fl = flux.data();
   Real* f = f_.data();
   const std::uint32_t* addr = g_.addr.data();
-#pragma omp parallel for schedule(static) reduction(+ : fl[:nflux])
+#pragma omp parallel for schedule(static) reduction(+ : fl[:nflux]) if (nb >= kParallelCells / 16)
   for (std::size_t b = 0; b < nb; ++b) {
     const auto& bc = g_.boundary_cells[b];
     const std::size_t x = bc.cell;
@@ -265,7 +271,7 @@ GridFields Solver<Real>::grid_fields() const {
   gf.label.resize(ng);
   for (std::size_t i = 0; i < ng; ++i) gf.label[i] = grid_.label[i];
   const std::size_t nf = g_.n_fluid;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nf >= kParallelCells)
   for (std::size_t x = 0; x < nf; ++x) {
     double f[kQ];
     load(x, f);
@@ -289,7 +295,7 @@ Diagnosis Solver<Real>::check() const {
   const std::size_t nf = g_.n_fluid;
   std::size_t bad = nf;
   double max_mach = 0, min_tau = 1e300, max_tau = 0;
-#pragma omp parallel for schedule(static) reduction(min : bad, min_tau) reduction(max : max_mach, max_tau)
+#pragma omp parallel for schedule(static) reduction(min : bad, min_tau) reduction(max : max_mach, max_tau) if (nf >= kParallelCells)
   for (std::size_t x = 0; x < nf; ++x) {
     double f[kQ];
     load(x, f);

@@ -177,8 +177,8 @@ void run_bench(const BenchOpts& o) {
 }
 
 struct StabilityOpts {
-  double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30;
-  std::string collision = "all";
+  double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30, ramp = 0.0;
+  std::string collision = "all", profile = "plug";
   int check_every = 200, threads = 0;
   bool json = false;
 };
@@ -193,21 +193,39 @@ void run_stability(const StabilityOpts& o) {
   for (const auto& [name, c] : ops) {
     ThesisT t = thesis_t(o.velocity, c, o.u_lat, 1e-3);
     lbm::Solver<double> s(t.grid, t.cfg);
-    s.set_inlet_velocity(0, {t.u_lat, 0, 0});
+    // Inlet: plug, or the developed power-law profile across the aperture (y in [0, e]); its
+    // magnitude ramps as (1 - cos)/2 over `ramp` seconds from rest when asked.
+    const auto& g = s.grid();
+    auto set_inlet = [&](double factor) {
+      s.set_inlet_profile(0, [&](int, int j, int) {
+        const double y = g.origin[1] + (j + 0.5) * g.dx;
+        const double u = o.profile == "plug" ? t.u_lat : lbm::power_law_slot_profile(0.727, t.u_lat, 2 * y / 0.008 - 1);
+        return lbm::Vec3{factor * u, 0, 0};
+      });
+    };
+    const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.dt);
+    set_inlet(ramp_steps > 0 ? 0.0 : 1.0);
     s.initialize_uniform();
     const auto steps = static_cast<std::int64_t>(std::ceil(o.time / t.dt));
     const auto t0 = Clock::now();
     lbm::Diagnosis d, last;
     double tau_min = 1e300, mach_max = 0;
     std::int64_t done = 0;
-    std::cerr << "stability " << name << " u=" << o.velocity << " m/s: dt=" << t.dt << " s, "
+    std::cerr << "stability " << name << " u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.dt << " s, "
               << steps << " steps, nu_lat in [" << t.cfg.power_law_params.nu_min << ", "
               << t.cfg.power_law_params.nu_max << "], tau_min bound "
               << 0.5 + 3 * t.cfg.power_law_params.nu_min << "\n";
     while (done < steps && seconds_since(t0) < o.max_wall) {
       const std::int64_t n = std::min<std::int64_t>(o.check_every, steps - done);
-      s.run(n);
-      done += n;
+      if (done < ramp_steps) {
+        for (std::int64_t i = 0; i < n; ++i, ++done) {
+          set_inlet(0.5 - 0.5 * std::cos(M_PI * std::min(1.0, double(done + 1) / ramp_steps)));
+          s.step();
+        }
+      } else {
+        s.run(n);
+        done += n;
+      }
       d = s.check();
       if (!d.ok) break;
       last = d;
@@ -255,6 +273,9 @@ void add_lbm_bench(CLI::App& bench) {
   st->add_option("--u-lattice", so->u_lat, "Lattice inlet velocity (sets dt)")->check(CLI::Range(0.001, 0.3));
   st->add_option("--collision", so->collision, "bgk, trt, regularized or all")
       ->check(CLI::IsMember({"bgk", "trt", "regularized", "all"}));
+  st->add_option("--ramp", so->ramp, "Ramp the inlet from rest over this many physical seconds")->check(CLI::NonNegativeNumber);
+  st->add_option("--profile", so->profile, "Inlet profile: plug or developed (power law across the aperture)")
+      ->check(CLI::IsMember({"plug", "developed"}));
   st->add_option("--check-every", so->check_every, "Divergence check interval, steps")->check(CLI::PositiveNumber);
   st->add_option("--max-wall", so->max_wall, "Stop each operator after this many wall seconds")->check(CLI::PositiveNumber);
   st->add_option("--threads", so->threads, "OpenMP threads")->check(CLI::PositiveNumber);

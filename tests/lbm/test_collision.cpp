@@ -1,0 +1,109 @@
+// Collision operators on one lane block (lbm/collision.hpp): conservation, and the identities
+// that tie TRT and regularized to BGK.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "lbm/collision.hpp"
+
+using namespace proppant::lbm;
+
+namespace {
+
+// A block whose lanes hold equilibrium + random perturbation, with moments filled in like the
+// kernel does (u = (j + F/2)/rho).
+LaneBlock<double> make_block(bool force, unsigned seed) {
+  LaneBlock<double> b{};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  for (int l = 0; l < kLanes; ++l) {
+    double f[kQ], rho = 0, j[3] = {};
+    for (int q = 0; q < kQ; ++q) {
+      f[q] = equilibrium<double>(q, 1.0, 0.03 * uni(rng), 0.03 * uni(rng), 0.03 * uni(rng)) * (1 + 0.01 * uni(rng));
+      rho += f[q];
+      for (int a = 0; a < 3; ++a) j[a] += kC[q][a] * f[q];
+      b.f[q][l] = f[q];
+    }
+    const double F[3] = {force ? 1e-4 * uni(rng) : 0, force ? 1e-4 * uni(rng) : 0, force ? 1e-4 * uni(rng) : 0};
+    b.rho[l] = rho;
+    b.fx[l] = F[0]; b.fy[l] = F[1]; b.fz[l] = F[2];
+    b.ux[l] = (j[0] + 0.5 * F[0]) / rho;
+    b.uy[l] = (j[1] + 0.5 * F[1]) / rho;
+    b.uz[l] = (j[2] + 0.5 * F[2]) / rho;
+    b.ieps[l] = 1.0;
+    b.omega[l] = 1.0 / (0.51 + 0.1 * l);
+    b.omega_minus[l] = 1.0 / (0.5 + (3.0 / 16) / (1.0 / b.omega[l] - 0.5));
+    for (int q = 0; q < kQ; ++q) b.feq[q][l] = equilibrium<double>(q, rho, b.ux[l], b.uy[l], b.uz[l]);
+    for (int m = 0; m < 6; ++m) {
+      b.pi[m][l] = 0;
+      for (int q = 0; q < kQ; ++q) b.pi[m][l] += kC[q][kPiA[m]] * kC[q][kPiB[m]] * (b.f[q][l] - b.feq[q][l]);
+    }
+  }
+  return b;
+}
+
+template <class Op, bool kForce>
+void check_conservation() {
+  LaneBlock<double> b = make_block(kForce, 3);
+  double rho0[kLanes], j0[3][kLanes];
+  for (int l = 0; l < kLanes; ++l) {
+    rho0[l] = 0;
+    for (int a = 0; a < 3; ++a) j0[a][l] = 0;
+    for (int q = 0; q < kQ; ++q) {
+      rho0[l] += b.f[q][l];
+      for (int a = 0; a < 3; ++a) j0[a][l] += kC[q][a] * b.f[q][l];
+    }
+  }
+  Op::template collide<double, kForce>(b);
+  for (int l = 0; l < kLanes; ++l) {
+    double rho = 0, j[3] = {};
+    for (int q = 0; q < kQ; ++q) {
+      rho += b.f[q][l];
+      for (int a = 0; a < 3; ++a) j[a] += kC[q][a] * b.f[q][l];
+    }
+    CHECK(rho == doctest::Approx(rho0[l]).epsilon(1e-14));
+    const double F[3] = {b.fx[l], b.fy[l], b.fz[l]};
+    for (int a = 0; a < 3; ++a) CHECK(j[a] == doctest::Approx(j0[a][l] + F[a]).epsilon(1e-12));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("collision: BGK, TRT and regularized conserve mass and add F to momentum") {
+  check_conservation<BGK, false>();
+  check_conservation<BGK, true>();
+  check_conservation<TRT, false>();
+  check_conservation<TRT, true>();
+  check_conservation<Regularized, false>();
+  check_conservation<Regularized, true>();
+}
+
+TEST_CASE("collision: TRT with omega- = omega+ is BGK") {
+  LaneBlock<double> a = make_block(true, 5);
+  for (int l = 0; l < kLanes; ++l) a.omega_minus[l] = a.omega[l];
+  LaneBlock<double> b = a;
+  BGK::collide<double, true>(a);
+  TRT::collide<double, true>(b);
+  for (int q = 0; q < kQ; ++q)
+    for (int l = 0; l < kLanes; ++l) CHECK(a.f[q][l] == doctest::Approx(b.f[q][l]).epsilon(1e-14));
+}
+
+TEST_CASE("collision: regularized equals BGK when f - feq is purely second order") {
+  LaneBlock<double> a = make_block(false, 9);
+  for (int l = 0; l < kLanes; ++l) {
+    // Replace f by feq + its own second-order Hermite projection.
+    const double tr = a.pi[0][l] + a.pi[1][l] + a.pi[2][l];
+    for (int q = 0; q < kQ; ++q) {
+      const auto& c = kC[q];
+      const double qpi = c[0] * c[0] * a.pi[0][l] + c[1] * c[1] * a.pi[1][l] + c[2] * c[2] * a.pi[2][l] +
+                         2 * (c[0] * c[1] * a.pi[3][l] + c[0] * c[2] * a.pi[4][l] + c[1] * c[2] * a.pi[5][l]) - tr / 3;
+      a.f[q][l] = a.feq[q][l] + 4.5 * kW[q] * qpi;
+    }
+  }
+  LaneBlock<double> b = a;
+  BGK::collide<double, false>(a);
+  Regularized::collide<double, false>(b);
+  for (int q = 0; q < kQ; ++q)
+    for (int l = 0; l < kLanes; ++l) CHECK(a.f[q][l] == doctest::Approx(b.f[q][l]).epsilon(1e-13));
+}

@@ -1,0 +1,63 @@
+// Power-law relaxation: the implicit shear-rate relation gamma tau(gamma) = A (lbm/power_law.hpp).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "lbm/power_law.hpp"
+#include "lbm/slot_flow.hpp"
+
+using namespace proppant::lbm;
+
+namespace {
+// Reference root by bisection in log space on the clamped relation.
+double bisect(const PowerLaw& pl, double A) {
+  double lo = -80, hi = 80;
+  for (int i = 0; i < 300; ++i) {
+    const double m = 0.5 * (lo + hi), g = std::exp(m);
+    (g * (0.5 + 3 * pl.viscosity(g)) < A ? lo : hi) = m;
+  }
+  return std::exp(0.5 * (lo + hi));
+}
+}  // namespace
+
+TEST_CASE("power law: Newton shear rate solves gamma * tau(gamma) = A on every branch") {
+  for (double n : {0.5, 0.727, 1.4}) {
+    const PowerLaw pl({0.01, n, 2e-3, 0.3});
+    for (double A = 1e-9; A < 1e3; A *= 3.7) {
+      double tau = 0;
+      const double g = pl.shear_rate(A, 0.0, tau);
+      CHECK(g == doctest::Approx(bisect(pl, A)).epsilon(1e-10));
+      CHECK(tau == doctest::Approx(0.5 + 3 * pl.viscosity(g)).epsilon(1e-9));
+      CHECK(tau >= 0.5 + 3 * 2e-3 - 1e-12);
+      CHECK(tau <= 0.5 + 3 * 0.3 + 1e-12);
+      // A warm start (also a bad one) reaches the same root.
+      double tau2 = 0;
+      CHECK(pl.shear_rate(A, 3.0 * g, tau2) == doctest::Approx(g).epsilon(1e-10));
+      CHECK(pl.shear_rate(A, 1e-3 * g, tau2) == doctest::Approx(g).epsilon(1e-10));
+    }
+  }
+}
+
+TEST_CASE("power law: clamps select the Newtonian branches") {
+  const PowerLaw pl({0.01, 0.727, 2e-3, 0.3});
+  double tau = 0;
+  pl.shear_rate(1e-12, 0, tau);
+  CHECK(tau == doctest::Approx(0.5 + 3 * 0.3));
+  pl.shear_rate(1e6, 0, tau);
+  CHECK(tau == doctest::Approx(0.5 + 3 * 2e-3));
+}
+
+TEST_CASE("slot profile: developed power-law profile has the given mean") {
+  for (double n : {0.727, 1.0}) {
+    double s = 0;
+    const int m = 200000;
+    for (int i = 0; i < m; ++i) s += power_law_slot_profile(n, 0.3, -1 + (i + 0.5) * 2.0 / m);
+    CHECK(s / m == doctest::Approx(0.3).epsilon(1e-6));
+  }
+  // The clamped Poiseuille with inactive clamps reduces to the pure power law, u(wall) = 0.
+  const PowerLawParams p{1.0, 0.727, 0.0, 1e30};
+  const ClampedPoiseuille c(p, 2.0, 1.0);
+  CHECK(std::abs(c(0.5)) < 1e-14);
+  const double umax = 0.727 / 1.727 * std::pow(2.0, 1 / 0.727) * std::pow(0.5, 1 + 1 / 0.727);
+  CHECK(c(0.0) == doctest::Approx(umax).epsilon(1e-12));
+}

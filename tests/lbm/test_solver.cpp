@@ -1,0 +1,225 @@
+// The solver on small grids: periodic faces, Guo forcing, bounce-back, inlet/outlet, the AA
+// pattern's two parities, field output and the divergence guard.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lbm/d3q19.hpp"
+#include "lbm/solver.hpp"
+
+using namespace proppant::lbm;
+
+namespace {
+LabelGrid periodic_box(int n) {
+  LabelGrid g({n, n, n}, 1.0, kFluid);
+  g.periodic = {true, true, true};
+  return g;
+}
+LabelGrid closed_box(int n) {
+  LabelGrid g({n, n, n}, 1.0, kSolid);
+  for (int k = 1; k < n - 1; ++k)
+    for (int j = 1; j < n - 1; ++j)
+      for (int i = 1; i < n - 1; ++i) g.at(i, j, k) = kFluid;
+  return g;
+}
+}  // namespace
+
+TEST_CASE("solver: constant Guo force in a periodic box accelerates uniformly, every operator") {
+  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized}) {
+    SolverConfig cfg;
+    cfg.collision = c;
+    cfg.tau = 0.7;
+    cfg.body_force = {1e-5, -2e-5, 3e-5};
+    Solver<double> s(periodic_box(5), cfg);
+    s.run(7);
+    // sum f c grows by F per step; u = (sum f c + F/2) / rho  ->  u = F (t + 1/2).
+    for (std::size_t x = 0; x < s.num_fluid_cells(); x += 13) {
+      const auto st = s.cell_state(x);
+      CHECK(st.rho == doctest::Approx(1.0).epsilon(1e-13));
+      for (int a = 0; a < 3; ++a) CHECK(st.u[a] == doctest::Approx(cfg.body_force[a] * 7.5).epsilon(1e-10));
+    }
+  }
+}
+
+TEST_CASE("solver: per-cell force field equals the constant force it repeats (float too)") {
+  SolverConfig a;
+  a.body_force = {2e-5, 0, 0};
+  SolverConfig b;
+  b.force_field = true;
+  Solver<float> sa(periodic_box(4), a);
+  Solver<float> sb(periodic_box(4), b);
+  for (auto& f : sb.force(0)) f = 2e-5;
+  sa.run(5);
+  sb.run(5);
+  CHECK(sb.cell_state(3).u[0] == doctest::Approx(sa.cell_state(3).u[0]).epsilon(1e-6));
+  CHECK(sa.cell_state(3).u[0] == doctest::Approx(2e-5 * 5.5).epsilon(1e-4));
+}
+
+TEST_CASE("solver: a periodic uniform flow stays uniform (no spurious boundary)") {
+  SolverConfig cfg;
+  Solver<double> s(periodic_box(6), cfg);
+  s.initialize_uniform(1.0, {0.05, 0.02, -0.01});
+  s.run(11);
+  for (std::size_t x = 0; x < s.num_fluid_cells(); ++x) {
+    const auto st = s.cell_state(x);
+    CHECK(st.u[0] == doctest::Approx(0.05).epsilon(1e-12));
+    CHECK(st.u[2] == doctest::Approx(-0.01).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("solver: half-way bounce-back walls keep a closed box at rest and stop a flow") {
+  SolverConfig cfg;
+  cfg.collision = Collision::TRT;
+  Solver<double> s(closed_box(8), cfg);
+  const auto& g = s.graph();
+  // A cell next to the x- wall reads direction +x (q = 1) from its own slot.
+  const std::size_t x = s.cell_of(s.grid().index(1, 3, 3));
+  CHECK(g.addr[(1 - 1) * g.n_pad + x] == 1 * g.n_pad + x);
+  s.initialize_uniform(1.0, {0.03, 0, 0});
+  const double m0 = s.total_mass();
+  s.run(400);
+  CHECK(s.total_mass() == doctest::Approx(m0).epsilon(1e-13));
+  double umax = 0;
+  for (std::size_t c = 0; c < s.num_fluid_cells(); ++c) umax = std::max(umax, std::abs(s.cell_state(c).u[0]));
+  CHECK(umax < 3e-3);
+}
+
+TEST_CASE("solver: even and odd steps give the same physics (flow along x equals flow along y)") {
+  // Body-force channel flow along x between walls normal to y, and the rotated problem.
+  auto run = [](bool along_x, int steps) {
+    LabelGrid g(along_x ? std::array<int, 3>{1, 8, 1} : std::array<int, 3>{8, 1, 1}, 1.0, kFluid);
+    g.periodic = {!along_x, along_x, true};
+    g.periodic[along_x ? 1 : 0] = false;
+    if (along_x) { g.at(0, 0, 0) = kSolid; g.at(0, 7, 0) = kSolid; }
+    else { g.at(0, 0, 0) = kSolid; g.at(7, 0, 0) = kSolid; }
+    g.periodic[along_x ? 0 : 1] = true;
+    SolverConfig cfg;
+    cfg.collision = Collision::BGK;
+    cfg.tau = 0.9;
+    cfg.body_force = along_x ? Vec3{1e-5, 0, 0} : Vec3{0, 1e-5, 0};
+    Solver<double> s(g, cfg);
+    s.run(steps);
+    return s.cell_state(s.cell_of(along_x ? g.index(0, 2, 0) : g.index(2, 0, 0))).u[along_x ? 0 : 1];
+  };
+  for (int steps : {37, 38}) CHECK(run(true, steps) == doctest::Approx(run(false, steps)).epsilon(1e-13));
+  // Odd and even step counts straddle the same smooth history.
+  CHECK(run(true, 38) > run(true, 37));
+}
+
+TEST_CASE("solver: velocity inlet and pressure outlet carry the prescribed mass flux") {
+  // Channel x in [1, 30], walls at y = 0 and 5, periodic z; inlet voxels at x = 0, outlet at 31.
+  LabelGrid g({32, 6, 1}, 1.0, kSolid);
+  g.periodic = {false, false, true};
+  for (int j = 1; j < 5; ++j) {
+    for (int i = 1; i < 31; ++i) g.at(i, j, 0) = kFluid;
+    g.at(0, j, 0) = inlet_label(0);
+    g.at(31, j, 0) = outlet_label(0);
+  }
+  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized}) {
+    SolverConfig cfg;
+    cfg.collision = c;
+    cfg.tau = 0.8;
+    Solver<double> s(g, cfg);
+    REQUIRE(s.num_inlets() == 1);
+    REQUIRE(s.num_outlets() == 1);
+    s.set_inlet_velocity(0, {0.02, 0, 0});
+    s.set_outlet_density(0, 1.0);
+    s.run(6000);
+    // Mass in per step = rho0 u per inlet face, less u/6 at each of the two cells whose
+    // diagonal inlet link would start in the wall voxel (a half-way link there is a wall).
+    const double q_in = 0.02 * (4 - 2.0 / 6);
+    CHECK(-s.inlet_flux(0) == doctest::Approx(q_in).epsilon(1e-12));
+    CHECK(s.outlet_flux(0) == doctest::Approx(q_in).epsilon(1e-6));
+    // Density next to the outlet relaxes to the outlet's, upstream it is higher (pressure drop).
+    const double rho_out = s.cell_state(s.cell_of(g.index(30, 2, 0))).rho;
+    const double rho_in = s.cell_state(s.cell_of(g.index(1, 2, 0))).rho;
+    CHECK(std::abs(rho_out - 1.0) < 2e-3);
+    CHECK(rho_in > rho_out);
+    CHECK(s.check().ok);
+  }
+}
+
+TEST_CASE("solver: inlet profile per voxel, grid fields and writable epsilon") {
+  LabelGrid g({6, 5, 1}, 1.0, kSolid);
+  g.periodic = {false, false, true};
+  for (int j = 1; j < 4; ++j) {
+    for (int i = 1; i < 5; ++i) g.at(i, j, 0) = kFluid;
+    g.at(0, j, 0) = inlet_label(0);
+    g.at(5, j, 0) = outlet_label(0);
+  }
+  SolverConfig cfg;
+  cfg.epsilon_field = true;
+  Solver<double> s(g, cfg);
+  CHECK(s.inlet_voxels(0).size() == 3);
+  s.set_inlet_profile(0, [](int, int j, int) { return Vec3{0.01 * j, 0, 0}; });
+  REQUIRE(s.epsilon().size() == s.num_fluid_cells());
+  for (auto& e : s.epsilon()) e = 0.9;
+  s.initialize_uniform();
+  s.run(3);
+  const GridFields f = s.grid_fields();
+  CHECK(f.velocity.size() == 3 * g.size());
+  CHECK(f.label[g.index(0, 1, 0)] == inlet_label(0));
+  CHECK(f.epsilon[g.index(2, 2, 0)] == doctest::Approx(0.9));
+  CHECK(f.density[g.index(0, 0, 0)] == 0.0);
+  CHECK(f.viscosity[g.index(2, 2, 0)] == doctest::Approx((0.8 - 0.5) / 3));
+  // The inlet flux is the sum over inlet links of 6 w_q c_q . u(voxel of the link).
+  double expect = 0;
+  for (const auto& lk : s.graph().links)
+    if (!lk.outlet) expect += 6 * kW[lk.q] * kC[lk.q][0] * 0.01 * ((lk.voxel / g.n[0]) % g.n[1]);
+  CHECK(expect > 0.04);
+  CHECK(-s.inlet_flux(0) == doctest::Approx(expect).epsilon(1e-12));
+}
+
+TEST_CASE("solver: divergence guard names the cell, step, tau and reason") {
+  SolverConfig cfg;
+  cfg.collision = Collision::BGK;
+  cfg.tau = 0.6;
+  Solver<double> s(closed_box(7), cfg);
+  s.initialize([](int i, int j, int k, double& rho, Vec3& u) {
+    rho = (i == 3 && j == 2 && k == 4) ? 50.0 : 1.0;
+    u = {0, 0, 0};
+  });
+  Diagnosis d = s.check();
+  CHECK_FALSE(d.ok);
+  CHECK(d.step == 0);
+  CHECK(d.reason == "density out of bounds");
+  CHECK(d.ijk == std::array<int, 3>{3, 2, 4});
+  CHECK(d.rho == doctest::Approx(50.0));
+  CHECK(d.tau == doctest::Approx(0.6));
+  CHECK(d.message().find("diverged") != std::string::npos);
+  s.initialize([](int i, int j, int k, double& rho, Vec3& u) {
+    rho = 1.0;
+    u = {(i == 2 && j == 5 && k == 1) ? NAN : 0.0, 0, 0};
+  });
+  d = s.check();
+  CHECK_FALSE(d.ok);
+  CHECK(d.reason == "NaN/Inf");
+  CHECK(d.ijk == std::array<int, 3>{2, 5, 1});
+  s.initialize_uniform(1.0, {0.9, 0, 0});
+  d = s.check();
+  CHECK_FALSE(d.ok);
+  CHECK(d.reason == "Mach above limit");
+  CHECK(d.mach == doctest::Approx(0.9 * std::sqrt(3.0)).epsilon(1e-12));
+}
+
+TEST_CASE("solver: power-law viscosity follows the local shear rate") {
+  // Shear flow u_x(y) in a periodic box; viscosity must be k gamma^(n-1) where unclamped.
+  LabelGrid g({1, 32, 1}, 1.0, kFluid);
+  g.periodic = {true, true, true};
+  SolverConfig cfg;
+  cfg.collision = Collision::TRT;
+  cfg.power_law = true;
+  cfg.power_law_params = {0.02, 0.6, 1e-3, 0.5};
+  Solver<double> s(g, cfg);
+  s.initialize([](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {0.01 * std::sin(2 * M_PI * j / 32), 0, 0}; });
+  s.run(20);
+  int checked = 0;
+  for (int j = 0; j < 32; ++j) {
+    const auto st = s.cell_state(s.cell_of(g.index(0, j, 0)));
+    const double nu = std::clamp(0.02 * std::pow(st.shear_rate, -0.4), 1e-3, 0.5);
+    CHECK(st.nu == doctest::Approx(nu).epsilon(1e-8));
+    checked += st.shear_rate > 1e-4;
+  }
+  CHECK(checked > 16);
+}

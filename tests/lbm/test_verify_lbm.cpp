@@ -1,0 +1,31 @@
+// The quick sizes of the LBM verification problems (coupling/app/verify_lbm.cpp) must pass.
+#include <doctest/doctest.h>
+
+#include "coupling/app/report.hpp"
+
+using namespace proppant::app;
+
+namespace {
+void run_quick(const std::string& name) {
+  std::vector<VerifyProblem> all;
+  add_lbm_verify_problems(all);
+  bool found = false;
+  for (const auto& p : all) {
+    if (p.name != name) continue;
+    found = true;
+    const auto recs = p.run(VerifyOptions{true, 0});
+    CHECK(!recs.empty());
+    for (const auto& r : recs) {
+      INFO(r.problem << " " << r.setting << " " << r.metric << " = " << r.value << " (tol " << r.tolerance << ")");
+      CHECK(r.passed);
+      CHECK(r.tolerance > 0);
+    }
+  }
+  CHECK(found);
+}
+}  // namespace
+
+TEST_CASE("verify quick: poiseuille_power_law") { run_quick("poiseuille_power_law"); }
+TEST_CASE("verify quick: shear_wave_decay") { run_quick("shear_wave_decay"); }
+TEST_CASE("verify quick: mass_conservation") { run_quick("mass_conservation"); }
+TEST_CASE("verify quick: t_junction_split") { run_quick("t_junction_split"); }
