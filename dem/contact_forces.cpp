@@ -8,7 +8,7 @@
 namespace proppant::dem {
 
 template <bool Rolling, bool Cohesion>
-void DemSystem::contact_forces() {
+void DemSystem::contact_forces(bool kick) {
   const double dt = cfg_.dt;
   const int nm = table_.count();
   const auto& prims = walls_.primitives();
@@ -26,7 +26,9 @@ void DemSystem::contact_forces() {
   Vec3* torque = pd_.torque.data();
 #pragma omp parallel num_threads(threads_) reduction(+ : pair_contacts, wall_contacts)
   {
-    const int t = omp_get_thread_num();
+    // Range t is owned by one thread; if OpenMP gives fewer threads, a thread takes several
+    // ranges in turn (reactions on later ranges always go through their queue).
+    for (int t = omp_get_thread_num(); t < threads_; t += omp_get_num_threads()) {
     const std::size_t b = range_[t], e = range_[t + 1];
     auto& spill = spill_[t];
     spill.clear();
@@ -91,21 +93,37 @@ void DemSystem::contact_forces() {
       force[i] += fi;
       torque[i] += ti;
     }
-  }
-  for (const auto& spill : spill_)
-    for (const auto& s : spill) {
-      force[s.j] += s.f;
-      torque[s.j] += s.t;
     }
+    if (kick) {
+      // Each range adds the reactions queued for it by earlier ranges, then kicks its particles.
+#pragma omp barrier
+      for (int t = omp_get_thread_num(); t < threads_; t += omp_get_num_threads()) {
+        const std::size_t b = range_[t], e = range_[t + 1];
+        for (const auto& spill : spill_)
+          for (const auto& s : spill)
+            if (s.j >= b && s.j < e) {
+              force[s.j] += s.f;
+              torque[s.j] += s.t;
+            }
+        for (std::size_t i = b; i < e; ++i) kick_one(i, 0.5 * dt, false);
+      }
+    }
+  }
+  if (!kick)
+    for (const auto& spill : spill_)
+      for (const auto& s : spill) {
+        force[s.j] += s.f;
+        torque[s.j] += s.t;
+      }
   counters_.pair_contacts = pair_contacts;
   counters_.wall_contacts = wall_contacts;
 }
 
-void DemSystem::compute_forces() {
-  if (rolling_ && cohesion_) contact_forces<true, true>();
-  else if (rolling_) contact_forces<true, false>();
-  else if (cohesion_) contact_forces<false, true>();
-  else contact_forces<false, false>();
+void DemSystem::compute_forces(bool kick) {
+  if (rolling_ && cohesion_) contact_forces<true, true>(kick);
+  else if (rolling_) contact_forces<true, false>(kick);
+  else if (cohesion_) contact_forces<false, true>(kick);
+  else contact_forces<false, false>(kick);
 }
 
 }  // namespace proppant::dem

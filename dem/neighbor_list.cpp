@@ -99,11 +99,10 @@ void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, 
   list.offset.assign(n + 1, 0);
   const int nt = threads > 0 ? threads : omp_get_max_threads();
   std::vector<std::vector<std::uint32_t>> local(nt);
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const int tn = omp_get_num_threads();
-    const std::size_t b = n * t / tn, e = n * (t + 1) / tn;
+  // Chunk t covers [n t / nt, n (t+1) / nt) whatever the number of threads OpenMP gives.
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+  for (int t = 0; t < nt; ++t) {
+    const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
     auto& out = local[t];
     out.clear();
     for (std::size_t i = b; i < e; ++i) {
@@ -138,13 +137,9 @@ void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, 
   for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
   list.partner.resize(list.offset[n]);
   list.history.assign(list.offset[n], Vec3{});
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const int tn = omp_get_num_threads();
-    const std::size_t b = n * t / tn;
-    std::copy(local[t].begin(), local[t].end(), list.partner.begin() + list.offset[b]);
-  }
+#pragma omp parallel for num_threads(nt) schedule(static, 1)
+  for (int t = 0; t < nt; ++t)
+    std::copy(local[t].begin(), local[t].end(), list.partner.begin() + list.offset[n * t / nt]);
 }
 
 SurfaceIndex::SurfaceIndex(const WallSet& walls) {

@@ -135,37 +135,30 @@ void DemSystem::rebuild() {
 
 void DemSystem::refresh() {
   rebuild();
-  compute_forces();
+  compute_forces(false);
   forces_valid_ = true;
 }
 
-void DemSystem::half_kick(bool first) {
-  const double h = 0.5 * cfg_.dt;
-  const Vec3 g = cfg_.gravity;
-  const std::size_t n = pd_.size();
-  const bool ext_f = has_ext_force_, ext_t = has_ext_torque_, drag = has_drag_;
-#pragma omp parallel for num_threads(threads_) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double im = pd_.inv_mass[i];
-    if (im == 0) continue;
-    Vec3 f = pd_.force[i] + pd_.mass[i] * g;
-    if (ext_f) f += ext_force_[i];
-    Vec3 t = pd_.torque[i];
-    if (ext_t) t += ext_torque_[i];
-    const Vec3 v = drag && drag_coeff_[i] > 0
-                       ? kick_with_drag(pd_.vel[i], f, im, drag_coeff_[i], drag_vel_[i], h, drag_impulse_[i])
-                       : kick(pd_.vel[i], f, im, h);
-    const Vec3 dw = (h * pd_.inv_inertia[i]) * t;
-    if (first) {
-      pd_.dvel[i] = v - pd_.vel[i];
-      pd_.domega[i] = dw;
-    }
-    pd_.vel[i] = v;
-    pd_.omega[i] += dw;
+void DemSystem::kick_one(std::size_t i, double h, bool first) {
+  const double im = pd_.inv_mass[i];
+  if (im == 0) return;
+  Vec3 f = pd_.force[i] + pd_.mass[i] * cfg_.gravity;
+  if (has_ext_force_) f += ext_force_[i];
+  Vec3 t = pd_.torque[i];
+  if (has_ext_torque_) t += ext_torque_[i];
+  const Vec3 v = has_drag_ && drag_coeff_[i] > 0
+                     ? kick_with_drag(pd_.vel[i], f, im, drag_coeff_[i], drag_vel_[i], h, drag_impulse_[i])
+                     : kick(pd_.vel[i], f, im, h);
+  const Vec3 dw = (h * pd_.inv_inertia[i]) * t;
+  if (first) {
+    pd_.dvel[i] = v - pd_.vel[i];
+    pd_.domega[i] = dw;
   }
+  pd_.vel[i] = v;
+  pd_.omega[i] += dw;
 }
 
-double DemSystem::drift_and_remove() {
+double DemSystem::kick_drift_remove() {
   const double dt = cfg_.dt;
   const std::size_t n = pd_.size();
   const int no = static_cast<int>(outlets_.size());
@@ -178,6 +171,7 @@ double DemSystem::drift_and_remove() {
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (pd_.inv_mass[i] == 0) continue;  // fixed or parked
+      kick_one(i, 0.5 * dt, true);
       pd_.pos[i] += dt * pd_.vel[i];
       for (int k = 0; k < no; ++k)
         if (outlets_[k].contains(pd_.pos[i])) {
@@ -227,13 +221,11 @@ void DemSystem::check_accounting() const {
 
 void DemSystem::step() {
   if (!forces_valid_) refresh();
-  half_kick(true);
-  const double max_d2 = drift_and_remove();
+  const double max_d2 = kick_drift_remove();
   time_ += cfg_.dt;
   insert_due();
   if (need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin) rebuild();
-  compute_forces();
-  half_kick(false);
+  compute_forces(true);
   ++counters_.steps;
   check_accounting();
 }

@@ -6,6 +6,7 @@
 //
 // One step: half kick -> drift (+ removal at outlets) -> insertion -> list rebuild if a
 // particle moved more than skin/2 or particles were inserted -> contact forces -> half kick.
+// The kicks are fused with the drift and with the force loop: two parallel regions per step.
 // The contact kernel is instantiated for the sub-models the materials use (rolling friction,
 // cohesion), chosen once per step outside the loops.
 //
@@ -86,10 +87,11 @@ class DemSystem {
 
  private:
   void rebuild();
-  void compute_forces();
-  template <bool Rolling, bool Cohesion> void contact_forces();
-  void half_kick(bool first);
-  double drift_and_remove();
+  // Forces, then (kick) the closing half kick in the same parallel region.
+  void compute_forces(bool kick);
+  template <bool Rolling, bool Cohesion> void contact_forces(bool kick);
+  void kick_one(std::size_t i, double h, bool first);
+  double kick_drift_remove();  // opening half kick + drift + removal, one loop
   void insert_due();
   void check_accounting() const;
   void resize_external(std::size_t n);

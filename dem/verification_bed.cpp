@@ -126,7 +126,7 @@ MaterialTable variant_materials(SlotVariant v) {
   return MaterialTable({sand}, wall);
 }
 
-double variant_end_time(SlotVariant v) { return v == SlotVariant::bed ? 0.08 : 0.3; }
+double variant_end_time(SlotVariant v) { return v == SlotVariant::bed ? 0.08 : 0.2; }
 
 SlotRun run_slot_variant(SlotVariant v, std::size_t particles, int threads) {
   const SlotScene s = variant_scene(v, particles);

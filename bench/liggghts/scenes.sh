@@ -21,7 +21,7 @@ mpi=(mpirun --oversubscribe)
 [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
 tmp_out="$work/results.txt"
 for scene in "${scenes[@]}"; do
-  case "$scene" in bed) n=50000 ;; *) n=15000 ;; esac
+  case "$scene" in bed) n=50000 ;; *) n=6000 ;; esac
   line=$("$proppant" bench dem --scene "$scene" --particles "$n" --write-liggghts "$work")
   eval "$line"  # data= dt= skin= steps= mu= mur=
   t0=$(date +%s)

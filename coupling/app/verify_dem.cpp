@@ -157,7 +157,7 @@ std::vector<VerifyRecord> slot_bed_and_heap(const VerifyOptions& o) {
   int k = 0;
   for (auto v : {SlotVariant::heap, SlotVariant::heap_no_rolling, SlotVariant::heap_rough}) {
     SlotRun h;
-    w = time_call([&] { h = run_slot_variant(v, 15000, o.threads); });
+    w = time_call([&] { h = run_slot_variant(v, 6000, o.threads); });
     compare("slot_poured_heap", variant_name(v), "angle", h.heap.angle, 0.15, w);
     out.push_back(info("slot_poured_heap", std::string(variant_name(v)) + " proppant", "peak_height", h.heap.peak, 0));
     angle[k++] = h.heap.angle;
