@@ -15,7 +15,7 @@ void add_check_command(CLI::App& app) {
   struct Opts { std::string file; std::vector<std::string> sets; bool force = false; };
   auto o = std::make_shared<Opts>();
   cmd->add_option("case", o->file, "Case file (TOML)")->required();
-  cmd->add_option("--set", o->sets, "Override a key: --set particles.loading_lb_per_gal=0.6");
+  cmd->add_option("--set", o->sets, "Override a key: --set particles.loading_lb_per_gal=0.6 (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--force", o->force, "Report a setup outside the stable range but exit 0");
   cmd->footer("Examples:\n  proppant check cases/quickstart.toml\n  proppant check cases/case2_t.toml --set lattice.collision=bgk");
   cmd->callback([o] {

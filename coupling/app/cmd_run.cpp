@@ -20,7 +20,7 @@ void add_run_command(CLI::App& app) {
   struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false; };
   auto o = std::make_shared<Opts>();
   cmd->add_option("case", o->file, "Case file (TOML)")->required();
-  cmd->add_option("--set", o->sets, "Override a key: --set run.end_time=0.05");
+  cmd->add_option("--set", o->sets, "Override a key: --set run.end_time=0.05 (repeatable)")->allow_extra_args(false);
   cmd->add_option("--threads", o->threads, "OpenMP threads (default: run.threads, else all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "Output directory (default: output.dir, else runs/<case name>)");
   cmd->add_flag("--force", o->force, "Run a setup outside the known stable range");
