@@ -2,8 +2,9 @@
 // Power-law (Ostwald-de Waele) relaxation, PHYSICS.md section 2, in lattice units:
 //   nu(gamma) = k * gamma^(n-1), clamped to [nu_min, nu_max]   (kinematic, rho_f absorbed in k)
 //   tau = 1/2 + nu / c_s^2 = 1/2 + 3 nu.
-// The shear rate comes from the non-equilibrium second moment: with P = |Pi1|_F (Frobenius norm
-// of Pi^neq plus the Guo correction), S = -Pi1 / (2 rho c_s^2 tau) gives
+// The shear rate comes from the non-equilibrium second moment: with P = |dev Pi1|_F (Frobenius
+// norm of the trace-free part of Pi^neq plus the Guo correction; the trace is compressibility
+// noise, not shear), S = -Pi1 / (2 rho c_s^2 tau) gives
 //   gamma = sqrt(2 S:S) = A / tau,   A = 3 P / (sqrt(2) rho).
 // tau depends on gamma, so gamma * tau(gamma) = A is implicit. For a general n it has no closed
 // form (only n = 1/2, 1, 2 do), so it is solved per cell by Newton's method on

@@ -238,7 +238,9 @@ CellState Solver<Real>::state_from(std::size_t x, const double* f) const {
     for (int m = 0; m < 6; ++m) p[m] += kC[q][kPiA[m]] * kC[q][kPiB[m]] * ne;
   }
   for (int m = 0; m < 6; ++m) p[m] += 0.5 * ie * (s.u[kPiA[m]] * F[kPiB[m]] + F[kPiA[m]] * s.u[kPiB[m]]);
-  const double P2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + 2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+  const double tr3 = (p[0] + p[1] + p[2]) / 3.0;  // deviatoric part, as in the kernel
+  const double d0 = p[0] - tr3, d1 = p[1] - tr3, d2 = p[2] - tr3;
+  const double P2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
   const double A = 3.0 / std::sqrt(2.0) * std::sqrt(P2) / s.rho;
   if (power_law_) {
     s.shear_rate = pl_.shear_rate(A, std::exp(double(log_gamma_[x])), s.tau);

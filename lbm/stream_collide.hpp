@@ -132,8 +132,12 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
             p[M] += 0.5 * b.ieps[l] * (u[kPiA[M]] * F[kPiB[M]] + F[kPiA[M]] * u[kPiB[M]]);
           });
         }
-        const double P2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] +
-                          2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+        // Deviatoric part only: the strain rate of the (incompressible) fluid is trace-free;
+        // the trace of Pi1 is acoustic/compressibility noise, strongest at inlets and edges,
+        // and would lower the viscosity there spuriously.
+        const double tr3 = (p[0] + p[1] + p[2]) * (1.0 / 3.0);
+        const double d0 = p[0] - tr3, d1 = p[1] - tr3, d2 = p[2] - tr3;
+        const double P2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
         // ln A = ln(3/sqrt 2) + ln(P2)/2 - ln rho, through fast_log: a libm sqrt call (errno)
         // would stop the loop from vectorizing.
         const double la = 0.75203869120190940 + 0.5 * fast_log(vmax(P2, 1e-300)) - fast_log(double(b.rho[l]));

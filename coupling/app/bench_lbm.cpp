@@ -177,7 +177,8 @@ void run_bench(const BenchOpts& o) {
 }
 
 struct StabilityOpts {
-  double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30, ramp = 0.0;
+  double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30, ramp = 0.0, magic = 3.0 / 16;
+  double newtonian_mu = 0;  // > 0: Newtonian fluid of this viscosity (Pa s) instead of the power law
   std::string collision = "all", profile = "plug";
   int check_every = 200, threads = 0;
   bool json = false;
@@ -192,16 +193,32 @@ void run_stability(const StabilityOpts& o) {
   std::vector<BenchRecord> out;
   for (const auto& [name, c] : ops) {
     ThesisT t = thesis_t(o.velocity, c, o.u_lat, 1e-3);
+    t.cfg.trt_magic = o.magic;
+    if (o.newtonian_mu > 0) {
+      t.cfg.power_law = false;
+      t.cfg.tau = 0.5 + 3 * o.newtonian_mu / 1000 * t.dt / (1e-3 * 1e-3);
+      std::cerr << "Newtonian mu = " << o.newtonian_mu << " Pa s: tau = " << t.cfg.tau << "\n";
+    }
     lbm::Solver<double> s(t.grid, t.cfg);
     // Inlet: plug, or the developed power-law profile across the aperture (y in [0, e]); its
     // magnitude ramps as (1 - cos)/2 over `ramp` seconds from rest when asked.
     const auto& g = s.grid();
+    // "tapered" also applies the slot profile's wall layer (width e/2) at the floor and ceiling,
+    // rescaled so the mean stays u: no velocity jump at any inlet edge.
+    auto shape = [&](int j, int k) {
+      const double y = g.origin[1] + (j + 0.5) * g.dx, z = g.origin[2] + (k + 0.5) * g.dx;
+      if (o.profile == "plug") return 1.0;
+      double v = lbm::power_law_slot_profile(0.727, 1.0, 2 * y / 0.008 - 1);
+      const double dz = std::min(z, 0.1 - z) / 0.004;
+      if (o.profile == "tapered" && dz < 1) v *= 1 - std::pow(1 - dz, 1.727 / 0.727);
+      return v;
+    };
+    double mean = 0;
+    const auto inlet = s.inlet_voxels(0);
+    for (auto v : inlet) mean += shape(static_cast<int>((v / g.n[0]) % g.n[1]), static_cast<int>(v / (g.n[0] * g.n[1])));
+    mean /= inlet.size();
     auto set_inlet = [&](double factor) {
-      s.set_inlet_profile(0, [&](int, int j, int) {
-        const double y = g.origin[1] + (j + 0.5) * g.dx;
-        const double u = o.profile == "plug" ? t.u_lat : lbm::power_law_slot_profile(0.727, t.u_lat, 2 * y / 0.008 - 1);
-        return lbm::Vec3{factor * u, 0, 0};
-      });
+      s.set_inlet_profile(0, [&](int, int j, int k) { return lbm::Vec3{factor * t.u_lat * shape(j, k) / mean, 0, 0}; });
     };
     const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.dt);
     set_inlet(ramp_steps > 0 ? 0.0 : 1.0);
@@ -274,8 +291,12 @@ void add_lbm_bench(CLI::App& bench) {
   st->add_option("--collision", so->collision, "bgk, trt, regularized or all")
       ->check(CLI::IsMember({"bgk", "trt", "regularized", "all"}));
   st->add_option("--ramp", so->ramp, "Ramp the inlet from rest over this many physical seconds")->check(CLI::NonNegativeNumber);
-  st->add_option("--profile", so->profile, "Inlet profile: plug or developed (power law across the aperture)")
-      ->check(CLI::IsMember({"plug", "developed"}));
+  st->add_option("--profile", so->profile,
+                 "Inlet profile: plug, developed (power law across the aperture) or tapered (also at floor/ceiling)")
+      ->check(CLI::IsMember({"plug", "developed", "tapered"}));
+  st->add_option("--newtonian-mu", so->newtonian_mu, "Newtonian viscosity (Pa s) instead of the thesis power law")
+      ->check(CLI::PositiveNumber);
+  st->add_option("--magic", so->magic, "TRT magic parameter Lambda")->check(CLI::PositiveNumber);
   st->add_option("--check-every", so->check_every, "Divergence check interval, steps")->check(CLI::PositiveNumber);
   st->add_option("--max-wall", so->max_wall, "Stop each operator after this many wall seconds")->check(CLI::PositiveNumber);
   st->add_option("--threads", so->threads, "OpenMP threads")->check(CLI::PositiveNumber);
