@@ -109,6 +109,7 @@ struct Scene {
   CouplingSpec coupling;
   RunSpec run;
   OutputSpec output;
+  std::vector<std::string> notes;   // valid but unused keys, printed by check/run
 };
 
 

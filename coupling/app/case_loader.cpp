@@ -240,11 +240,15 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       s.fluid.mu_min = f->real("mu_min", 1e-3, 0, 1e4, "Pa s", true);
       s.fluid.mu_max = f->real("mu_max", 0.6, 0, 1e4, "Pa s", true);
       if (s.fluid.mu_max < s.fluid.mu_min) f->fail("mu_max", "expected mu_max >= mu_min");
+      if (f->has("viscosity")) s.notes.push_back("fluid.viscosity is not used: rheology = \"power_law\"");
       f->finish({"viscosity"});
-      if (f->has("viscosity")) f->fail("viscosity", "'viscosity' is for rheology = \"newtonian\"; the power law uses consistency, flow_index, mu_min, mu_max");
     } else {
       s.fluid.viscosity = f->real("viscosity", 1e-3, 0, 1e4, "Pa s", true);
-      f->finish();
+      // The power-law keys may stay in a file switched to Newtonian with --set; say they are unused.
+      const std::vector<std::string> pl{"consistency", "flow_index", "mu_min", "mu_max"};
+      for (const auto& k : pl)
+        if (f->has(k)) s.notes.push_back("fluid." + k + " is not used: rheology = \"newtonian\"");
+      f->finish(pl);
     }
   }
 

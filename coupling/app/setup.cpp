@@ -183,6 +183,7 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
   for (std::size_t i = 0; i < st.groups.size(); ++i)
     line("  %-12s %12.5g  [%12.5g]  %s", st.groups[i].name.c_str(), st.groups[i].value, st.groups_mu_min[i].value,
          st.groups[i].definition.c_str());
+  for (const auto& n : s.notes) line("note            %s", n.c_str());
   if (st.refusals.empty()) line("stability       within the stable range of the %s operator", s.lattice.collision.c_str());
   for (const auto& r : st.refusals) line("REFUSED         %s", r.c_str());
 }

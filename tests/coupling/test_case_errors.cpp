@@ -115,3 +115,12 @@ TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels"
   CHECK(s.grid.count(proppant::lbm::outlet_label(0)) == 1u);
   CHECK(s.inlets.at(0).name == "inlet");
 }
+
+TEST_CASE("switching the rheology from the command line keeps the other model's keys as notes") {
+  auto s = load_scene(std::string(PROPPANT_CASES_DIR) + "/case1_planar.toml",
+                      {"fluid.rheology=newtonian", "fluid.viscosity=0.01"});
+  CHECK_FALSE(s.fluid.power_law);
+  CHECK(s.fluid.viscosity == 0.01);
+  REQUIRE(s.notes.size() == 4);
+  CHECK(s.notes[0] == "fluid.consistency is not used: rheology = \"newtonian\"");
+}
