@@ -217,9 +217,11 @@ std::vector<VerifyRecord> run_mass(const VerifyOptions& o) {
           drift = std::max(drift, std::abs(s.total_mass() / m0 - 1));
         }
       });
+      // Round-off: a few ulps (5e-16) of relative drift per step at most.
+      const double tol = 5e-16 * steps;
       out.push_back(rec("mass_conservation", std::string(op_name(c)) + (pl ? " power-law" : " newtonian") +
                         " eps+force N=" + std::to_string(N) + " " + std::to_string(steps) + " steps",
-                        "max_rel_mass_drift", drift, 1e-13, wall, drift <= 1e-13));
+                        "max_rel_mass_drift", drift, tol, wall, drift <= tol));
     }
   return out;
 }
