@@ -115,7 +115,9 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
   auto s = make_solver<Real>(geo, edge, v);
   for (int th : threads) {
     omp_set_num_threads(th);
-    s->run(2);
+    // Warm-up: the power-law Newton solve starts cold (scalar iterations) and settles on its
+    // warm start within ~10 steps; the timed steps measure the steady kernel.
+    s->run(12);
     auto t0 = Clock::now();
     s->run(2);
     const double per_step = seconds_since(t0) / 2;
