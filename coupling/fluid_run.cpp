@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "coupling/vtk_io.hpp"
+#include "lbm/d3q19.hpp"
 
 namespace proppant {
 
@@ -37,6 +38,23 @@ PatchGeometry patch_geometry(const lbm::LabelGrid& g, lbm::Label label) {
         }
       }
   return p;
+}
+
+// Mass the velocity bounce-back injects through one inlet voxel per unit normal velocity: the
+// momentum term 6 w_q c_q.u over the voxel's links into fluid. A voxel with all five links gives
+// exactly 1 (one face); at the patch's edges the diagonal links into the walls are missing, so
+// an uncorrected plug delivers ~5% less than its nominal flow rate on an 8 x 50 cell patch.
+double injected_per_unit_velocity(const lbm::LabelGrid& g, const std::array<int, 3>& v,
+                                  const std::array<int, 3>& normal) {
+  double s = 0;
+  for (int q = 1; q < lbm::kQ; ++q) {
+    const auto& c = lbm::kC[q];
+    const int cn = c[0] * normal[0] + c[1] * normal[1] + c[2] * normal[2];
+    if (cn <= 0) continue;
+    const int a = v[0] + c[0], b = v[1] + c[1], d = v[2] + c[2];
+    if (g.inside(a, b, d) && g.at(a, b, d) == lbm::kFluid) s += 6.0 * lbm::kW[q] * cn;
+  }
+  return s;
 }
 
 }  // namespace
@@ -78,26 +96,24 @@ void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u,
     const double ul = u.velocity_to_lattice(s.inlets[k].velocity) * ramp_factor(t, s.inlets[k].ramp_time);
     const int axis = pg.normal[0] ? 0 : pg.normal[1] ? 1 : 2;
     const double sign = pg.normal[axis];
-    if (s.inlets[k].profile == "plug") {
-      lbm::Vec3 v{0, 0, 0};
-      v[axis] = sign * ul;
-      solver.set_inlet_velocity(int(k), v);
-      continue;
-    }
-    // Thin transverse axis = the aperture.
+    // Shape of the profile per voxel: plug, or the developed power law across the thin
+    // transverse axis (the aperture), plug along the other.
+    const bool plug = s.inlets[k].profile == "plug";
     int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-1, -1, -1};
     for (const auto& v : pg.voxels)
       for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
     const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
     const int thin = (hi[t1] - lo[t1]) <= (hi[t2] - lo[t2]) ? t1 : t2;
     const double e = hi[thin] - lo[thin] + 1, centre = 0.5 * (lo[thin] + hi[thin]);
-    double mean = 0;
-    for (const auto& v : pg.voxels) mean += power_law_profile_shape((v[thin] - centre) / e, n);
-    mean /= double(pg.voxels.size());
+    auto shape = [&](int c_thin) { return plug ? 1.0 : power_law_profile_shape((c_thin - centre) / e, n); };
+    // Scale so that the injected volume flow equals velocity x patch area exactly.
+    double injected = 0;
+    for (const auto& v : pg.voxels) injected += shape(v[thin]) * injected_per_unit_velocity(g, v, pg.normal);
+    const double scale = ul * double(pg.voxels.size()) / injected;
     solver.set_inlet_profile(int(k), [&](int i, int j, int kk) {
       const int c[3] = {i, j, kk};
       lbm::Vec3 w{0, 0, 0};
-      w[axis] = sign * ul * power_law_profile_shape((c[thin] - centre) / e, n) / mean;
+      w[axis] = sign * scale * shape(c[thin]);
       return w;
     });
   }

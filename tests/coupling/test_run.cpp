@@ -56,6 +56,13 @@ TEST_CASE("a fluid-only run writes geometry, a readable .vti series, its .pvd an
   CHECK(text.find("fluid_000000.vti") != std::string::npos);
   CHECK(text.find("fluid_000002.vti") != std::string::npos);
   CHECK(count_lines(out / "monitors.csv") >= 9);
+  // After the start-up ramp the inlet delivers velocity x area (0.1 m/s x 4 mm x 10 mm), the
+  // patch-edge links included.
+  std::ifstream mon(out / "monitors.csv");
+  std::string row, last_row;
+  while (std::getline(mon, row)) last_row = row;
+  const double inflow = std::stod(last_row.substr(last_row.find(',', last_row.find(',') + 1) + 1));
+  CHECK(inflow == doctest::Approx(0.1 * 0.004 * 0.01).epsilon(2e-3));
   fs::remove_all(out);
 }
 
