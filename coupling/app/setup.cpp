@@ -21,10 +21,14 @@ std::string fmt(const char* f, double v) {
 }  // namespace
 
 StabilityLimits stability_limits(const std::string& collision) {
-  // Smallest tau - 1/2 at which each operator ran the thesis T-fracture without diverging, and
-  // the lattice-speed cap; see docs/stability.md for the runs behind these numbers.
-  if (collision == "bgk") return {5e-3, 0.3};
-  return {5e-4, 0.3};
+  // Smallest tau - 1/2 at which each operator has been seen to run a scene of this kind without
+  // diverging (docs/stability.md): regularized ran the half-scale thesis T (cases/quickstart.toml,
+  // power law with mu_min = 0.01 Pa s, tau_min - 1/2 = 6.4e-3) for 1 s; TRT and BGK diverged in
+  // the T at every tau_min - 1/2 tried up to 1.3e-2 and ran a straight slot with a plug inlet at
+  // tau = 0.6. The thesis floor (tau_min - 1/2 = 6.4e-4 at 8 cells) is below all three: such
+  // scenes are refused unless --force.
+  if (collision == "regularized") return {6e-3, 0.3};
+  return {0.1, 0.3};
 }
 
 Setup make_setup(const Scene& s) {
@@ -125,8 +129,8 @@ Setup make_setup(const Scene& s) {
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
     st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
                           fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
-                          " operator is known to survive (docs/stability.md); use lattice.collision = \"trt\" or "
-                          "\"regularized\", a smaller voxel_size, a larger lattice.dt, or a larger fluid.mu_min");
+                          " operator has been seen to survive (docs/stability.md); use lattice.collision = \"regularized\", "
+                          "a smaller voxel_size, a larger lattice.dt, or a larger fluid.mu_min, or --force to try");
   if (st.u_max_lattice > lim.u_lattice_max)
     st.refusals.push_back("the largest lattice speed " + fmt("%.3g", st.u_max_lattice) + " (Mach " + fmt("%.3g", st.mach) +
                           ") exceeds " + fmt("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");

@@ -94,7 +94,7 @@ TEST_CASE("--set overrides keys, and a bad override is named as a command-line v
   CHECK(msg.find("expected key.path=value") != std::string::npos);
 }
 
-TEST_CASE("all shipped cases load and pass the stability check") {
+TEST_CASE("all shipped cases load; check passes the quickstart and refuses, with the reason, what is unstable") {
   int n = 0;
   for (const auto& entry : fs::directory_iterator(PROPPANT_CASES_DIR)) {
     if (entry.path().extension() != ".toml") continue;
@@ -102,9 +102,17 @@ TEST_CASE("all shipped cases load and pass the stability check") {
     CAPTURE(entry.path().string());
     CHECK(load_error(entry.path().string()).empty());
     auto r = run_cli("check " + entry.path().string());
-    CHECK(r.code == 0);
+    if (entry.path().stem() == "quickstart") {
+      CHECK(r.code == 0);
+    } else {
+      // The thesis cases sit at tau_min - 1/2 ~ 6e-4 (8 cells across 8 mm), below every
+      // operator's observed limit (docs/stability.md): refused with the reason, or accepted.
+      CHECK((r.code == 0 || r.code == 2));
+      if (r.code == 2) CHECK(r.out.find("REFUSED         tau_min - 1/2") != std::string::npos);
+      CHECK(run_cli("check --force " + entry.path().string()).code == 0);
+    }
   }
-  CHECK(n >= 2);
+  CHECK(n >= 10);
 }
 
 TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels") {
