@@ -30,13 +30,16 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-"$proppant" bench dem --particles "$particles" --threads 1 2 --steps "$steps" --warmup "$warmup" \
+# On a shared machine spinning waits are ruinous (a spinning thread burns the slice its
+# descheduled partner needs): both codes yield while idle, OpenMP by its wait policy, Open MPI
+# by mpi_yield_when_idle. Override with OMP_WAIT_POLICY=active to see the difference.
+OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} "$proppant" bench dem --particles "$particles" --threads 1 2 --steps "$steps" --warmup "$warmup" \
   --json --write-liggghts "$work" > "$work/ours.json" 2> "$work/ours.log"
 data="$work/data_${particles}.settle"
 dt=$(sed -n 's/.*dt = \([^ ]*\) s, skin = \([^ ]*\) m.*/\1/p' "$work/ours.log")
 skin=$(sed -n 's/.*dt = \([^ ]*\) s, skin = \([^ ]*\) m.*/\2/p' "$work/ours.log")
 
-mpi=(mpirun --oversubscribe)
+mpi=(mpirun --oversubscribe --mca mpi_yield_when_idle 1)
 [ "$(id -u)" -eq 0 ] && mpi+=(--allow-run-as-root)
 for np in 1 2; do
   (cd "$work" && "${mpi[@]}" -np "$np" liggghts -in "$here/settle.in" -log none -screen "lig_$np.log" \
