@@ -22,4 +22,18 @@ dem::MaterialTable material_table(const Scene& s) {
   return dem::MaterialTable({sand}, wall);
 }
 
+dem::SizeDistribution size_distribution(const ParticleSpec& p) {
+  if (p.sizes.size() == 1) {
+    const auto& c = p.sizes.front();
+    return c.d_min == c.d_max ? dem::SizeDistribution::monodisperse(c.d_min)
+                              : dem::SizeDistribution::uniform_range(c.d_min, c.d_max);
+  }
+  std::vector<double> d, f;
+  for (const auto& c : p.sizes) {
+    d.push_back(0.5 * (c.d_min + c.d_max));
+    f.push_back(c.mass_fraction);
+  }
+  return dem::SizeDistribution::mass_fractions(d, f);
+}
+
 }  // namespace proppant

@@ -6,12 +6,11 @@
 #include <ostream>
 
 #include "coupling/dem_materials.hpp"
+#include "dem/insertion.hpp"
 
 namespace proppant::app {
 
 namespace {
-constexpr double kLbPerGal = 119.83;  // kg/m^3 of proppant per lb/gal of clean fluid
-constexpr double kPi = 3.14159265358979323846;
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -87,17 +86,9 @@ Setup make_setup(const Scene& s) {
       if (s.inlets[k].name == P.inlet)
         st.inlet_flow_rate = s.inlets[k].velocity * double(s.grid.count(lbm::inlet_label(int(k)))) * s.voxel_size * s.voxel_size;
     if (P.rate) st.particle_rate = *P.rate;
-    if (P.loading_lb_per_gal) {
-      // Mass rate = loading (kg/m^3 of clean fluid) x fluid flow rate, per the mean particle mass.
-      const double mass_rate = *P.loading_lb_per_gal * kLbPerGal * st.inlet_flow_rate;
-      double mean_mass = 0;
-      for (const auto& c : P.sizes) {
-        const double d = 0.5 * (c.d_min + c.d_max);
-        // Number fraction of class c is proportional to its mass fraction over its particle mass.
-        mean_mass += c.mass_fraction / (P.material.density * kPi * d * d * d / 6);
-      }
-      st.particle_rate = mass_rate * mean_mass;
-    }
+    if (P.loading_lb_per_gal)
+      st.particle_rate = dem::particle_rate_from_loading(*P.loading_lb_per_gal, st.inlet_flow_rate,
+                                                         P.material.density, size_distribution(P));
   }
   if (P.enabled && !P.sizes.empty()) {
     const double cg = P.coarse_graining;
