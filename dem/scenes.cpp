@@ -4,6 +4,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "dem/verification_pour.hpp"
+
 namespace proppant::dem {
 
 void add_slot_walls(const SlotScene& s, WallSet& walls) {
@@ -15,12 +17,14 @@ std::size_t fill_slot(const SlotScene& s, DemSystem& system, int material) {
   Random rng(s.seed);
   double z0 = r + sp * 0.5 * (s.spacing - 1) + s.z_lo;
   if (s.rough_floor) {
-    const int nx = static_cast<int>(std::floor(s.length / d)), ny = static_cast<int>(std::floor(s.aperture / d));
-    const double ox = 0.5 * (s.length - nx * d) + r, oy = 0.5 * (s.aperture - ny * d) + r;
+    const double df = floor_height(s), rf = 0.5 * df;
+    const int nx = static_cast<int>(std::floor(s.length / df)), ny = static_cast<int>(std::floor(s.aperture / df));
+    const double ox = 0.5 * (s.length - nx * df) + rf, oy = 0.5 * (s.aperture - ny * df) + rf;
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) system.add_particle({ox + i * d, oy + j * d, r}, {}, r, material, true);
-    z0 += d;
+      for (int i = 0; i < nx; ++i) system.add_particle({ox + i * df, oy + j * df, rf}, {}, rf, material, true);
+    z0 += df;
   }
+  if (s.particles == 0) return 0;
   const double x_hi = s.x_hi > s.x_lo ? s.x_hi : s.length;
   const int nx = static_cast<int>(std::floor((x_hi - s.x_lo - d - 2 * s.jitter * d) / sp)) + 1;
   const int ny = static_cast<int>(std::floor((s.aperture - d - 2 * s.jitter * d) / sp)) + 1;
@@ -42,6 +46,11 @@ std::size_t fill_slot(const SlotScene& s, DemSystem& system, int material) {
       }
   }
   return added;
+}
+
+double floor_height(const SlotScene& s) {
+  if (!s.rough_floor) return 0;
+  return s.rough_diameter > 0 ? s.rough_diameter : s.diameter;
 }
 
 DemSystem make_slot_system(const SlotScene& s, const MaterialTable& table, const DemConfig& cfg) {
@@ -69,6 +78,7 @@ void write_liggghts_data(const DemSystem& system, const SlotScene& s, const std:
   for (std::size_t i = 0; i < pd.size(); ++i)
     f << pd.id[i] + 1 << " " << pd.vel[i].x << " " << pd.vel[i].y << " " << pd.vel[i].z << " "
       << pd.omega[i].x << " " << pd.omega[i].y << " " << pd.omega[i].z << "\n";
+  if (s.pour.count > 0) write_liggghts_pour(s, system.dt(), system.materials().material(0).density, path + ".pour");
 }
 
 }  // namespace proppant::dem

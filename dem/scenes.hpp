@@ -11,6 +11,22 @@
 
 namespace proppant::dem {
 
+// A pour: `count` particles inserted at `rate` from a patch `patch_width` long (along x, centred
+// on the slot) spanning the aperture, moving down at `speed`. The patch is moved every `stage`
+// seconds so that its lower face is `gap` above the heap top (the highest particle slower than
+// `slow`, or the floor); after the last particle the heap settles for `settle` seconds.
+struct PourSpec {
+  std::size_t count = 0;      // 0: no pour
+  double rate = 20000;        // particles (parcels) per second
+  double patch_width = 4e-3;  // m
+  double gap = 2.6e-3;        // m (4 thesis diameters)
+  double speed = 0.2;         // m/s, downwards
+  double stage = 0.02;        // s between patch moves
+  double period = 5e-4;       // s between insertion batches
+  double settle = 0.1;        // s
+  double slow = 0.1;          // m/s
+};
+
 struct SlotScene {
   double length = 0.2, aperture = 0.008, height = 0.1;  // m
   double diameter = 0.65e-3;                            // m
@@ -21,6 +37,8 @@ struct SlotScene {
   double x_lo = 0, x_hi = -1; // lattice extent along x (default: the whole slot)
   double z_lo = 0;            // extra height of the lowest lattice layer above the floor, m
   bool rough_floor = false;   // a layer of fixed particles on the floor (square lattice, spacing d)
+  double rough_diameter = 0;  // diameter of the fixed floor particles; 0: `diameter`
+  PourSpec pour;
   std::uint64_t seed = 1;
 };
 
@@ -28,10 +46,12 @@ struct SlotScene {
 void add_slot_walls(const SlotScene& s, WallSet& walls);
 // Fills the lattice (and the rough floor) into `system`; returns the number of free particles.
 std::size_t fill_slot(const SlotScene& s, DemSystem& system, int material = 0);
+double floor_height(const SlotScene& s);  // top of the rough layer, or 0
 DemSystem make_slot_system(const SlotScene& s, const MaterialTable& table, const DemConfig& cfg);
 
 // LIGGGHTS read_data file (atom_style granular: id type diameter density x y z; Velocities),
-// particle type 1 (fixed particles type 3), walls are type 2 in the input script.
+// particle type 1 (fixed particles type 3), walls are type 2 in the input script. For a pour
+// it also writes `path`.pour, a LIGGGHTS include file with the insertion stages.
 void write_liggghts_data(const DemSystem& system, const SlotScene& s, const std::string& path);
 
 }  // namespace proppant::dem

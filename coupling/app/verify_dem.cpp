@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "coupling/app/report.hpp"
@@ -135,40 +136,105 @@ VerifyRecord info(std::string problem, std::string setting, std::string metric, 
   return r;
 }
 
-// Full mode only: minutes of settling. Ours vs LIGGGHTS on identical initial states.
-std::vector<VerifyRecord> slot_bed_and_heap(const VerifyOptions& o) {
+// "scene proppant/LIGGGHTS metric" info records and, if LIGGGHTS has the figure, a comparison.
+struct LiggghtsComparison {
+  std::map<std::string, double> lig = liggghts_results();
+  std::vector<VerifyRecord>& out;
+  std::optional<double> find(const std::string& scene, const std::string& metric) const {
+    const auto it = lig.find(scene + " " + metric);
+    return it == lig.end() ? std::nullopt : std::optional<double>(it->second);
+  }
+  // Relative difference against tol (or absolute difference if `absolute`); tol = NaN: reported only.
+  void compare(const std::string& problem, const std::string& scene, const std::string& metric,
+               double ours, double tol, double wall, bool absolute = false) {
+    out.push_back(info(problem, scene + " proppant", metric, ours, wall));
+    const auto l = find(scene, metric);
+    if (!l) return;
+    out.push_back(info(problem, scene + " LIGGGHTS", metric, *l, 0));
+    const std::string m = metric + (absolute ? "_abs_diff" : "_rel_diff");
+    const double d = absolute ? std::abs(ours - *l) : std::abs(ours / *l - 1);
+    out.push_back(std::isnan(tol) ? info(problem, scene + " vs LIGGGHTS", m, d, wall)
+                                  : rec(problem, scene + " vs LIGGGHTS", m, d, tol, wall));
+  }
+};
+
+// Full mode only: 14 minutes of settling (1 thread, loaded machine). Ours vs LIGGGHTS on
+// identical initial states.
+std::vector<VerifyRecord> slot_settled_bed(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   if (o.quick) return out;
-  const auto lig = liggghts_results();
-  auto compare = [&](const std::string& problem, const std::string& scene, const std::string& metric,
-                     double ours, double tol, double wall) {
-    out.push_back(info(problem, scene + " proppant", metric, ours, wall));
-    const auto it = lig.find(scene + " " + metric);
-    if (it == lig.end()) return;
-    out.push_back(info(problem, scene + " LIGGGHTS", metric, it->second, 0));
-    out.push_back(rec(problem, scene + " vs LIGGGHTS", metric + "_rel_diff",
-                      std::abs(ours / it->second - 1), tol, wall));
-  };
+  LiggghtsComparison c{.out = out};
   SlotRun bed;
-  double w = time_call([&] { bed = run_slot_variant(SlotVariant::bed, 50000, o.threads); });
-  compare("slot_settled_bed", "bed", "solid_fraction", bed.bed.solid_fraction, 0.03, w);
-  compare("slot_settled_bed", "bed", "bed_height", bed.bed.height, 0.05, w);
-  // With the thesis's mu_s = 0.1 the released column spreads along the flat floor into a layer
-  // a few particles thick (in LIGGGHTS too), so the flank angle is ill-defined there: the peak
-  // height is what is compared; the angles are reported.
-  double peak[3] = {0, 0, 0};
-  int k = 0;
-  for (auto v : {SlotVariant::heap, SlotVariant::heap_no_rolling, SlotVariant::heap_rough}) {
+  const double w = time_call([&] { bed = run_slot_variant(SlotVariant::bed, 50000, o.threads); });
+  c.compare("slot_settled_bed", "bed", "solid_fraction", bed.bed.solid_fraction, 0.03, w);
+  c.compare("slot_settled_bed", "bed", "bed_height", bed.bed.height, 0.05, w);
+  return out;
+}
+
+constexpr std::size_t kPourParticles = 6000;
+
+// Full mode only (about 2 minutes per scene): 6000 particles poured slowly from a patch kept
+// 4 d above the heap, thesis sand / mu_r = 0 / mu_s = 0.5 + mu_r = 0.1 (not the thesis
+// material), on the flat floor and on the floor roughened by fixed particles, vs LIGGGHTS.
+// Where LIGGGHTS finds a heap (angle > 5 deg) the angles are compared (3 deg); where the pour
+// spreads into a layer the angle is meaningless and the peak height is compared (25 %).
+std::vector<VerifyRecord> slot_poured_heap(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  if (o.quick) return out;
+  LiggghtsComparison c{.out = out};
+  std::map<SlotVariant, double> angle;
+  const std::string p = "slot_poured_heap";
+  for (auto v : kPourVariants) {
     SlotRun h;
-    w = time_call([&] { h = run_slot_variant(v, 6000, o.threads); });
-    compare("slot_poured_heap", variant_name(v), "peak", h.heap.peak, 0.25, w);
-    out.push_back(info("slot_poured_heap", std::string(variant_name(v)) + " proppant", "angle", h.heap.angle, 0));
-    if (const auto it = lig.find(std::string(variant_name(v)) + " angle"); it != lig.end())
-      out.push_back(info("slot_poured_heap", std::string(variant_name(v)) + " LIGGGHTS", "angle", it->second, 0));
-    peak[k++] = h.heap.peak;
+    const double w = time_call([&] { h = run_slot_variant(v, kPourParticles, o.threads); });
+    const std::string scene = variant_name(v);
+    out.push_back(rec(p, scene + fmt(" %g poured", static_cast<double>(h.particles)), "missing_particles",
+                      static_cast<double>(kPourParticles - h.particles), 0, w));
+    out.push_back(info(p, scene + " proppant", "flank_fit_length/d", h.heap.fit_length / 0.65e-3, 0));
+    out.push_back(info(p, scene + " proppant", "kinetic_energy_J", h.kinetic_energy, 0));
+    const auto lig_angle = c.find(scene, "angle");
+    const bool heap = lig_angle && *lig_angle > 5;
+    c.compare(p, scene, "angle", h.heap.angle, heap ? 3.0 : NAN, w, true);
+    c.compare(p, scene, "peak", h.heap.peak, heap ? NAN : 0.25, w);
+    angle[v] = h.heap.angle;
   }
-  // The layer of fixed particles holds the pour: a higher pile than on the flat floor.
-  out.push_back(rec("slot_poured_heap", "peak(flat)/peak(rough)", "peak_ratio", peak[0] / peak[2], 1.0, 0));
+  // The roughened floor holds the thesis sand's pour that the flat floor lets spread.
+  out.push_back(rec(p, "thesis sand: angle(flat)/angle(rough)", "angle_ratio",
+                    angle[SlotVariant::pour] / angle[SlotVariant::pour_rough], 0.5, 0));
+  return out;
+}
+
+// Full mode only: coarse graining s = 1, 1.5, 2 (parcels of s d, same total mass) on the settled
+// bed (0.05 m slot section) and the poured heaps on the rough floor; error against run time.
+std::vector<VerifyRecord> coarse_graining(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  if (o.quick) return out;
+  const std::string p = "coarse_graining";
+  SlotRun ref;
+  double w_ref = 0;
+  for (double s : {1.0, 1.5, 2.0}) {
+    SlotRun b;
+    const double w = time_call([&] { b = run_slot_variant(SlotVariant::cg_bed, 30000, o.threads, s); });
+    const std::string set = fmt("cg-bed s=%g", s) + fmt(" %g parcels", static_cast<double>(b.particles));
+    out.push_back(info(p, set, "solid_fraction", b.bed.solid_fraction, w));
+    out.push_back(info(p, set, "bed_height", b.bed.height, w));
+    if (s == 1) { ref = b; w_ref = w; continue; }
+    out.push_back(rec(p, set, "solid_fraction_rel_diff_vs_s1", std::abs(b.bed.solid_fraction / ref.bed.solid_fraction - 1), 0.05, w));
+    out.push_back(rec(p, set, "bed_height_rel_diff_vs_s1", std::abs(b.bed.height / ref.bed.height - 1), 0.05, w));
+    out.push_back(info(p, set, "run_time_saving", w_ref / w, 0));
+  }
+  for (auto v : {SlotVariant::pour_rough, SlotVariant::pour_rough_high_friction}) {
+    for (double s : {1.0, 1.5, 2.0}) {
+      SlotRun h;
+      const double w = time_call([&] { h = run_slot_variant(v, kPourParticles, o.threads, s); });
+      const std::string set = std::string(variant_name(v)) + fmt(" s=%g", s) + fmt(" %g parcels", static_cast<double>(h.particles));
+      out.push_back(info(p, set, "angle", h.heap.angle, w));
+      out.push_back(info(p, set, "peak", h.heap.peak, w));
+      if (s == 1) { ref = h; w_ref = w; continue; }
+      out.push_back(rec(p, set, "angle_abs_diff_vs_s1", std::abs(h.heap.angle - ref.heap.angle), 3.0, w));
+      out.push_back(info(p, set, "run_time_saving", w_ref / w, 0));
+    }
+  }
   return out;
 }
 
@@ -183,8 +249,12 @@ void add_dem_verify_problems(std::vector<VerifyProblem>& out) {
                  oblique_impact});
   out.push_back({"sphere_on_incline", "DEM: static / rolling / sliding sphere vs Coulomb + rolling friction",
                  incline});
-  out.push_back({"slot_bed_and_heap", "DEM (full mode only, minutes): settled bed and poured heaps in the thesis slot vs LIGGGHTS",
-                 slot_bed_and_heap});
+  out.push_back({"slot_settled_bed", "DEM (full mode only, ~15 min): settled bed in the thesis slot vs LIGGGHTS",
+                 slot_settled_bed});
+  out.push_back({"slot_poured_heap", "DEM (full mode only, ~15 min): angle of repose of slow pours, flat and rough floor, vs LIGGGHTS",
+                 slot_poured_heap});
+  out.push_back({"coarse_graining", "DEM (full mode only, ~10 min): bed and heap with parcels of 1.5 d and 2 d vs 1 d",
+                 coarse_graining});
 }
 
 }  // namespace proppant::app
