@@ -16,10 +16,17 @@ endif()
 option(PROPPANT_NATIVE "Compile with -march=native" OFF)
 option(PROPPANT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PROPPANT_TSAN "Build with ThreadSanitizer" OFF)
+# libgomp is not TSan-aware (false races at every fork/join/barrier); LLVM's libomp implements
+# the GOMP_* ABI that g++ -fopenmp emits and reports its synchronisation to TSan through Archer.
+option(PROPPANT_TSAN_LIBOMP "Link LLVM's libomp instead of libgomp (for PROPPANT_TSAN, tools/tsan.sh)" OFF)
 option(PROPPANT_TESTS "Build the test suite" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
+if(PROPPANT_TSAN_LIBOMP)
+  find_library(PROPPANT_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH REQUIRED)
+  set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES "${PROPPANT_LIBOMP}")
+endif()
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)

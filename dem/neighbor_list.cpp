@@ -7,7 +7,8 @@
 namespace proppant::dem {
 
 std::size_t PairList::bytes() const {
-  return offset.capacity() * 4 + partner.capacity() * 4 + history.capacity() * sizeof(Vec3);
+  return offset.capacity() * 4 + partner.capacity() * 4 + history.capacity() * sizeof(Vec3) +
+         active.capacity();
 }
 std::size_t WallList::bytes() const {
   return offset.capacity() * 4 + surface.capacity() * 4 + history.capacity() * sizeof(Vec3);
@@ -137,6 +138,7 @@ void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, 
   for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
   list.partner.resize(list.offset[n]);
   list.history.assign(list.offset[n], Vec3{});
+  list.active.assign(list.offset[n], 0);
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
   for (int t = 0; t < nt; ++t)
     std::copy(local[t].begin(), local[t].end(), list.partner.begin() + list.offset[n * t / nt]);
@@ -214,7 +216,10 @@ void restore_pair_contacts(const std::vector<SavedContact>& saved,
     const auto first = list.partner.begin() + list.offset[i];
     const auto last = list.partner.begin() + list.offset[i + 1];
     const auto it = std::lower_bound(first, last, j);
-    if (it != last && *it == j) list.history[it - list.partner.begin()] = a < b ? s.h : -s.h;
+    if (it != last && *it == j) {
+      list.history[it - list.partner.begin()] = a < b ? s.h : -s.h;
+      list.active[it - list.partner.begin()] = 1;
+    }
   }
 }
 

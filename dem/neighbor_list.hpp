@@ -20,6 +20,8 @@ struct PairList {
   std::vector<std::uint32_t> offset;   // size N+1
   std::vector<std::uint32_t> partner;  // j > i for row i
   std::vector<Vec3> history;           // tangential displacement, 0 when not in contact
+  // 1 while history[k] may be non-zero: an open pair only touches this byte, not its history.
+  std::vector<std::uint8_t> active;
   std::size_t bytes() const;
 };
 

@@ -14,6 +14,8 @@ DemSystem::DemSystem(MaterialTable materials, WallSet walls, DemConfig config)
   rolling_ = table_.any_rolling();
   cohesion_ = table_.any_cohesion();
   spill_.resize(threads_);
+  slots_.resize(threads_);
+  range_.assign(threads_ + 1, 0);
 }
 
 std::size_t DemSystem::add_particle(const Vec3& x, const Vec3& v, double radius, int material,
@@ -139,9 +141,8 @@ void DemSystem::refresh() {
   forces_valid_ = true;
 }
 
-void DemSystem::kick_one(std::size_t i, double h, bool first) {
+inline void DemSystem::kick_one(std::size_t i, double h, bool first) {
   const double im = pd_.inv_mass[i];
-  if (im == 0) return;
   Vec3 f = pd_.force[i] + pd_.mass[i] * cfg_.gravity;
   if (has_ext_force_) f += ext_force_[i];
   Vec3 t = pd_.torque[i];
@@ -158,40 +159,137 @@ void DemSystem::kick_one(std::size_t i, double h, bool first) {
   pd_.omega[i] += dw;
 }
 
-double DemSystem::kick_drift_remove() {
-  const double dt = cfg_.dt;
-  const std::size_t n = pd_.size();
+void DemSystem::apply_queued(int t) {
+  const std::size_t b = range_[t], e = range_[t + 1];
+  for (const auto& spill : spill_)
+    for (const auto& s : spill)
+      if (s.j >= b && s.j < e) {
+        pd_.force[s.j] += s.f;
+        pd_.torque[s.j] += s.t;
+      }
+}
+
+void DemSystem::close_range(int t) {
+  apply_queued(t);
+  const double h = 0.5 * cfg_.dt;
+  for (std::size_t i = range_[t]; i < range_[t + 1]; ++i)
+    if (pd_.inv_mass[i] != 0) kick_one(i, h, false);
+}
+
+void DemSystem::drift_range(int t, bool close_first) {
+  // close_first: the closing half kick of the previous step (after its queued reactions) in
+  // the same pass; both half kicks use the same forces, so this equals close_range + drift.
+  if (close_first) apply_queued(t);
+  const double dt = cfg_.dt, h = 0.5 * dt;
   const int no = static_cast<int>(outlets_.size());
+  RangeSlot& slot = slots_[t];
+  slot.removed.assign(no, 0);
+  slot.parked = 0;
   double max_d2 = 0;
-  std::vector<std::uint64_t> removed(no, 0);
-  std::uint64_t parked = 0;
-#pragma omp parallel num_threads(threads_) reduction(max : max_d2) reduction(+ : parked)
-  {
-    std::vector<std::uint64_t> mine(no, 0);
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (pd_.inv_mass[i] == 0) continue;  // fixed or parked
-      kick_one(i, 0.5 * dt, true);
+  for (std::size_t i = range_[t]; i < range_[t + 1]; ++i) {
+    if (pd_.inv_mass[i] != 0) {  // not fixed or parked
+      if (close_first) kick_one(i, h, false);
+      kick_one(i, h, true);
       pd_.pos[i] += dt * pd_.vel[i];
       for (int k = 0; k < no; ++k)
         if (outlets_[k].contains(pd_.pos[i])) {
-          ++mine[k];
-          ++parked;
+          ++slot.removed[k];
+          ++slot.parked;
           pd_.park(i);
           pos_at_rebuild_[i] = pd_.pos[i];
           break;
         }
       max_d2 = std::max(max_d2, norm2(pd_.pos[i] - pos_at_rebuild_[i]));
     }
-    for (int k = 0; k < no; ++k)
-      if (mine[k]) {
-#pragma omp atomic
-        removed[k] += mine[k];
-      }
+    pd_.force[i] = pd_.torque[i] = Vec3{};  // the force loop accumulates into them
   }
-  for (int k = 0; k < no; ++k) counters_.removed[k] += removed[k];
-  parked_ += parked;
-  return max_d2;
+  slot.max_d2 = max_d2;
+}
+
+void DemSystem::fold_slots() {
+  for (const auto& s : slots_) {
+    for (std::size_t k = 0; k < s.removed.size(); ++k) counters_.removed[k] += s.removed[k];
+    parked_ += s.parked;
+  }
+}
+
+bool DemSystem::serial_work_due(double t) const {
+  double max_d2 = 0;
+  for (const auto& s : slots_) max_d2 = std::max(max_d2, s.max_d2);
+  if (need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin) return true;
+  for (const auto& in : inlets_)
+    if (in.due(t)) return true;
+  return false;
+}
+
+template <bool Rolling, bool Cohesion>
+void DemSystem::run_steps(std::uint64_t steps) {
+  if (!forces_valid_) refresh();
+  std::uint64_t done = 0;
+  while (done < steps) {
+    std::uint64_t in_region = 0;
+    bool serial = false;
+#pragma omp parallel num_threads(threads_)
+    {
+      const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
+      // Every thread takes the same decisions from the same shared data, so all leave together.
+      double time = time_;
+      std::uint64_t mine = 0;
+      bool leave = false, close_first = false;
+      while (!leave) {
+        for (int t = tid; t < threads_; t += nth) drift_range(t, close_first);
+#pragma omp barrier
+        time += cfg_.dt;
+        leave = serial_work_due(time);
+#pragma omp master
+        {
+          fold_slots();
+          time_ = time;
+          if (!leave) check_accounting();
+        }
+        if (leave) break;
+        for (int t = tid; t < threads_; t += nth) force_range<Rolling, Cohesion>(t);
+#pragma omp barrier
+        ++mine;
+        leave = done + mine == steps;
+        close_first = !leave;
+        if (leave)
+          for (int t = tid; t < threads_; t += nth) close_range(t);
+      }
+#pragma omp master
+      {
+        in_region = mine;
+        serial = done + mine < steps;
+      }
+    }
+    done += in_region;
+    counters_.steps += in_region;
+    if (in_region > 0) {
+      counters_.pair_contacts = counters_.wall_contacts = 0;
+      for (const auto& s : slots_) {
+        counters_.pair_contacts += s.pair_contacts;
+        counters_.wall_contacts += s.wall_contacts;
+      }
+    }
+    if (serial) {
+      // The step whose drift asked for serial work: insertion, rebuild, then its forces.
+      insert_due();
+      double max_d2 = 0;
+      for (const auto& s : slots_) max_d2 = std::max(max_d2, s.max_d2);
+      if (need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin) rebuild();
+      compute_forces(true);
+      ++counters_.steps;
+      ++done;
+      check_accounting();
+    }
+  }
+}
+
+void DemSystem::run(std::uint64_t steps) {
+  if (rolling_ && cohesion_) run_steps<true, true>(steps);
+  else if (rolling_) run_steps<true, false>(steps);
+  else if (cohesion_) run_steps<false, true>(steps);
+  else run_steps<false, false>(steps);
 }
 
 void DemSystem::insert_due() {
@@ -217,17 +315,6 @@ void DemSystem::check_accounting() const {
   for (const auto& in : inlets_) ins -= in.inserted();
   assert(ins == 0);
 #endif
-}
-
-void DemSystem::step() {
-  if (!forces_valid_) refresh();
-  const double max_d2 = kick_drift_remove();
-  time_ += cfg_.dt;
-  insert_due();
-  if (need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin) rebuild();
-  compute_forces(true);
-  ++counters_.steps;
-  check_accounting();
 }
 
 double DemSystem::kinetic_energy() const {

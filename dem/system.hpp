@@ -6,14 +6,16 @@
 //
 // One step: half kick -> drift (+ removal at outlets) -> insertion -> list rebuild if a
 // particle moved more than skin/2 or particles were inserted -> contact forces -> half kick.
-// The kicks are fused with the drift and with the force loop: two parallel regions per step.
 // The contact kernel is instantiated for the sub-models the materials use (rolling friction,
-// cohesion), chosen once per step outside the loops.
+// cohesion), chosen once per run outside the loops.
 //
-// Threads: the half list is split into contiguous particle ranges of equal work; a thread
-// writes forces of its own range directly and queues the reactions on particles of later
-// ranges (only pairs straddling a range border, few after the spatial sort) which are added
-// after the loop: no atomics, no races.
+// Threads: the particles are split into contiguous ranges of equal work (list entries), one
+// per thread. A thread writes the forces of its own range directly and queues the reactions
+// on particles of later ranges (pairs straddling a range border, few after the spatial sort).
+// `run` keeps one parallel region over all steps that need no serial work, with two barriers
+// per step: drift (own range) | forces (reads everyone's positions) | queued reactions +
+// closing half kick of the own range, then straight on to the next step's drift. Steps with an
+// insertion or a list rebuild leave the region for that serial work. No atomics, no races.
 #include <cstdint>
 #include <vector>
 
@@ -51,8 +53,8 @@ class DemSystem {
   int add_inlet(const InsertionPatch& patch);
   int add_outlet(const OutletRegion& region);
 
-  void step();
-  void run(std::uint64_t steps) { for (std::uint64_t s = 0; s < steps; ++s) step(); }
+  void step() { run(1); }
+  void run(std::uint64_t steps);
 
   // Per-particle external loads (current particle order), held over one step; allocated on
   // first use, permuted with the particles at rebuilds, zero for new particles.
@@ -86,12 +88,29 @@ class DemSystem {
   void refresh();
 
  private:
+  // Per-range results of the phases, read by the other threads after a barrier.
+  struct alignas(64) RangeSlot {
+    double max_d2 = 0;                    // largest squared displacement since the rebuild
+    std::uint64_t parked = 0;             // removed at outlets in this step
+    std::vector<std::uint64_t> removed;   // per outlet, this step
+    std::uint64_t pair_contacts = 0, wall_contacts = 0;
+  };
+
+  template <bool Rolling, bool Cohesion> void run_steps(std::uint64_t steps);
   void rebuild();
-  // Forces, then (kick) the closing half kick in the same parallel region.
+  // Forces, then (kick) the closing half kick, in one parallel region (serial entry).
   void compute_forces(bool kick);
-  template <bool Rolling, bool Cohesion> void contact_forces(bool kick);
+  template <bool Rolling, bool Cohesion> void compute_forces_t(bool kick);
+  // Contact forces of the rows of range t (forces of the range zeroed beforehand).
+  template <bool Rolling, bool Cohesion> void force_range(int t);
+  // Opening half kick + drift + removal of range t; zeroes its force and torque. close_first:
+  // close the previous step first (close_range fused into the same pass).
+  void drift_range(int t, bool close_first);
+  void close_range(int t);   // reactions queued for range t by earlier ranges + closing half kick
+  void apply_queued(int t);  // the reactions queued for range t
   void kick_one(std::size_t i, double h, bool first);
-  double kick_drift_remove();  // opening half kick + drift + removal, one loop
+  void fold_slots();         // removal counters from the slots (after the drift)
+  bool serial_work_due(double t) const;  // insertion or rebuild needed (after the drift)
   void insert_due();
   void check_accounting() const;
   void resize_external(std::size_t n);
@@ -110,6 +129,7 @@ class DemSystem {
   std::vector<std::size_t> range_;  // thread ranges of equal work
   struct Spill { std::uint32_t j; Vec3 f, t; };
   std::vector<std::vector<Spill>> spill_;
+  std::vector<RangeSlot> slots_;
   std::vector<Vec3> ext_force_, ext_torque_, drag_vel_, drag_impulse_;
   std::vector<double> drag_coeff_;
   bool has_ext_force_ = false, has_ext_torque_ = false, has_drag_ = false;
