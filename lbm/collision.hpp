@@ -30,7 +30,7 @@ template <class Real, bool kForce>
 struct BGK {
   static constexpr bool kNeedsPi = false;
   template <class Real, bool kForce>
-  static void collide(LaneBlock<Real>& b) {
+  [[gnu::always_inline]] static void collide(LaneBlock<Real>& b) {
     static_for<0, kQ>([&](auto Q) {
       constexpr int q = Q;
 #pragma omp simd
@@ -48,7 +48,7 @@ struct BGK {
 struct TRT {
   static constexpr bool kNeedsPi = false;
   template <class Real, bool kForce>
-  static void collide(LaneBlock<Real>& b) {
+  [[gnu::always_inline]] static void collide(LaneBlock<Real>& b) {
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
       const Real om = b.omega[l];
@@ -82,7 +82,7 @@ struct TRT {
 struct Regularized {
   static constexpr bool kNeedsPi = true;
   template <class Real, bool kForce>
-  static void collide(LaneBlock<Real>& b) {
+  [[gnu::always_inline]] static void collide(LaneBlock<Real>& b) {
     static_for<0, kQ>([&](auto Q) {
       constexpr int q = Q;
       constexpr Real cx = Real(kC[q][0]), cy = Real(kC[q][1]), cz = Real(kC[q][2]);

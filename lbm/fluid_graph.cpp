@@ -22,6 +22,16 @@ long long neighbour(const LabelGrid& g, int i, int j, int k, const std::array<in
 
 }  // namespace
 
+std::size_t padded_stride(std::size_t n_fluid) {
+  const std::size_t n = (n_fluid + kLanes - 1) / kLanes * kLanes;
+  if (n < kStrideSkewMin) return n;
+  // Skew the q-stride so that n_pad = 24 (mod 512): 8 n_pad bytes = 192 (mod 4096). A stride
+  // that is a multiple of 4 KiB (any 2^k box) puts the 19 population streams (and the 18
+  // address streams) in the same L1 set and makes loads alias stores of other streams.
+  const std::size_t r = n % 512;
+  return n + (r <= 24 ? 24 - r : 512 + 24 - r);
+}
+
 FluidGraph build_fluid_graph(const LabelGrid& grid) {
   FluidGraph fg;
   if (grid.label.size() != grid.size() || grid.size() == 0)
@@ -34,7 +44,7 @@ FluidGraph build_fluid_graph(const LabelGrid& grid) {
     }
   fg.n_fluid = fg.grid_of_cell.size();
   if (fg.n_fluid == 0) throw std::invalid_argument("build_fluid_graph: no fluid voxel");
-  fg.n_pad = (fg.n_fluid + kLanes - 1) / kLanes * kLanes;
+  fg.n_pad = padded_stride(fg.n_fluid);
   if (static_cast<double>(fg.n_pad) * kQ >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
     throw std::invalid_argument("build_fluid_graph: too many fluid cells for 32-bit addresses");
 
@@ -73,6 +83,16 @@ FluidGraph build_fluid_graph(const LabelGrid& grid) {
     bc.count = static_cast<std::uint32_t>(fg.links.size()) - bc.first;
     if (bc.count) fg.boundary_cells.push_back(bc);
   }
+  const std::size_t nblocks = np / kLanes;
+  fg.block_addr.resize(18 * nblocks);
+  for (std::size_t b = 0; b < nblocks; ++b)
+    for (int q = 1; q < kQ; ++q) {
+      const std::uint32_t* a = &fg.addr[(q - 1) * np + b * kLanes];
+      bool run = true;
+      for (int l = 1; l < kLanes; ++l) run = run && a[l] == a[0] + static_cast<std::uint32_t>(l);
+      fg.block_addr[b * 18 + q - 1] = run ? a[0] : kGatherBlock;
+      fg.n_gather_dirs += run ? 0 : 1;
+    }
   return fg;
 }
 

@@ -16,6 +16,7 @@
 namespace proppant::lbm {
 
 inline constexpr int kLanes = 8;  // cells per SIMD block in the kernel
+inline constexpr std::uint32_t kGatherBlock = 0xFFFFFFFFu;
 
 struct BoundaryLink {
   std::uint8_t q;        // incoming direction: x - c_q is the patch voxel
@@ -34,10 +35,20 @@ struct FluidGraph {
   std::vector<std::uint32_t> grid_of_cell;  // n_fluid
   std::vector<std::int32_t> cell_of_grid;   // grid size, -1 for non-fluid
   std::vector<std::uint32_t> addr;          // 18 * n_pad, addr[(q-1) * n_pad + cell]
+  // Odd-step fast path: per block of kLanes cells and direction q, the address of lane 0 when
+  // the kLanes addresses of q are consecutive (interior of a box or slot: plain vector loads
+  // and stores), else kGatherBlock (the kernel gathers/scatters through addr).
+  std::vector<std::uint32_t> block_addr;    // 18 * n_pad / kLanes, block_addr[block * 18 + q - 1]
+  std::size_t n_gather_dirs = 0;            // (block, q) pairs marked kGatherBlock
   std::vector<BoundaryCell> boundary_cells;
   std::vector<BoundaryLink> links;
   int n_inlets = 0, n_outlets = 0;          // 1 + highest patch index seen
 };
+
+// Population-array stride: n_fluid rounded up to kLanes, and for grids of at least
+// kStrideSkewMin cells skewed off multiples of 4 KiB (extra inert dummy cells, < 512).
+inline constexpr std::size_t kStrideSkewMin = 16384;
+std::size_t padded_stride(std::size_t n_fluid);
 
 // Builds the graph; periodic axes wrap, a non-periodic grid edge acts as a wall.
 FluidGraph build_fluid_graph(const LabelGrid& grid);

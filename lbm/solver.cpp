@@ -53,6 +53,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   flux_.assign(g_.n_inlets + g_.n_outlets, 0.0);
   kd_.f = f_.data();
   kd_.addr = g_.addr.data();
+  kd_.block_addr = g_.block_addr.data();
   kd_.np = np;
   kd_.eps = eps_.empty() ? nullptr : eps_.data();
   kd_.force = force_.empty() ? nullptr : force_.data();
@@ -352,7 +353,7 @@ double Solver<Real>::total_mass() const {
 
 template <class Real>
 double Solver<Real>::bytes_per_cell() const {
-  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t);
+  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes;
   if (!log_gamma_.empty()) b += sizeof(Real);
   if (!eps_.empty()) b += sizeof(double);
   if (!force_.empty()) b += 3 * sizeof(double);
@@ -360,10 +361,12 @@ double Solver<Real>::bytes_per_cell() const {
 }
 
 // Average over an even and an odd step: both read and write 19 populations; the odd step also
-// reads the 18 addresses; fields are read (gamma also written) every step.
+// reads the block table (18 addresses per block) and, for the (block, q) pairs that gather, the
+// per-cell addresses; fields are read (gamma also written) every step.
 template <class Real>
 double Solver<Real>::bytes_per_update() const {
-  double b = 2.0 * kQ * sizeof(Real) + 0.5 * 18 * sizeof(std::uint32_t);
+  const double gathered = static_cast<double>(g_.n_gather_dirs) * kLanes / g_.n_pad;  // per cell
+  double b = 2.0 * kQ * sizeof(Real) + 0.5 * sizeof(std::uint32_t) * (18.0 / kLanes + gathered);
   if (!log_gamma_.empty()) b += 2 * sizeof(Real);
   if (!eps_.empty()) b += sizeof(double);
   if (!force_.empty()) b += 3 * sizeof(double);

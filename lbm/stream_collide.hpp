@@ -25,6 +25,7 @@ template <class Real>
 struct KernelData {
   Real* f = nullptr;
   const std::uint32_t* addr = nullptr;
+  const std::uint32_t* block_addr = nullptr;  // FluidGraph::block_addr (odd-step fast path)
   std::size_t np = 0;
   const double* eps = nullptr;    // n_pad (kEps)
   const double* force = nullptr;  // 3 * n_pad, SoA fx | fy | fz (ForceMode::Field)
@@ -45,6 +46,7 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
   const std::size_t np = d.np;
   Real* __restrict f = d.f;
   const std::uint32_t* __restrict addr = d.addr;
+  const std::uint32_t* __restrict block_addr = d.block_addr;
   LaneBlock<Real> b;
   for (std::size_t c0 = begin; c0 < end; c0 += kLanes) {
     // Load (stream on odd steps).
@@ -56,9 +58,16 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
     } else {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
+      const std::uint32_t* ba = block_addr + c0 / kLanes * 18;
       static_for<1, kQ>([&](auto Q) {
+        if (const std::uint32_t base = ba[Q - 1]; base != kGatherBlock) {
+          const Real* src = f + base;  // pointer first: `base + l` in 32 bits could wrap
 #pragma omp simd
-        for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[addr[(Q - 1) * np + c0 + l]];
+          for (int l = 0; l < kLanes; ++l) b.f[Q][l] = src[l];
+        } else {
+#pragma omp simd
+          for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[addr[(Q - 1) * np + c0 + l]];
+        }
       });
     }
     // Moments, force, velocity u = (sum f c + F/2) / rho.
@@ -185,9 +194,17 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
     } else {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) f[c0 + l] = b.f[0][l];
+      const std::uint32_t* ba = block_addr + c0 / kLanes * 18;
       static_for<1, kQ>([&](auto Q) {
+        constexpr int o = opposite(Q);
+        if (const std::uint32_t base = ba[o - 1]; base != kGatherBlock) {
+          Real* dst = f + base;
 #pragma omp simd
-        for (int l = 0; l < kLanes; ++l) f[addr[(opposite(Q) - 1) * np + c0 + l]] = b.f[Q][l];
+          for (int l = 0; l < kLanes; ++l) dst[l] = b.f[Q][l];
+        } else {
+#pragma omp simd
+          for (int l = 0; l < kLanes; ++l) f[addr[(o - 1) * np + c0 + l]] = b.f[Q][l];
+        }
       });
     }
   }
