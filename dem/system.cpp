@@ -16,6 +16,7 @@ DemSystem::DemSystem(MaterialTable materials, WallSet walls, DemConfig config)
   spill_.resize(threads_);
   slots_.resize(threads_);
   range_.assign(threads_ + 1, 0);
+  drift_ranges_.assign(threads_ + 1, 0);
 }
 
 std::size_t DemSystem::add_particle(const Vec3& x, const Vec3& v, double radius, int material,
@@ -120,16 +121,31 @@ void DemSystem::rebuild() {
   restore_pair_contacts(saved_pairs, old_to_new, pairs_);
   restore_wall_contacts(saved_walls, old_to_new, wall_contacts_);
   pos_at_rebuild_ = pd_.pos;
-  // 6. Thread ranges of equal work (list entries + a constant per particle).
+  // 6. Thread ranges. Forces: equal estimated work: a constant per particle, the list entries
+  // and wall candidates, and the pairs touching now, which cost far more than a distance check.
+  // Drift: equal particle counts (uniform cost). Any split works for the drift, as it runs
+  // after the barrier that completes all forces.
   const std::size_t n = pd_.size();
+  constexpr double kTouching = 12, kWall = 4, kParticle = 4;
+  std::vector<double> work(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    double w = kParticle + (pairs_.offset[i + 1] - pairs_.offset[i]) +
+               kWall * (wall_contacts_.offset[i + 1] - wall_contacts_.offset[i]);
+    for (std::uint32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
+      const std::uint32_t j = pairs_.partner[k];
+      const double rs = pd_.radius[i] + pd_.radius[j];
+      if (norm2(pd_.pos[j] - pd_.pos[i]) < rs * rs) w += kTouching;
+    }
+    work[i + 1] = work[i] + w;
+  }
   range_.assign(threads_ + 1, n);
-  range_[0] = 0;
-  const double total = static_cast<double>(pairs_.offset[n] + wall_contacts_.offset[n] + 2 * n);
+  drift_ranges_.assign(threads_ + 1, n);
+  range_[0] = drift_ranges_[0] = 0;
   std::size_t i = 0;
   for (int t = 1; t < threads_; ++t) {
-    const double target = total * t / threads_;
-    while (i < n && static_cast<double>(pairs_.offset[i] + wall_contacts_.offset[i] + 2 * i) < target) ++i;
+    while (i < n && work[i] < work[n] * t / threads_) ++i;
     range_[t] = i;
+    drift_ranges_[t] = n * t / threads_;
   }
   ++counters_.rebuilds;
   need_rebuild_ = false;
@@ -159,8 +175,7 @@ inline void DemSystem::kick_one(std::size_t i, double h, bool first) {
   pd_.omega[i] += dw;
 }
 
-void DemSystem::apply_queued(int t) {
-  const std::size_t b = range_[t], e = range_[t + 1];
+void DemSystem::apply_queued(std::size_t b, std::size_t e) {
   for (const auto& spill : spill_)
     for (const auto& s : spill)
       if (s.j >= b && s.j < e) {
@@ -170,7 +185,7 @@ void DemSystem::apply_queued(int t) {
 }
 
 void DemSystem::close_range(int t) {
-  apply_queued(t);
+  apply_queued(range_[t], range_[t + 1]);
   const double h = 0.5 * cfg_.dt;
   for (std::size_t i = range_[t]; i < range_[t + 1]; ++i)
     if (pd_.inv_mass[i] != 0) kick_one(i, h, false);
@@ -179,14 +194,15 @@ void DemSystem::close_range(int t) {
 void DemSystem::drift_range(int t, bool close_first) {
   // close_first: the closing half kick of the previous step (after its queued reactions) in
   // the same pass; both half kicks use the same forces, so this equals close_range + drift.
-  if (close_first) apply_queued(t);
+  const std::size_t b = drift_ranges_[t], e = drift_ranges_[t + 1];
+  if (close_first) apply_queued(b, e);
   const double dt = cfg_.dt, h = 0.5 * dt;
   const int no = static_cast<int>(outlets_.size());
   RangeSlot& slot = slots_[t];
   slot.removed.assign(no, 0);
   slot.parked = 0;
   double max_d2 = 0;
-  for (std::size_t i = range_[t]; i < range_[t + 1]; ++i) {
+  for (std::size_t i = b; i < e; ++i) {
     if (pd_.inv_mass[i] != 0) {  // not fixed or parked
       if (close_first) kick_one(i, h, false);
       kick_one(i, h, true);

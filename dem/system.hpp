@@ -9,12 +9,12 @@
 // The contact kernel is instantiated for the sub-models the materials use (rolling friction,
 // cohesion), chosen once per run outside the loops.
 //
-// Threads: the particles are split into contiguous ranges of equal work (list entries), one
-// per thread. A thread writes the forces of its own range directly and queues the reactions
+// Threads: the particles are split into contiguous ranges of equal estimated work, one per
+// thread. A thread writes the forces of its own range directly and queues the reactions
 // on particles of later ranges (pairs straddling a range border, few after the spatial sort).
 // `run` keeps one parallel region over all steps that need no serial work, with two barriers
-// per step: drift (own range) | forces (reads everyone's positions) | queued reactions +
-// closing half kick of the own range, then straight on to the next step's drift. Steps with an
+// per step: drift | forces (reads everyone's positions) | queued reactions + closing half kick
+// fused with the next step's drift (ranges of equal particle count for these). Steps with an
 // insertion or a list rebuild leave the region for that serial work. No atomics, no races.
 #include <cstdint>
 #include <vector>
@@ -107,7 +107,7 @@ class DemSystem {
   // close the previous step first (close_range fused into the same pass).
   void drift_range(int t, bool close_first);
   void close_range(int t);   // reactions queued for range t by earlier ranges + closing half kick
-  void apply_queued(int t);  // the reactions queued for range t
+  void apply_queued(std::size_t b, std::size_t e);  // queued reactions on particles [b, e)
   void kick_one(std::size_t i, double h, bool first);
   void fold_slots();         // removal counters from the slots (after the drift)
   bool serial_work_due(double t) const;  // insertion or rebuild needed (after the drift)
@@ -126,7 +126,8 @@ class DemSystem {
   WallList wall_contacts_;
   CellGrid grid_;
   std::vector<Vec3> pos_at_rebuild_;
-  std::vector<std::size_t> range_;  // thread ranges of equal work
+  std::vector<std::size_t> range_;         // force ranges (one per thread) of equal work
+  std::vector<std::size_t> drift_ranges_;  // drift ranges of equal particle count
   struct Spill { std::uint32_t j; Vec3 f, t; };
   std::vector<std::vector<Spill>> spill_;
   std::vector<RangeSlot> slots_;

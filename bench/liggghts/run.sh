@@ -25,9 +25,12 @@ proppant=${PROPPANT:-$top/build/proppant}
 if ! command -v liggghts >/dev/null 2>&1; then
   echo "run.sh: installing the Debian liggghts package"
   export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q && apt-get install -y -q liggghts
+  # --no-install-recommends: the recommended paraview conflicts with python3-vtk9 and would
+  # remove libvtk9-dev.
+  apt-get update -q && apt-get install -y -q --no-install-recommends liggghts
 fi
 work=$(mktemp -d)
+load0=$(cut -d' ' -f1-3 /proc/loadavg)
 trap 'rm -rf "$work"' EXIT
 
 # On a shared machine spinning waits are ruinous (a spinning thread burns the slice its
@@ -47,9 +50,10 @@ for np in 1 2; do
      -var mu 0.1 -var mur 0.01 -var dumpfile "$work/bench_$np.dump" > /dev/null)
 done
 
-python3 - "$work" "$particles" "$steps" <<'PY'
+python3 - "$work" "$particles" "$steps" "$load0" "$(cut -d' ' -f1-3 /proc/loadavg)" <<'PY'
 import json, re, sys
 work, n, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+print(f"load average (1, 5, 15 min): {sys.argv[4]} before, {sys.argv[5]} after (2 cores)")
 ours = {r["threads"]: r["value"] for r in json.load(open(f"{work}/ours.json"))
         if r["unit"] == "particle-steps/s"}
 mem = [r["value"] for r in json.load(open(f"{work}/ours.json")) if r["unit"] == "bytes/particle"]
