@@ -29,7 +29,8 @@ struct PourSpec {
 
 struct SlotScene {
   double length = 0.2, aperture = 0.008, height = 0.1;  // m
-  double diameter = 0.65e-3;                            // m
+  double diameter = 0.65e-3;                            // m (of a parcel if coarse_grain > 1)
+  double coarse_grain = 1;    // parcels of `diameter` stand for particles of diameter / coarse_grain
   std::size_t particles = 20000;
   double spacing = 1.05;      // lattice spacing / d
   double jitter = 0.02;       // random offset amplitude / d

@@ -58,17 +58,24 @@ BedMeasure measure_bed(const std::vector<Vec3>& x, const std::vector<double>& r,
   return m;
 }
 
-HeapMeasure measure_heap(const std::vector<Vec3>& x, const std::vector<double>& r,
-                         const SlotScene& s) {
-  const double bin = 2e-3;
-  const int nb = static_cast<int>(s.length / bin);
+std::vector<double> heap_profile(const std::vector<Vec3>& x, const std::vector<double>& r,
+                                 const SlotScene& s) {
+  const int nb = static_cast<int>(s.length / kHeapBin);
   std::vector<double> h(nb, 0);
   for (std::size_t i = 0; i < x.size(); ++i) {
-    const int b = std::clamp(static_cast<int>(x[i].x / bin), 0, nb - 1);
+    const int b = std::clamp(static_cast<int>(x[i].x / kHeapBin), 0, nb - 1);
     h[b] = std::max(h[b], x[i].z + r[i]);
   }
   const double floor_z = floor_height(s);
   for (auto& v : h) v = std::max(0.0, v - floor_z);
+  return h;
+}
+
+HeapMeasure measure_heap(const std::vector<Vec3>& x, const std::vector<double>& r,
+                         const SlotScene& s) {
+  const double bin = kHeapBin;
+  const std::vector<double> h = heap_profile(x, r, s);
+  const int nb = static_cast<int>(h.size());
   HeapMeasure m;
   const int peak = static_cast<int>(std::max_element(h.begin(), h.end()) - h.begin());
   m.peak = h[peak];
@@ -136,6 +143,7 @@ SlotScene variant_scene(SlotVariant v, std::size_t particles, double coarse_grai
   s.seed = 11;
   s.rough_diameter = s.diameter;  // the floor's roughness is geometry: not coarse-grained
   s.diameter *= coarse_grain;
+  s.coarse_grain = coarse_grain;
   if (v == SlotVariant::cg_bed) s.length = 0.05;
   if (is_pour(v)) {
     s.particles = 0;
@@ -193,8 +201,12 @@ SlotRun run_slot_variant(SlotVariant v, std::size_t particles, int threads, doub
   run.kinetic_energy = sys.kinetic_energy();
   run.steps = sys.counters().steps;
   run.dt = cfg.dt;
-  if (is_bed(v)) run.bed = measure_bed(x, r, s);
-  else run.heap = measure_heap(x, r, s);
+  if (is_bed(v)) {
+    run.bed = measure_bed(x, r, s);
+  } else {
+    run.heap = measure_heap(x, r, s);
+    run.profile = heap_profile(x, r, s);
+  }
   return run;
 }
 

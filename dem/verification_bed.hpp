@@ -33,6 +33,10 @@ struct HeapMeasure {
   double fit_length = 0;  // mean horizontal extent of the fitted bins of a flank, m
 };
 
+inline constexpr double kHeapBin = 2e-3;  // m
+// Height of the highest particle top above the floor in kHeapBin bins along x.
+std::vector<double> heap_profile(const std::vector<Vec3>& x, const std::vector<double>& r,
+                                 const SlotScene& s);
 BedMeasure measure_bed(const std::vector<Vec3>& x, const std::vector<double>& r,
                        const SlotScene& s);
 HeapMeasure measure_heap(const std::vector<Vec3>& x, const std::vector<double>& r,
@@ -63,6 +67,7 @@ struct SlotRun {
   std::size_t particles = 0;
   std::uint64_t steps = 0;
   double dt = 0;
+  std::vector<double> profile;  // heap_profile of the final state (heaps only)
 };
 SlotRun run_slot_variant(SlotVariant v, std::size_t particles, int threads, double coarse_grain = 1);
 

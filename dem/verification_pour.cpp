@@ -38,7 +38,8 @@ InsertionPatch pour_patch(const SlotScene& s, double dt, double top, int k) {
   ip.hi = {0.5 * (s.length + s.pour.patch_width), s.aperture, 0};
   ip.velocity = {0, 0, -s.pour.speed};
   ip.rate = s.pour.rate;
-  ip.sizes = SizeDistribution::monodisperse(s.diameter);
+  ip.sizes = SizeDistribution::monodisperse(s.diameter / s.coarse_grain);
+  ip.coarse_grain = s.coarse_grain;  // parcels of s.diameter
   ip.period = q.period_steps * dt;
   ip.seed = s.seed * 7919 + static_cast<std::uint64_t>(k);
   return ip;

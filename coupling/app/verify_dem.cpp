@@ -4,6 +4,7 @@
 // sliding), and, in full mode only, the settled bed and poured heap in the thesis slot
 // (dem/verification_bed.cpp). Results are discussed in docs/verification_dem.md.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -144,13 +145,15 @@ struct LiggghtsComparison {
     const auto it = lig.find(scene + " " + metric);
     return it == lig.end() ? std::nullopt : std::optional<double>(it->second);
   }
-  // Relative difference against tol (or absolute difference if `absolute`); tol = NaN: reported only.
+  // Relative difference against tol (or absolute difference if `absolute`); tol = NaN: reported
+  // only. `lig_scene` names the LIGGGHTS result (default: the same scene).
   void compare(const std::string& problem, const std::string& scene, const std::string& metric,
-               double ours, double tol, double wall, bool absolute = false) {
+               double ours, double tol, double wall, bool absolute = false, std::string lig_scene = {}) {
+    if (lig_scene.empty()) lig_scene = scene;
     out.push_back(info(problem, scene + " proppant", metric, ours, wall));
-    const auto l = find(scene, metric);
+    const auto l = find(lig_scene, metric);
     if (!l) return;
-    out.push_back(info(problem, scene + " LIGGGHTS", metric, *l, 0));
+    out.push_back(info(problem, lig_scene + " LIGGGHTS", metric, *l, 0));
     const std::string m = metric + (absolute ? "_abs_diff" : "_rel_diff");
     const double d = absolute ? std::abs(ours - *l) : std::abs(ours / *l - 1);
     out.push_back(std::isnan(tol) ? info(problem, scene + " vs LIGGGHTS", m, d, wall)
@@ -173,6 +176,15 @@ std::vector<VerifyRecord> slot_settled_bed(const VerifyOptions& o) {
 
 constexpr std::size_t kPourParticles = 6000;
 
+// PROPPANT_HEAP_PROFILES=DIR: the final heap surface (x, height in kHeapBin bins) of each pour
+// goes to DIR/<scene>.profile, for the figures of docs/verification_dem.md.
+void write_profile(const std::string& name, const std::vector<double>& h) {
+  const char* dir = std::getenv("PROPPANT_HEAP_PROFILES");
+  if (!dir || !*dir) return;
+  std::ofstream f(std::string(dir) + "/" + name + ".profile");
+  for (std::size_t b = 0; b < h.size(); ++b) f << (b + 0.5) * kHeapBin << " " << h[b] << "\n";
+}
+
 // Full mode only (about 2 minutes per scene): 6000 particles poured slowly from a patch kept
 // 4 d above the heap, thesis sand / mu_r = 0 / mu_s = 0.5 + mu_r = 0.1 (not the thesis
 // material), on the flat floor and on the floor roughened by fixed particles, vs LIGGGHTS.
@@ -188,14 +200,23 @@ std::vector<VerifyRecord> slot_poured_heap(const VerifyOptions& o) {
     SlotRun h;
     const double w = time_call([&] { h = run_slot_variant(v, kPourParticles, o.threads); });
     const std::string scene = variant_name(v);
+    write_profile(scene, h.profile);
     out.push_back(rec(p, scene + fmt(" %g poured", static_cast<double>(h.particles)), "missing_particles",
                       static_cast<double>(kPourParticles - h.particles), 0, w));
     out.push_back(info(p, scene + " proppant", "flank_fit_length/d", h.heap.fit_length / 0.65e-3, 0));
     out.push_back(info(p, scene + " proppant", "kinetic_energy_J", h.kinetic_energy, 0));
-    const auto lig_angle = c.find(scene, "angle");
+    // LIGGGHTS's cdt rolling torque between particles uses R_i R_j/(R_i+R_j), half the EDEM
+    // type A arm R_i used here; a run with the particle coefficient doubled (scenes.sh
+    // MATCH_ROLLING=1) has the same law and is the reference when present.
+    const std::string matched = scene + ":rolling-matched";
+    const std::string ref = c.find(matched, "angle") ? matched : scene;
+    if (ref != scene)
+      if (const auto as_is = c.find(scene, "angle"))
+        out.push_back(info(p, scene + " LIGGGHTS cdt as is", "angle", *as_is, 0));
+    const auto lig_angle = c.find(ref, "angle");
     const bool heap = lig_angle && *lig_angle > 5;
-    c.compare(p, scene, "angle", h.heap.angle, heap ? 3.0 : NAN, w, true);
-    c.compare(p, scene, "peak", h.heap.peak, heap ? NAN : 0.25, w);
+    c.compare(p, scene, "angle", h.heap.angle, heap ? 3.0 : NAN, w, true, ref);
+    c.compare(p, scene, "peak", h.heap.peak, heap ? NAN : 0.25, w, false, ref);
     angle[v] = h.heap.angle;
   }
   // The roughened floor holds the thesis sand's pour that the flat floor lets spread.
@@ -228,6 +249,7 @@ std::vector<VerifyRecord> coarse_graining(const VerifyOptions& o) {
       SlotRun h;
       const double w = time_call([&] { h = run_slot_variant(v, kPourParticles, o.threads, s); });
       const std::string set = std::string(variant_name(v)) + fmt(" s=%g", s) + fmt(" %g parcels", static_cast<double>(h.particles));
+      write_profile(std::string(variant_name(v)) + fmt("-s%g", s), h.profile);
       out.push_back(info(p, set, "angle", h.heap.angle, w));
       out.push_back(info(p, set, "peak", h.heap.peak, w));
       if (s == 1) { ref = h; w_ref = w; continue; }
