@@ -273,9 +273,9 @@ void add_dem_verify_problems(std::vector<VerifyProblem>& out) {
                  incline});
   out.push_back({"slot_settled_bed", "DEM (full mode only, ~15 min): settled bed in the thesis slot vs LIGGGHTS",
                  slot_settled_bed});
-  out.push_back({"slot_poured_heap", "DEM (full mode only, ~15 min): angle of repose of slow pours, flat and rough floor, vs LIGGGHTS",
+  out.push_back({"slot_poured_heap", "DEM (full mode only, ~12 min): angle of repose of slow pours, flat and rough floor, vs LIGGGHTS",
                  slot_poured_heap});
-  out.push_back({"coarse_graining", "DEM (full mode only, ~10 min): bed and heap with parcels of 1.5 d and 2 d vs 1 d",
+  out.push_back({"coarse_graining", "DEM (full mode only, ~25 min): bed and heap with parcels of 1.5 d and 2 d vs 1 d",
                  coarse_graining});
 }
 
