@@ -66,7 +66,9 @@ double power_law_profile_shape(double s_over_e, double n) {
 lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
   lbm::SolverConfig c;
   c.collision = s.lattice.collision == "bgk" ? lbm::Collision::BGK
-              : s.lattice.collision == "regularized" ? lbm::Collision::Regularized : lbm::Collision::TRT;
+              : s.lattice.collision == "regularized" ? lbm::Collision::Regularized
+              : s.lattice.collision == "recursive_regularized" ? lbm::Collision::RecursiveRegularized
+                                                               : lbm::Collision::TRT;
   c.trt_magic = s.lattice.trt_magic;
   if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
     c.power_law = true;

@@ -33,7 +33,7 @@ struct FluidSpec {
 };
 
 struct LatticeSpec {
-  std::string collision = "trt";  // "bgk", "trt", "regularized"
+  std::string collision = "trt";  // "bgk", "trt", "regularized", "recursive_regularized"
   double trt_magic = 3.0 / 16.0;
   double u_lattice_max = 0.1;
   std::optional<double> dt;         // s; else from u_lattice_max / velocity_scale

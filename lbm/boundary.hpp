@@ -3,6 +3,7 @@
 // neighbour x - c_q is a patch voxel, `bounced` is the post-collision population f*_opp(q)(x)
 // that half-way bounce-back would return; these give the incoming f_q(x, t+1) instead.
 #include "lbm/d3q19.hpp"
+#include "lbm/equilibrium.hpp"
 
 namespace proppant::lbm {
 
@@ -20,6 +21,19 @@ inline double anti_bounce_back(int q, double bounced, double rho_w, const double
   const double cu = kC[q][0] * u[0] + kC[q][1] * u[1] + kC[q][2] * u[2];
   const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
   return -bounced + 2.0 * kW[q] * rho_w * (1.0 + 4.5 * cu * cu - 1.5 * uu);
+}
+
+// Pressure outlet by non-equilibrium extrapolation (Guo, Zheng & Shi 2002, Chinese Phys. 11,
+// 366) from the cell itself: the population arriving from the outlet voxel is the equilibrium at
+// the outlet density and the cell's velocity plus the cell's own post-collision non-equilibrium
+// part in that direction, f_q = feq_q(rho_w, u) + f*_q - feq_q(rho, u), with eps the cell's
+// fluid fraction (ie = 1/eps). Anti-bounce-back reflects the cell's non-equilibrium with the sign
+// flipped and, near tau = 1/2 where it is barely damped, feeds a growing wall-edge mode
+// (docs/stability.md); this copy does not.
+inline double pressure_extrapolation(int q, double fstar_q, double rho, const double* u, double rho_w,
+                                     double ie) {
+  return equilibrium<double>(q, rho_w, u[0], u[1], u[2], ie) + fstar_q -
+         equilibrium<double>(q, rho, u[0], u[1], u[2], ie);
 }
 
 }  // namespace proppant::lbm

@@ -8,7 +8,7 @@
 
 namespace proppant::lbm {
 
-enum class Collision { BGK, TRT, Regularized };
+enum class Collision { BGK, TRT, Regularized, RecursiveRegularized };  // last: collision_recursive.hpp
 
 template <class Real>
 struct alignas(64) LaneBlock {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lbm/boundary.hpp"
+#include "lbm/collision_recursive.hpp"
 #include "lbm/equilibrium.hpp"
 
 namespace proppant::lbm {
@@ -75,7 +76,8 @@ void Solver<Real>::select_kernels() {
     switch (cfg_.collision) {
       case Collision::BGK: kernel_[odd] = select_kernel<Real, BGK>(power_law_, fm, cfg_.epsilon_field, odd); break;
       case Collision::TRT: kernel_[odd] = select_kernel<Real, TRT>(power_law_, fm, cfg_.epsilon_field, odd); break;
-      default: kernel_[odd] = select_kernel<Real, Regularized>(power_law_, fm, cfg_.epsilon_field, odd);
+      case Collision::Regularized: kernel_[odd] = select_kernel<Real, Regularized>(power_law_, fm, cfg_.epsilon_field, odd); break;
+      default: kernel_[odd] = select_kernel<Real, RecursiveRegularized>(power_law_, fm, cfg_.epsilon_field, odd);
     }
   }
 }
@@ -174,7 +176,8 @@ Vec3 Solver<Real>::cell_force(std::size_t x) const {
 
 // Inlet/outlet links, after the kernel of step t_-1 (PHYSICS.md section 2, lbm/boundary.hpp).
 // The slot q*np + x holds the bounced value f*_opp(q)(x) on both parities; it is replaced by the
-// patch condition. The cell's post-collision populations give rho and u (u = (sum f* c - F/2)/rho).
+// patch condition. The cell's post-collision populations fs give rho and u (u = (sum f* c - F/2)/rho)
+// and, for the extrapolation outlet, the non-equilibrium part.
 template <class Real>
 void Solver<Real>::apply_boundaries() {
   const std::size_t np = g_.n_pad, nb = g_.boundary_cells.size();
@@ -185,25 +188,30 @@ void Solver<Real>::apply_boundaries() {
   double* fl = flux.data();
   Real* f = f_.data();
   const std::uint32_t* addr = g_.addr.data();
+  const bool nee = cfg_.outlet == OutletScheme::NonEquilibriumExtrapolation;
 #pragma omp parallel for schedule(static) reduction(+ : fl[:nflux]) if (nb >= kParallelCells / 16)
   for (std::size_t b = 0; b < nb; ++b) {
     const auto& bc = g_.boundary_cells[b];
     const std::size_t x = bc.cell;
-    double rho = 0, m[3] = {0, 0, 0};
+    double rho = 0, m[3] = {0, 0, 0}, fs[kQ];
     for (int j = 0; j < kQ; ++j) {
       const std::size_t a = j == 0 ? x : after_odd ? addr[(opposite(j) - 1) * np + x] : opposite(j) * np + x;
       const double v = f[a];
+      fs[j] = v;
       rho += v;
       for (int c = 0; c < 3; ++c) m[c] += kC[j][c] * v;
     }
     const Vec3 F = cell_force(x);
+    const double ie = eps_.empty() ? 1.0 : 1.0 / eps_[x];
     const double u[3] = {(m[0] - 0.5 * F[0]) / rho, (m[1] - 0.5 * F[1]) / rho, (m[2] - 0.5 * F[2]) / rho};
     for (std::uint32_t l = bc.first; l < bc.first + bc.count; ++l) {
       const auto& lk = g_.links[l];
       Real& slot = f[lk.q * np + x];
       const double old = slot;
-      const double nu = lk.outlet ? anti_bounce_back(lk.q, old, outlet_rho_[lk.patch], u)
-                                  : velocity_bounce_back(lk.q, old, link_u_[l].data());
+      double nu;
+      if (!lk.outlet) nu = velocity_bounce_back(lk.q, old, link_u_[l].data());
+      else if (nee) nu = pressure_extrapolation(lk.q, fs[lk.q], rho, u, outlet_rho_[lk.patch], ie);
+      else nu = anti_bounce_back(lk.q, old, outlet_rho_[lk.patch], u);
       slot = Real(nu);
       fl[(lk.outlet ? g_.n_inlets : 0) + lk.patch] += old - nu;
     }

@@ -181,7 +181,7 @@ void run_bench(const BenchOpts& o) {
 struct StabilityOpts {
   double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30, ramp = 0.0, magic = 3.0 / 16;
   double newtonian_mu = 0;  // > 0: Newtonian fluid of this viscosity (Pa s) instead of the power law
-  std::string collision = "all", profile = "plug";
+  std::string collision = "all", profile = "plug", outlet = "extrapolation";
   int check_every = 200, threads = 0;
   bool json = false;
 };
@@ -190,12 +190,14 @@ void run_stability(const StabilityOpts& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   std::vector<std::pair<std::string, lbm::Collision>> ops;
   for (auto [name, c] : {std::pair{"bgk", lbm::Collision::BGK}, std::pair{"trt", lbm::Collision::TRT},
-                         std::pair{"regularized", lbm::Collision::Regularized}})
+                         std::pair{"regularized", lbm::Collision::Regularized},
+                         std::pair{"recursive_regularized", lbm::Collision::RecursiveRegularized}})
     if (o.collision == "all" || o.collision == name) ops.emplace_back(name, c);
   std::vector<BenchRecord> out;
   for (const auto& [name, c] : ops) {
     ThesisT t = thesis_t(o.velocity, c, o.u_lat, 1e-3);
     t.cfg.trt_magic = o.magic;
+    t.cfg.outlet = o.outlet == "abb" ? lbm::OutletScheme::AntiBounceBack : lbm::OutletScheme::NonEquilibriumExtrapolation;
     if (o.newtonian_mu > 0) {
       t.cfg.power_law = false;
       t.cfg.tau = 0.5 + 3 * o.newtonian_mu / 1000 * t.dt / (1e-3 * 1e-3);
@@ -290,8 +292,10 @@ void add_lbm_bench(CLI::App& bench) {
   st->add_option("--velocity", so->velocity, "Inlet velocity, m/s")->check(CLI::PositiveNumber);
   st->add_option("--time", so->time, "Physical time to simulate, s")->check(CLI::PositiveNumber);
   st->add_option("--u-lattice", so->u_lat, "Lattice inlet velocity (sets dt)")->check(CLI::Range(0.001, 0.3));
-  st->add_option("--collision", so->collision, "bgk, trt, regularized or all")
-      ->check(CLI::IsMember({"bgk", "trt", "regularized", "all"}));
+  st->add_option("--collision", so->collision, "bgk, trt, regularized, recursive_regularized or all")
+      ->check(CLI::IsMember({"bgk", "trt", "regularized", "recursive_regularized", "all"}));
+  st->add_option("--outlet", so->outlet, "Pressure outlet: extrapolation (non-equilibrium, default) or abb (anti-bounce-back)")
+      ->check(CLI::IsMember({"extrapolation", "abb"}));
   st->add_option("--ramp", so->ramp, "Ramp the inlet from rest over this many physical seconds")->check(CLI::NonNegativeNumber);
   st->add_option("--profile", so->profile,
                  "Inlet profile: plug, developed (power law across the aperture) or tapered (also at floor/ceiling)")

@@ -26,7 +26,7 @@ StabilityLimits stability_limits(const std::string& collision) {
   // the T at every tau_min - 1/2 tried up to 1.3e-2 and ran a straight slot with a plug inlet at
   // tau = 0.6. The thesis floor (tau_min - 1/2 = 6.4e-4 at 8 cells) is below all three: such
   // scenes are refused unless --force.
-  if (collision == "regularized") return {6e-3, 0.3};
+  if (collision == "regularized" || collision == "recursive_regularized") return {6e-3, 0.3};
   return {0.1, 0.3};
 }
 

@@ -17,7 +17,7 @@ namespace {
 using lbm::Collision;
 
 const char* op_name(Collision c) {
-  return c == Collision::BGK ? "bgk" : c == Collision::TRT ? "trt" : "regularized";
+  return c == Collision::BGK ? "bgk" : c == Collision::TRT ? "trt" : c == Collision::Regularized ? "regularized" : "recursive_regularized";
 }
 
 std::string fmt(const char* f, double a) {
@@ -101,12 +101,15 @@ std::vector<VerifyRecord> run_poiseuille(const VerifyOptions& o) {
       {"n=1", 1.0, 0.0, 1e30, Collision::BGK},
       {"n=1", 1.0, 0.0, 1e30, Collision::TRT},
       {"n=1", 1.0, 0.0, 1e30, Collision::Regularized},
+      {"n=1", 1.0, 0.0, 1e30, Collision::RecursiveRegularized},
       {"n=0.727 clamp inactive", 0.727, 1e-3, 100.0, Collision::BGK},
       {"n=0.727 clamp inactive", 0.727, 1e-3, 100.0, Collision::TRT},
       {"n=0.727 clamp inactive", 0.727, 1e-3, 100.0, Collision::Regularized},
+      {"n=0.727 clamp inactive", 0.727, 1e-3, 100.0, Collision::RecursiveRegularized},
       {"n=0.727 clamp active", 0.727, 1.1, 2.0, Collision::BGK},
       {"n=0.727 clamp active", 0.727, 1.1, 2.0, Collision::TRT},
       {"n=0.727 clamp active", 0.727, 1.1, 2.0, Collision::Regularized},
+      {"n=0.727 clamp active", 0.727, 1.1, 2.0, Collision::RecursiveRegularized},
   };
   const std::vector<int> Ns = o.quick ? std::vector<int>{4, 8} : std::vector<int>{4, 8, 16, 32};
   std::vector<VerifyRecord> out;
@@ -169,7 +172,7 @@ std::vector<VerifyRecord> run_shear_wave(const VerifyOptions& o) {
   // The decay rate carries an O(k^2) lattice error: 1 % is required from N = 64 on, with the
   // bound scaled as 1/N^2 below that.
   const std::vector<int> Ns = o.quick ? std::vector<int>{64} : std::vector<int>{16, 32, 64, 128};
-  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized})
+  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized, Collision::RecursiveRegularized})
     for (double tau : {0.51, 0.8, 1.5})
       for (int N : Ns) {
         double nu_m = 0;
@@ -187,7 +190,7 @@ std::vector<VerifyRecord> run_shear_wave(const VerifyOptions& o) {
 std::vector<VerifyRecord> run_mass(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   const int N = o.quick ? 10 : 24, steps = o.quick ? 200 : 2000;
-  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized})
+  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized, Collision::RecursiveRegularized})
     for (bool pl : {false, true}) {
       lbm::LabelGrid g({N, N, N}, 1.0, lbm::kSolid);
       for (int k = 1; k < N - 1; ++k)

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "lbm/collision.hpp"
+#include "lbm/collision_recursive.hpp"
 
 using namespace proppant::lbm;
 
@@ -77,6 +78,8 @@ TEST_CASE("collision: BGK, TRT and regularized conserve mass and add F to moment
   check_conservation<TRT, true>();
   check_conservation<Regularized, false>();
   check_conservation<Regularized, true>();
+  check_conservation<RecursiveRegularized, false>();
+  check_conservation<RecursiveRegularized, true>();
 }
 
 TEST_CASE("collision: TRT with omega- = omega+ is BGK") {
@@ -106,4 +109,52 @@ TEST_CASE("collision: regularized equals BGK when f - feq is purely second order
   Regularized::collide<double, false>(b);
   for (int q = 0; q < kQ; ++q)
     for (int l = 0; l < kLanes; ++l) CHECK(a.f[q][l] == doctest::Approx(b.f[q][l]).epsilon(1e-13));
+}
+
+namespace {
+// Second moments sum_q f_q c_qa c_qb of every lane, and the D3Q19 third moment sum f cx cx cy.
+void moments(const LaneBlock<double>& b, double pi[6][kLanes], double m3[kLanes]) {
+  for (int l = 0; l < kLanes; ++l) {
+    m3[l] = 0;
+    for (int m = 0; m < 6; ++m) pi[m][l] = 0;
+    for (int q = 0; q < kQ; ++q) {
+      for (int m = 0; m < 6; ++m) pi[m][l] += kC[q][kPiA[m]] * kC[q][kPiB[m]] * b.f[q][l];
+      m3[l] += kC[q][0] * kC[q][0] * kC[q][1] * b.f[q][l];
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("collision: recursive regularized keeps the regularized second moment, changes the third") {
+  LaneBlock<double> a = make_block(true, 11);
+  LaneBlock<double> b = a;
+  Regularized::collide<double, true>(a);
+  RecursiveRegularized::collide<double, true>(b);
+  double pa[6][kLanes], pb[6][kLanes], ma[kLanes], mb[kLanes];
+  moments(a, pa, ma);
+  moments(b, pb, mb);
+  for (int l = 0; l < kLanes; ++l) {
+    for (int m = 0; m < 6; ++m) CHECK(pb[m][l] == doctest::Approx(pa[m][l]).epsilon(1e-13));
+    // Third order: rho ux^2 uy + (1 - omega)(2 ux Pi_xy + uy Pi_xx) (Malaspinas 2015), absent
+    // from the projected operator beyond what its second-order equilibrium carries.
+    const double w1 = 1 - b.omega[l];
+    const double ux = b.ux[l], uy = b.uy[l], uz = b.uz[l], r = b.rho[l];
+    const double a_xxy = r * ux * ux * uy + w1 * (2 * ux * b.pi[3][l] + uy * b.pi[0][l]);
+    const double a_zzy = r * uz * uz * uy + w1 * (2 * uz * b.pi[5][l] + uy * b.pi[2][l]);
+    // sum f H_xxy with H_xxy = cx^2 cy - c_s^2 cy. On D3Q19 H_xxy and H_yzz are not orthogonal
+    // (sum w H_xxy H_yzz = -1/27 against the norm 2/27), so the moment is a_xxy - a_yzz / 2.
+    double jy = 0;
+    for (int q = 0; q < kQ; ++q) jy += kC[q][1] * b.f[q][l];
+    CHECK(mb[l] - jy / 3.0 == doctest::Approx(a_xxy - 0.5 * a_zzy).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("collision: recursive regularized equals regularized at rest") {
+  LaneBlock<double> a = make_block(false, 13);
+  for (int l = 0; l < kLanes; ++l) a.ux[l] = a.uy[l] = a.uz[l] = 0;  // third-order terms vanish
+  LaneBlock<double> b = a;
+  Regularized::collide<double, false>(a);
+  RecursiveRegularized::collide<double, false>(b);
+  for (int q = 0; q < kQ; ++q)
+    for (int l = 0; l < kLanes; ++l) CHECK(b.f[q][l] == doctest::Approx(a.f[q][l]).epsilon(1e-14));
 }

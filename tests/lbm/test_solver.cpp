@@ -116,9 +116,13 @@ TEST_CASE("solver: velocity inlet and pressure outlet carry the prescribed mass 
     g.at(0, j, 0) = inlet_label(0);
     g.at(31, j, 0) = outlet_label(0);
   }
-  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized}) {
+  for (Collision c : {Collision::BGK, Collision::TRT, Collision::Regularized, Collision::RecursiveRegularized})
+  for (OutletScheme outlet : {OutletScheme::NonEquilibriumExtrapolation, OutletScheme::AntiBounceBack}) {
+    CAPTURE(static_cast<int>(c));
+    CAPTURE(static_cast<int>(outlet));
     SolverConfig cfg;
     cfg.collision = c;
+    cfg.outlet = outlet;
     cfg.tau = 0.8;
     Solver<double> s(g, cfg);
     REQUIRE(s.num_inlets() == 1);
@@ -131,11 +135,13 @@ TEST_CASE("solver: velocity inlet and pressure outlet carry the prescribed mass 
     const double q_in = 0.02 * (4 - 2.0 / 6);
     CHECK(-s.inlet_flux(0) == doctest::Approx(q_in).epsilon(1e-12));
     CHECK(s.outlet_flux(0) == doctest::Approx(q_in).epsilon(1e-6));
-    // Density next to the outlet relaxes to the outlet's, upstream it is higher (pressure drop).
-    const double rho_out = s.cell_state(s.cell_of(g.index(30, 2, 0))).rho;
+    // Upstream the density is higher (pressure drop); next to the outlet it is the outlet's to
+    // within one cell's drop: anti-bounce-back imposes it at the half-way face, extrapolation at
+    // the outlet voxel's centre, each to first order in the local non-uniformity.
+    const double r30 = s.cell_state(s.cell_of(g.index(30, 2, 0))).rho;
     const double rho_in = s.cell_state(s.cell_of(g.index(1, 2, 0))).rho;
-    CHECK(std::abs(rho_out - 1.0) < 2e-3);
-    CHECK(rho_in > rho_out);
+    CHECK(rho_in > r30);
+    CHECK(std::abs(r30 - 1.0) < (rho_in - r30) / 29);
     CHECK(s.check().ok);
   }
 }
