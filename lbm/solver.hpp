@@ -27,13 +27,14 @@ namespace proppant::lbm {
 
 using Vec3 = std::array<double, 3>;
 
-// Pressure outlets: non-equilibrium extrapolation (default; the stable one near tau = 1/2, see
-// docs/stability.md) or anti-bounce-back (lbm/boundary.hpp).
+// Pressure outlets: non-equilibrium extrapolation (survives the straight-slot case where
+// anti-bounce-back diverges, docs/stability.md; used by bench lbm-stability) or anti-bounce-back
+// (the default: the quickstart case diverged at 0.74 s with extrapolation and runs with it).
 enum class OutletScheme { NonEquilibriumExtrapolation, AntiBounceBack };
 
 struct SolverConfig {
   Collision collision = Collision::TRT;
-  OutletScheme outlet = OutletScheme::NonEquilibriumExtrapolation;
+  OutletScheme outlet = OutletScheme::AntiBounceBack;
   double trt_magic = 3.0 / 16;        // TRT Lambda
   double tau = 0.8;                   // Newtonian relaxation time (ignored with power_law)
   bool power_law = false;             // n == 1 is run as Newtonian with tau = 1/2 + 3 k
