@@ -135,13 +135,15 @@ TEST_CASE("solver: velocity inlet and pressure outlet carry the prescribed mass 
     const double q_in = 0.02 * (4 - 2.0 / 6);
     CHECK(-s.inlet_flux(0) == doctest::Approx(q_in).epsilon(1e-12));
     CHECK(s.outlet_flux(0) == doctest::Approx(q_in).epsilon(1e-6));
-    // Upstream the density is higher (pressure drop); next to the outlet it is the outlet's to
-    // within one cell's drop: anti-bounce-back imposes it at the half-way face, extrapolation at
-    // the outlet voxel's centre, each to first order in the local non-uniformity.
+    // Upstream the density is higher (pressure drop). Anti-bounce-back imposes the outlet density
+    // at the half-way face, so the last cell holds it to 2e-3 (the bound this test always had);
+    // extrapolation imposes it at the outlet voxel's centre, one cell further, so the last cell
+    // sits above it by at most one cell's pressure drop (mean drop (rho_in - r30) / 29).
     const double r30 = s.cell_state(s.cell_of(g.index(30, 2, 0))).rho;
     const double rho_in = s.cell_state(s.cell_of(g.index(1, 2, 0))).rho;
     CHECK(rho_in > r30);
-    CHECK(std::abs(r30 - 1.0) < (rho_in - r30) / 29);
+    if (outlet == OutletScheme::AntiBounceBack) CHECK(std::abs(r30 - 1.0) < 2e-3);
+    else CHECK(std::abs(r30 - 1.0) < (rho_in - r30) / 29);
     CHECK(s.check().ok);
   }
 }
