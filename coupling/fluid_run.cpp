@@ -70,6 +70,7 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
               : s.lattice.collision == "recursive_regularized" ? lbm::Collision::RecursiveRegularized
                                                                : lbm::Collision::TRT;
   c.trt_magic = s.lattice.trt_magic;
+  c.smagorinsky = s.lattice.smagorinsky;
   if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
     c.power_law = true;
     c.power_law_params.k = u.consistency_to_lattice(s.fluid.consistency, s.fluid.flow_index);

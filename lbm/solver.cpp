@@ -30,13 +30,23 @@ std::string Diagnosis::message() const {
 template <class Real>
 Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
     : grid_(grid), cfg_(cfg), g_(build_fluid_graph(grid)) {
+  if (!(cfg.smagorinsky >= 0 && cfg.smagorinsky <= 1))
+    throw std::invalid_argument("lbm::Solver: Smagorinsky constant must lie in [0, 1]");
+  smagorinsky_ = cfg.smagorinsky > 0;
   power_law_ = cfg.power_law && cfg.power_law_params.n != 1.0;
   if (cfg.power_law && !power_law_)
     tau_ = 0.5 + 3.0 * std::clamp(cfg.power_law_params.k, cfg.power_law_params.nu_min,
                                   cfg.power_law_params.nu_max);
   else
     tau_ = cfg.tau;
-  if (power_law_) {
+  if (smagorinsky_ && !power_law_) {
+    // A Newtonian fluid under the closure runs the power-law kernel with both clamps at its one
+    // viscosity: tau_0 is then the clamp value on both branches, no Newton step matters.
+    if (!(tau_ > 0.5)) throw std::invalid_argument("lbm::Solver: tau must exceed 1/2");
+    const double nu = (tau_ - 0.5) / 3.0;
+    pl_ = PowerLaw(PowerLawParams{nu, 1.0, nu, nu});
+    power_law_ = true;
+  } else if (power_law_) {
     const auto& p = cfg.power_law_params;
     if (!(p.k > 0) || !(p.n > 0) || !(p.nu_min <= p.nu_max))
       throw std::invalid_argument("lbm::Solver: power law needs k > 0, n > 0, nu_min <= nu_max");
@@ -63,6 +73,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   kd_.omega = 1.0 / tau_;
   kd_.omega_minus = 1.0 / (0.5 + cfg.trt_magic / (tau_ - 0.5));
   kd_.pl = &pl_;
+  kd_.smagorinsky_c2 = cfg.smagorinsky * cfg.smagorinsky;
   select_kernels();
   initialize_uniform();
 }
@@ -72,12 +83,15 @@ void Solver<Real>::select_kernels() {
   for (int a = 0; a < 3; ++a) kd_.fconst[a] = cfg_.body_force[a];
   const bool any_const = cfg_.body_force[0] != 0 || cfg_.body_force[1] != 0 || cfg_.body_force[2] != 0;
   const ForceMode fm = cfg_.force_field ? ForceMode::Field : any_const ? ForceMode::Constant : ForceMode::None;
+  const Viscosity v = smagorinsky_ ? Viscosity::PowerLawSmagorinsky
+                     : power_law_  ? Viscosity::PowerLaw
+                                   : Viscosity::Newtonian;
   for (int odd = 0; odd < 2; ++odd) {
     switch (cfg_.collision) {
-      case Collision::BGK: kernel_[odd] = select_kernel<Real, BGK>(power_law_, fm, cfg_.epsilon_field, odd); break;
-      case Collision::TRT: kernel_[odd] = select_kernel<Real, TRT>(power_law_, fm, cfg_.epsilon_field, odd); break;
-      case Collision::Regularized: kernel_[odd] = select_kernel<Real, Regularized>(power_law_, fm, cfg_.epsilon_field, odd); break;
-      default: kernel_[odd] = select_kernel<Real, RecursiveRegularized>(power_law_, fm, cfg_.epsilon_field, odd);
+      case Collision::BGK: kernel_[odd] = select_kernel<Real, BGK>(v, fm, cfg_.epsilon_field, odd); break;
+      case Collision::TRT: kernel_[odd] = select_kernel<Real, TRT>(v, fm, cfg_.epsilon_field, odd); break;
+      case Collision::Regularized: kernel_[odd] = select_kernel<Real, Regularized>(v, fm, cfg_.epsilon_field, odd); break;
+      default: kernel_[odd] = select_kernel<Real, RecursiveRegularized>(v, fm, cfg_.epsilon_field, odd);
     }
   }
 }
@@ -253,6 +267,10 @@ CellState Solver<Real>::state_from(std::size_t x, const double* f) const {
   const double A = 3.0 / std::sqrt(2.0) * std::sqrt(P2) / s.rho;
   if (power_law_) {
     s.shear_rate = pl_.shear_rate(A, std::exp(double(log_gamma_[x])), s.tau);
+    if (smagorinsky_) {  // as the kernel: total tau from the molecular one (lbm/smagorinsky.hpp)
+      s.tau = smagorinsky_tau(s.tau, A, kd_.smagorinsky_c2);
+      s.shear_rate = A / s.tau;
+    }
   } else {
     s.tau = tau_;
     s.shear_rate = A / tau_;

@@ -38,6 +38,8 @@ struct SolverConfig {
   double trt_magic = 3.0 / 16;        // TRT Lambda
   double tau = 0.8;                   // Newtonian relaxation time (ignored with power_law)
   bool power_law = false;             // n == 1 is run as Newtonian with tau = 1/2 + 3 k
+  // Smagorinsky constant C_s (lbm/smagorinsky.hpp); 0 = no closure and no closure code.
+  double smagorinsky = 0;
   PowerLawParams power_law_params;
   Vec3 body_force{0, 0, 0};           // constant body-force density (verification)
   bool epsilon_field = false;         // allocate and use a per-cell fluid fraction
@@ -135,7 +137,8 @@ class Solver {
   LabelGrid grid_;
   SolverConfig cfg_;
   FluidGraph g_;
-  bool power_law_ = false;
+  bool power_law_ = false;   // the kernel solves for tau per cell (power law and/or closure)
+  bool smagorinsky_ = false;
   PowerLaw pl_;
   double tau_ = 0.8;
   std::vector<Real> f_;        // 19 * n_pad

@@ -16,10 +16,15 @@
 #include "lbm/collision.hpp"
 #include "lbm/fast_math.hpp"
 #include "lbm/power_law.hpp"
+#include "lbm/smagorinsky.hpp"
 
 namespace proppant::lbm {
 
 enum class ForceMode { None, Constant, Field };
+// Rheology of the kernel: constant tau, the power law, or the power law plus the Smagorinsky
+// eddy viscosity (lbm/smagorinsky.hpp; a Newtonian fluid with the closure runs as a power law
+// clamped to its one viscosity, so it needs no instance of its own).
+enum class Viscosity { Newtonian, PowerLaw, PowerLawSmagorinsky };
 
 template <class Real>
 struct KernelData {
@@ -33,14 +38,16 @@ struct KernelData {
   double fconst[3] = {0, 0, 0};
   double omega = 1, omega_minus = 1;  // Newtonian rates
   double magic = 3.0 / 16;            // TRT Lambda
+  double smagorinsky_c2 = 0;          // C_s^2 (Viscosity::PowerLawSmagorinsky)
   const PowerLaw* pl = nullptr;
 };
 
 template <class Real>
 using KernelFn = void (*)(const KernelData<Real>&, std::size_t, std::size_t);
 
-template <class Real, class Op, bool kPowerLaw, ForceMode kFM, bool kEps, bool kOdd>
+template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, bool kOdd>
 void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
+  constexpr bool kPowerLaw = kVisc != Viscosity::Newtonian;
   constexpr bool kForce = kFM != ForceMode::None;
   constexpr bool kPi = kPowerLaw || Op::kNeedsPi;
   const std::size_t np = d.np;
@@ -171,6 +178,11 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
           const double g = pl.shear_rate(A[l], fast_exp(x[l]), tau[l]);
           x[l] = std::log(g);
         }
+      if constexpr (kVisc == Viscosity::PowerLawSmagorinsky) {
+        const double c2 = d.smagorinsky_c2;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) tau[l] = smagorinsky_tau(tau[l], A[l], c2);
+      }
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
         d.gamma[c0 + l] = Real(x[l]);
@@ -212,6 +224,6 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
 
 // Instance tables, one translation unit per operator (kernel_bgk.cpp, ...).
 template <class Real, class Op>
-KernelFn<Real> select_kernel(bool power_law, ForceMode fm, bool eps, bool odd);
+KernelFn<Real> select_kernel(Viscosity visc, ForceMode fm, bool eps, bool odd);
 
 }  // namespace proppant::lbm

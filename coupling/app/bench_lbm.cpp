@@ -181,6 +181,7 @@ void run_bench(const BenchOpts& o) {
 struct StabilityOpts {
   double velocity = 0.33, time = 20.0, u_lat = 0.1, max_wall = 1e30, ramp = 0.0, magic = 3.0 / 16;
   double newtonian_mu = 0;  // > 0: Newtonian fluid of this viscosity (Pa s) instead of the power law
+  double smagorinsky = 0, voxel = 1e-3;
   std::string collision = "all", profile = "plug", outlet = "extrapolation";
   int check_every = 200, threads = 0;
   bool json = false;
@@ -195,12 +196,13 @@ void run_stability(const StabilityOpts& o) {
     if (o.collision == "all" || o.collision == name) ops.emplace_back(name, c);
   std::vector<BenchRecord> out;
   for (const auto& [name, c] : ops) {
-    ThesisT t = thesis_t(o.velocity, c, o.u_lat, 1e-3);
+    ThesisT t = thesis_t(o.velocity, c, o.u_lat, o.voxel);
     t.cfg.trt_magic = o.magic;
+    t.cfg.smagorinsky = o.smagorinsky;
     t.cfg.outlet = o.outlet == "abb" ? lbm::OutletScheme::AntiBounceBack : lbm::OutletScheme::NonEquilibriumExtrapolation;
     if (o.newtonian_mu > 0) {
       t.cfg.power_law = false;
-      t.cfg.tau = 0.5 + 3 * o.newtonian_mu / 1000 * t.dt / (1e-3 * 1e-3);
+      t.cfg.tau = 0.5 + 3 * o.newtonian_mu / 1000 * t.dt / (o.voxel * o.voxel);
       std::cerr << "Newtonian mu = " << o.newtonian_mu << " Pa s: tau = " << t.cfg.tau << "\n";
     }
     lbm::Solver<double> s(t.grid, t.cfg);
@@ -224,6 +226,17 @@ void run_stability(const StabilityOpts& o) {
     auto set_inlet = [&](double factor) {
       s.set_inlet_profile(0, [&](int, int j, int k) { return lbm::Vec3{factor * t.u_lat * shape(j, k) / mean, 0, 0}; });
     };
+    // Inlet gauge pressure (Pa; the outlets are held at 0): mean over the fluid cells next to
+    // the inlet voxels, c_s^2 (rho - 1) in lattice units times rho_f (dx / dt)^2.
+    auto inlet_pressure = [&] {
+      double sum = 0;
+      int cnt = 0;
+      for (auto v : inlet) {
+        if (const auto cell = s.cell_of(v + 1); cell >= 0) { sum += s.cell_state(cell).rho - 1; ++cnt; }
+      }
+      return sum / std::max(cnt, 1) / 3 * 1000 * std::pow(o.voxel / t.dt, 2);
+    };
+    auto split = [&] { return s.outlet_flux(0) / (s.outlet_flux(0) + s.outlet_flux(1)); };
     const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.dt);
     set_inlet(ramp_steps > 0 ? 0.0 : 1.0);
     s.initialize_uniform();
@@ -232,7 +245,7 @@ void run_stability(const StabilityOpts& o) {
     lbm::Diagnosis d, last;
     double tau_min = 1e300, mach_max = 0;
     std::int64_t done = 0;
-    std::cerr << "stability " << name << " u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.dt << " s, "
+    std::cerr << "stability " << name << " Smagorinsky C=" << o.smagorinsky << ", dx=" << o.voxel << " m, u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.dt << " s, "
               << steps << " steps, nu_lat in [" << t.cfg.power_law_params.nu_min << ", "
               << t.cfg.power_law_params.nu_max << "], tau_min bound "
               << 0.5 + 3 * t.cfg.power_law_params.nu_min << "\n";
@@ -255,7 +268,8 @@ void run_stability(const StabilityOpts& o) {
       if (done % (50 * o.check_every) == 0)
         std::cerr << "  step " << done << " t=" << done * t.dt << " s: max Mach " << d.max_mach
                   << ", tau in [" << d.min_tau << ", " << d.max_tau << "], outflow "
-                  << s.outlet_flux(0) << " / " << s.outlet_flux(1) << ", wall " << seconds_since(t0) << " s\n";
+                  << s.outlet_flux(0) << " / " << s.outlet_flux(1) << " (split " << split() << "), inlet pressure "
+                  << inlet_pressure() << " Pa, wall " << seconds_since(t0) << " s\n";
     }
     const double wall = seconds_since(t0);
     const bool survived = d.ok && done == steps;
@@ -263,11 +277,17 @@ void run_stability(const StabilityOpts& o) {
               << " after " << done << " steps = " << done * t.dt << " s physical, wall " << wall << " s\n";
     if (!d.ok) std::cerr << "  " << d.message() << "\n  last good check: max Mach " << last.max_mach
                          << ", tau_min " << last.min_tau << "\n";
-    const std::string v = name + "-u" + std::to_string(o.velocity).substr(0, 4);
+    std::string v = name + "-u" + std::to_string(o.velocity).substr(0, 4);
+    if (o.smagorinsky > 0) v += "-smag" + std::to_string(o.smagorinsky).substr(0, 4);
+    if (o.voxel != 1e-3) v += "-dx" + std::to_string(o.voxel * 1e3).substr(0, 4) + "mm";
     out.push_back({"lbm-stability", v + (survived ? "-survived" : d.ok ? "-incomplete" : "-diverged"), omp_get_max_threads(),
                    done * t.dt, "s simulated", o.time, done * t.dt / o.time});
     out.push_back({"lbm-stability", v + "-tau_min", omp_get_max_threads(), d.ok ? tau_min : std::min(tau_min, d.tau), "lattice", std::nullopt, std::nullopt});
     out.push_back({"lbm-stability", v + "-max_mach", omp_get_max_threads(), d.ok ? mach_max : d.max_mach, "lattice", std::nullopt, std::nullopt});
+    if (d.ok) {
+      out.push_back({"lbm-stability", v + "-inlet_pressure", omp_get_max_threads(), inlet_pressure(), "Pa", std::nullopt, std::nullopt});
+      out.push_back({"lbm-stability", v + "-split", omp_get_max_threads(), split(), "outlet 0 share", std::nullopt, std::nullopt});
+    }
     out.push_back({"lbm-stability", v + "-wall", omp_get_max_threads(), wall, "s", std::nullopt, std::nullopt});
     out.push_back({"lbm-stability", v + "-mlups", omp_get_max_threads(), s.num_fluid_cells() * double(done) / wall / 1e6, "MLUPS", std::nullopt, std::nullopt});
   }
@@ -303,6 +323,8 @@ void add_lbm_bench(CLI::App& bench) {
   st->add_option("--newtonian-mu", so->newtonian_mu, "Newtonian viscosity (Pa s) instead of the thesis power law")
       ->check(CLI::PositiveNumber);
   st->add_option("--magic", so->magic, "TRT magic parameter Lambda")->check(CLI::PositiveNumber);
+  st->add_option("--smagorinsky", so->smagorinsky, "Smagorinsky constant C_s (0 = no closure)")->check(CLI::Range(0.0, 1.0));
+  st->add_option("--voxel", so->voxel, "Voxel size, m (1e-3 = 8 cells across the aperture)")->check(CLI::Range(2e-4, 2e-3));
   st->add_option("--check-every", so->check_every, "Divergence check interval, steps")->check(CLI::PositiveNumber);
   st->add_option("--max-wall", so->max_wall, "Stop each operator after this many wall seconds")->check(CLI::PositiveNumber);
   st->add_option("--threads", so->threads, "OpenMP threads")->check(CLI::PositiveNumber);
