@@ -3,3 +3,9 @@ file(GLOB PROPPANT_LBM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 add_library(proppant_lbm STATIC ${PROPPANT_LBM_SOURCES})
 target_include_directories(proppant_lbm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proppant_lbm PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+# The kernels' only libm call in a lane loop is the Smagorinsky sqrt (lbm/smagorinsky.hpp): with
+# errno semantics GCC keeps a scalar call path and will not vectorize it, and `#pragma GCC
+# optimize` cannot lift that (the builtin's attributes come from the command line). No code here
+# reads errno.
+file(GLOB PROPPANT_LBM_KERNELS ${CMAKE_CURRENT_SOURCE_DIR}/kernel_*.cpp)
+set_source_files_properties(${PROPPANT_LBM_KERNELS} PROPERTIES COMPILE_OPTIONS -fno-math-errno)

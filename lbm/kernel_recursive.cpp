@@ -1,6 +1,6 @@
 // Compiled instances of the stream-collide kernel for the RecursiveRegularized operator
 // (lbm/collision_recursive.hpp); the pragma as in kernel_regularized.cpp.
-#pragma GCC optimize("no-trapping-math", "no-math-errno")
+#pragma GCC optimize("no-trapping-math")
 #include "lbm/collision_recursive.hpp"
 #include "lbm/kernel_select.hpp"
 

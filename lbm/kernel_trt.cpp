@@ -1,9 +1,8 @@
 // Compiled instances of the stream-collide kernel for the TRT operator (lbm/collision.hpp).
 // No code here relies on floating-point exception flags; without this, GCC will not if-convert
 // (and so not vectorize) the power-law lane loop, since its compares and divisions "may trap".
-// IEEE results are unchanged. no-math-errno likewise lets the Smagorinsky sqrt vectorize (its
-// argument is never negative, so errno would never be set).
-#pragma GCC optimize("no-trapping-math", "no-math-errno")
+// IEEE results are unchanged.
+#pragma GCC optimize("no-trapping-math")
 #include "lbm/kernel_select.hpp"
 
 namespace proppant::lbm {
