@@ -11,14 +11,14 @@ namespace proppant::dem {
 struct RollingEdemA {
   // Torque per unit lever arm (torque on i = -k R_i w_hat, on j = +k R_j w_hat), where
   // inv_arm_inertia = R_i/I_i + R_j/I_j (R_j/I_j = 0 for a wall or a fixed particle).
+  // Branch-free (selects, as in contact_tangential.hpp); w_hat = 0 when omega_rel = 0.
   static double torque_per_radius(double mu_r, double fn_abs, const Vec3& omega_rel,
                                   double inv_arm_inertia, double dt, Vec3& w_hat) {
     const double w = norm(omega_rel);
-    if (w == 0) return 0;
-    w_hat = (1.0 / w) * omega_rel;
+    w_hat = select(w == 0, Vec3{}, (1.0 / w) * omega_rel);
     const double k = mu_r * fn_abs;
     const double stop = inv_arm_inertia > 0 ? w / (dt * inv_arm_inertia) : k;
-    return k < stop ? k : stop;
+    return w == 0 ? 0.0 : (k < stop ? k : stop);
   }
 };
 

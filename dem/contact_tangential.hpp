@@ -19,22 +19,21 @@ struct MindlinTangential {
 
   // Returns the tangential force on body i; n is the unit normal, v_t the tangential relative
   // velocity of i with respect to j at the contact point, xi the history (updated in place).
+  // Branch-free: each select takes the value the corresponding branch would compute, so the
+  // result is the same as with branches, and a batch of contacts vectorizes.
   static Vec3 force(Vec3& xi, const Vec3& n, const Vec3& v_half, const Vec3& v_t, double s_t,
                     double gamma_t, double limit, double dt) {
     const double len2 = norm2(xi);
-    if (len2 > 0) {
-      xi -= dot(xi, n) * n;
-      const double l2 = norm2(xi);
-      if (l2 > 0) xi *= std::sqrt(len2 / l2);
-    }
-    xi += dt * (v_half - dot(v_half, n) * n);
-    Vec3 f = -s_t * xi - gamma_t * v_t;
+    const Vec3 p = xi - dot(xi, n) * n;  // projected into the tangent plane
+    const double l2 = norm2(p);
+    Vec3 x = select(len2 > 0, select(l2 > 0, std::sqrt(len2 / l2) * p, p), xi);
+    x += dt * (v_half - dot(v_half, n) * n);
+    const Vec3 f = -s_t * x - gamma_t * v_t;
     const double f2 = norm2(f);
-    if (f2 > limit * limit) {
-      f *= limit / std::sqrt(f2);
-      xi = (-1.0 / s_t) * (f + gamma_t * v_t);
-    }
-    return f;
+    const bool sliding = f2 > limit * limit;
+    const Vec3 f_cone = (limit / std::sqrt(f2)) * f;
+    xi = select(sliding, (-1.0 / s_t) * (f_cone + gamma_t * v_t), x);
+    return select(sliding, f_cone, f);
   }
 };
 

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "dem/integrator.hpp"
+#include "dem/yield_barrier.hpp"
 
 namespace proppant::dem {
 
@@ -14,6 +15,7 @@ DemSystem::DemSystem(MaterialTable materials, WallSet walls, DemConfig config)
   rolling_ = table_.any_rolling();
   cohesion_ = table_.any_cohesion();
   spill_.resize(threads_);
+  batches_.resize(2 * threads_);
   slots_.resize(threads_);
   range_.assign(threads_ + 1, 0);
   drift_ranges_.assign(threads_ + 1, 0);
@@ -229,10 +231,15 @@ void DemSystem::fold_slots() {
   }
 }
 
-bool DemSystem::serial_work_due(double t) const {
+bool DemSystem::lists_stale() const {
+  // A particle moved more than half the skin since the last rebuild (PHYSICS.md section 3).
   double max_d2 = 0;
   for (const auto& s : slots_) max_d2 = std::max(max_d2, s.max_d2);
-  if (need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin) return true;
+  return need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin;
+}
+
+bool DemSystem::serial_work_due(double t) const {
+  if (lists_stale()) return true;
   for (const auto& in : inlets_)
     if (in.due(t)) return true;
   return false;
@@ -245,16 +252,23 @@ void DemSystem::run_steps(std::uint64_t steps) {
   while (done < steps) {
     std::uint64_t in_region = 0;
     bool serial = false;
+    YieldBarrier barrier(threads_);
 #pragma omp parallel num_threads(threads_)
     {
       const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
+      if (nth != barrier.threads()) {  // OpenMP gave fewer threads than asked for
+#pragma omp barrier
+#pragma omp master
+        barrier.reset(nth);
+#pragma omp barrier
+      }
       // Every thread takes the same decisions from the same shared data, so all leave together.
       double time = time_;
       std::uint64_t mine = 0;
       bool leave = false, close_first = false;
       while (!leave) {
         for (int t = tid; t < threads_; t += nth) drift_range(t, close_first);
-#pragma omp barrier
+        barrier.wait();
         time += cfg_.dt;
         leave = serial_work_due(time);
 #pragma omp master
@@ -265,7 +279,7 @@ void DemSystem::run_steps(std::uint64_t steps) {
         }
         if (leave) break;
         for (int t = tid; t < threads_; t += nth) force_range<Rolling, Cohesion>(t);
-#pragma omp barrier
+        barrier.wait();
         ++mine;
         leave = done + mine == steps;
         close_first = !leave;
@@ -290,9 +304,7 @@ void DemSystem::run_steps(std::uint64_t steps) {
     if (serial) {
       // The step whose drift asked for serial work: insertion, rebuild, then its forces.
       insert_due();
-      double max_d2 = 0;
-      for (const auto& s : slots_) max_d2 = std::max(max_d2, s.max_d2);
-      if (need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin) rebuild();
+      if (lists_stale()) rebuild();
       compute_forces(true);
       ++counters_.steps;
       ++done;
@@ -349,6 +361,7 @@ std::size_t DemSystem::bytes() const {
                    drag_impulse_.capacity()) * sizeof(Vec3) +
                   drag_coeff_.capacity() * sizeof(double);
   for (const auto& s : spill_) b += s.capacity() * sizeof(Spill);
+  for (const auto& c : batches_) b += c.bytes();
   return b;
 }
 

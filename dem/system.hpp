@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/contact_batch.hpp"
 #include "dem/insertion.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbor_list.hpp"
@@ -110,6 +111,7 @@ class DemSystem {
   void apply_queued(std::size_t b, std::size_t e);  // queued reactions on particles [b, e)
   void kick_one(std::size_t i, double h, bool first);
   void fold_slots();         // removal counters from the slots (after the drift)
+  bool lists_stale() const;  // a contact may be missing from the lists (after the drift)
   bool serial_work_due(double t) const;  // insertion or rebuild needed (after the drift)
   void insert_due();
   void check_accounting() const;
@@ -130,6 +132,7 @@ class DemSystem {
   std::vector<std::size_t> drift_ranges_;  // drift ranges of equal particle count
   struct Spill { std::uint32_t j; Vec3 f, t; };
   std::vector<std::vector<Spill>> spill_;
+  std::vector<ContactBatch> batches_;      // per force range: pairs, walls
   std::vector<RangeSlot> slots_;
   std::vector<Vec3> ext_force_, ext_torque_, drag_vel_, drag_impulse_;
   std::vector<double> drag_coeff_;

@@ -25,5 +25,10 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+// c ? a : b per component: the contact kernels choose between two computed results instead of
+// branching, so that a batch of contacts vectorizes (contact_batch.hpp).
+constexpr Vec3 select(bool c, const Vec3& a, const Vec3& b) {
+  return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
 
 }  // namespace proppant::dem
