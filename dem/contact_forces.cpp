@@ -1,6 +1,7 @@
 // Force evaluation of DemSystem: the particle-particle half list and the particle-wall
 // candidates of one thread range through the templated contact kernel (contact_kernel.hpp),
 // the pairs in batches of touching pairs (contact_batch.hpp).
+#include <algorithm>
 #include <omp.h>
 
 #include "dem/contact_batch.hpp"
@@ -146,7 +147,7 @@ void wall_law(const ParticleView p, const MaterialTable& table, const PairProper
 }  // namespace
 
 template <bool Rolling, bool Cohesion>
-void DemSystem::force_range(int t) {
+void DemSystem::force_chunk(int chunk, int tid) {
   const double dt = cfg_.dt;
   const ParticleView p{pd_.pos.data(), pd_.vel.data(), pd_.omega.data(), pd_.dvel.data(),
                        pd_.domega.data(), pd_.radius.data(), pd_.inv_mass.data(),
@@ -157,10 +158,10 @@ void DemSystem::force_range(int t) {
   const std::uint32_t* offset = pairs_.offset.data();
   Vec3* force = pd_.force.data();
   Vec3* torque = pd_.torque.data();
-  const std::size_t b = range_[t], e = range_[t + 1];
-  auto& spill = spill_[t];
-  auto& cb = batches_[2 * t];
-  auto& wb = batches_[2 * t + 1];
+  const std::size_t b = chunk_[chunk], e = chunk_[chunk + 1];
+  auto& spill = spill_scratch_[tid];
+  auto& cb = batches_[2 * tid];
+  auto& wb = batches_[2 * tid + 1];
   spill.clear();
   std::uint64_t pair_contacts = 0, wall_contacts = 0;
   for (std::size_t i0 = b; i0 < e;) {
@@ -205,32 +206,47 @@ void DemSystem::force_range(int t) {
     }
     i0 = i1;
   }
-  slots_[t].pair_contacts = pair_contacts;
-  slots_[t].wall_contacts = wall_contacts;
+  slots_[chunk].pair_contacts = pair_contacts;
+  slots_[chunk].wall_contacts = wall_contacts;
+  queue_reactions(chunk, spill);
+}
+
+void DemSystem::queue_reactions(int chunk, const std::vector<Spill>& spill) {
+  // Stable counting sort by target chunk, so that a target adds its reactions in the order
+  // they were made.
+  const int nc = chunks();
+  auto& start = spill_start_[chunk];
+  start.assign(nc + 1, 0);
+  const auto target = [&](std::uint32_t j) {
+    return static_cast<int>(std::upper_bound(chunk_.begin(), chunk_.end(), j) - chunk_.begin()) - 1;
+  };
+  for (const auto& r : spill) ++start[target(r.j) + 1];
+  for (int c = 0; c < nc; ++c) start[c + 1] += start[c];
+  auto& out = spill_[chunk];
+  out.resize(spill.size());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const auto& r : spill) out[fill[target(r.j)]++] = r;
 }
 
 template <bool Rolling, bool Cohesion>
 void DemSystem::compute_forces_t(bool kick) {
+  const int nc = chunks();
 #pragma omp parallel num_threads(threads_)
   {
-    // Range t is owned by one thread; if OpenMP gives fewer threads, a thread takes several
-    // ranges in turn (reactions on later ranges always go through their queue).
-    const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
-    for (int t = tid; t < threads_; t += nth) {
-      for (std::size_t i = range_[t]; i < range_[t + 1]; ++i) pd_.force[i] = pd_.torque[i] = Vec3{};
-      force_range<Rolling, Cohesion>(t);
+    const int tid = omp_get_thread_num();
+#pragma omp for schedule(dynamic, 1)
+    for (int c = 0; c < nc; ++c) {
+      for (std::size_t i = chunk_[c]; i < chunk_[c + 1]; ++i) pd_.force[i] = pd_.torque[i] = Vec3{};
+      force_chunk<Rolling, Cohesion>(c, tid);
     }
     if (kick) {
-#pragma omp barrier
-      for (int t = tid; t < threads_; t += nth) close_range(t);
+#pragma omp for schedule(dynamic, 1)
+      for (int c = 0; c < nc; ++c) close_chunk(c);
+    } else {
+#pragma omp for schedule(dynamic, 1)
+      for (int c = 0; c < nc; ++c) apply_queued(c);
     }
   }
-  if (!kick)
-    for (const auto& spill : spill_)
-      for (const auto& s : spill) {
-        pd_.force[s.j] += s.f;
-        pd_.torque[s.j] += s.t;
-      }
   counters_.pair_contacts = counters_.wall_contacts = 0;
   for (const auto& s : slots_) {
     counters_.pair_contacts += s.pair_contacts;
@@ -245,10 +261,10 @@ void DemSystem::compute_forces(bool kick) {
   else compute_forces_t<false, false>(kick);
 }
 
-template void DemSystem::force_range<true, true>(int);
-template void DemSystem::force_range<true, false>(int);
-template void DemSystem::force_range<false, true>(int);
-template void DemSystem::force_range<false, false>(int);
+template void DemSystem::force_chunk<true, true>(int, int);
+template void DemSystem::force_chunk<true, false>(int, int);
+template void DemSystem::force_chunk<false, true>(int, int);
+template void DemSystem::force_chunk<false, false>(int, int);
 
 
 }  // namespace proppant::dem

@@ -1,6 +1,7 @@
 #include "dem/system.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <omp.h>
 
@@ -14,11 +15,10 @@ DemSystem::DemSystem(MaterialTable materials, WallSet walls, DemConfig config)
   threads_ = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
   rolling_ = table_.any_rolling();
   cohesion_ = table_.any_cohesion();
-  spill_.resize(threads_);
   batches_.resize(2 * threads_);
-  slots_.resize(threads_);
-  range_.assign(threads_ + 1, 0);
-  drift_ranges_.assign(threads_ + 1, 0);
+  spill_scratch_.resize(threads_);
+  chunk_.assign(2, 0);
+  split_chunks();
 }
 
 std::size_t DemSystem::add_particle(const Vec3& x, const Vec3& v, double radius, int material,
@@ -123,14 +123,22 @@ void DemSystem::rebuild() {
   restore_pair_contacts(saved_pairs, old_to_new, pairs_);
   restore_wall_contacts(saved_walls, old_to_new, wall_contacts_);
   pos_at_rebuild_ = pd_.pos;
-  // 6. Thread ranges. Forces: equal estimated work: a constant per particle, the list entries
-  // and wall candidates, and the pairs touching now, which cost far more than a distance check.
-  // Drift: equal particle counts (uniform cost). Any split works for the drift, as it runs
-  // after the barrier that completes all forces.
+  split_chunks();
+  ++counters_.rebuilds;
+  need_rebuild_ = false;
+}
+
+void DemSystem::split_chunks() {
+  // Equal estimated work per chunk: a constant per particle, the list entries and wall
+  // candidates, and the pairs touching now, which cost far more than a distance check. About
+  // 1000 particles per chunk, at most 16 chunks: enough for the threads to even out, few
+  // enough that most pairs stay inside a chunk (no queued reaction).
+  constexpr std::size_t kChunkParticles = 1024, kMaxChunks = 16;
   const std::size_t n = pd_.size();
+  const std::size_t nc = std::clamp<std::size_t>(n / kChunkParticles, 1, kMaxChunks);
   constexpr double kTouching = 12, kWall = 4, kParticle = 4;
   std::vector<double> work(n + 1, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && nc > 1; ++i) {
     double w = kParticle + (pairs_.offset[i + 1] - pairs_.offset[i]) +
                kWall * (wall_contacts_.offset[i + 1] - wall_contacts_.offset[i]);
     for (std::uint32_t k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k) {
@@ -140,17 +148,18 @@ void DemSystem::rebuild() {
     }
     work[i + 1] = work[i] + w;
   }
-  range_.assign(threads_ + 1, n);
-  drift_ranges_.assign(threads_ + 1, n);
-  range_[0] = drift_ranges_[0] = 0;
+  chunk_.assign(nc + 1, n);
+  chunk_[0] = 0;
   std::size_t i = 0;
-  for (int t = 1; t < threads_; ++t) {
-    while (i < n && work[i] < work[n] * t / threads_) ++i;
-    range_[t] = i;
-    drift_ranges_[t] = n * t / threads_;
+  for (std::size_t c = 1; c < nc; ++c) {
+    while (i < n && work[i] < work[n] * static_cast<double>(c) / static_cast<double>(nc)) ++i;
+    chunk_[c] = i;
   }
-  ++counters_.rebuilds;
-  need_rebuild_ = false;
+  spill_.resize(nc);
+  spill_start_.resize(nc);
+  for (auto& s : spill_) s.clear();
+  for (auto& s : spill_start_) s.assign(nc + 1, 0);
+  slots_.resize(nc);
 }
 
 void DemSystem::refresh() {
@@ -177,30 +186,30 @@ inline void DemSystem::kick_one(std::size_t i, double h, bool first) {
   pd_.omega[i] += dw;
 }
 
-void DemSystem::apply_queued(std::size_t b, std::size_t e) {
-  for (const auto& spill : spill_)
-    for (const auto& s : spill)
-      if (s.j >= b && s.j < e) {
-        pd_.force[s.j] += s.f;
-        pd_.torque[s.j] += s.t;
-      }
+void DemSystem::apply_queued(int c) {
+  for (int s = 0; s < c; ++s)
+    for (std::uint32_t q = spill_start_[s][c]; q < spill_start_[s][c + 1]; ++q) {
+      const Spill& r = spill_[s][q];
+      pd_.force[r.j] += r.f;
+      pd_.torque[r.j] += r.t;
+    }
 }
 
-void DemSystem::close_range(int t) {
-  apply_queued(range_[t], range_[t + 1]);
+void DemSystem::close_chunk(int c) {
+  apply_queued(c);
   const double h = 0.5 * cfg_.dt;
-  for (std::size_t i = range_[t]; i < range_[t + 1]; ++i)
+  for (std::size_t i = chunk_[c]; i < chunk_[c + 1]; ++i)
     if (pd_.inv_mass[i] != 0) kick_one(i, h, false);
 }
 
-void DemSystem::drift_range(int t, bool close_first) {
+void DemSystem::drift_chunk(int c, bool close_first) {
   // close_first: the closing half kick of the previous step (after its queued reactions) in
-  // the same pass; both half kicks use the same forces, so this equals close_range + drift.
-  const std::size_t b = drift_ranges_[t], e = drift_ranges_[t + 1];
-  if (close_first) apply_queued(b, e);
+  // the same pass; both half kicks use the same forces, so this equals close_chunk + drift.
+  const std::size_t b = chunk_[c], e = chunk_[c + 1];
+  if (close_first) apply_queued(c);
   const double dt = cfg_.dt, h = 0.5 * dt;
   const int no = static_cast<int>(outlets_.size());
-  RangeSlot& slot = slots_[t];
+  RangeSlot& slot = slots_[c];
   slot.removed.assign(no, 0);
   slot.parked = 0;
   double max_d2 = 0;
@@ -253,6 +262,7 @@ void DemSystem::run_steps(std::uint64_t steps) {
     std::uint64_t in_region = 0;
     bool serial = false;
     YieldBarrier barrier(threads_);
+    std::atomic<int> next_drift{0}, next_force{0};  // chunk counters of the two phases
 #pragma omp parallel num_threads(threads_)
     {
       const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
@@ -262,29 +272,36 @@ void DemSystem::run_steps(std::uint64_t steps) {
         barrier.reset(nth);
 #pragma omp barrier
       }
+      const int nc = chunks();
       // Every thread takes the same decisions from the same shared data, so all leave together.
       double time = time_;
       std::uint64_t mine = 0;
       bool leave = false, close_first = false;
       while (!leave) {
-        for (int t = tid; t < threads_; t += nth) drift_range(t, close_first);
+        for (int c; (c = next_drift.fetch_add(1, std::memory_order_relaxed)) < nc;)
+          drift_chunk(c, close_first);
         barrier.wait();
         time += cfg_.dt;
         leave = serial_work_due(time);
 #pragma omp master
         {
+          // Counters are reset in the phase that does not use them (a barrier on each side).
+          next_drift.store(0, std::memory_order_relaxed);
           fold_slots();
           time_ = time;
           if (!leave) check_accounting();
         }
         if (leave) break;
-        for (int t = tid; t < threads_; t += nth) force_range<Rolling, Cohesion>(t);
+        for (int c; (c = next_force.fetch_add(1, std::memory_order_relaxed)) < nc;)
+          force_chunk<Rolling, Cohesion>(c, tid);
         barrier.wait();
+#pragma omp master
+        next_force.store(0, std::memory_order_relaxed);
         ++mine;
         leave = done + mine == steps;
         close_first = !leave;
         if (leave)
-          for (int t = tid; t < threads_; t += nth) close_range(t);
+          for (int c = tid; c < nc; c += nth) close_chunk(c);
       }
 #pragma omp master
       {
@@ -361,6 +378,8 @@ std::size_t DemSystem::bytes() const {
                    drag_impulse_.capacity()) * sizeof(Vec3) +
                   drag_coeff_.capacity() * sizeof(double);
   for (const auto& s : spill_) b += s.capacity() * sizeof(Spill);
+  for (const auto& s : spill_scratch_) b += s.capacity() * sizeof(Spill);
+  for (const auto& s : spill_start_) b += s.capacity() * sizeof(std::uint32_t);
   for (const auto& c : batches_) b += c.bytes();
   return b;
 }

@@ -9,13 +9,15 @@
 // The contact kernel is instantiated for the sub-models the materials use (rolling friction,
 // cohesion), chosen once per run outside the loops.
 //
-// Threads: the particles are split into contiguous ranges of equal estimated work, one per
-// thread. A thread writes the forces of its own range directly and queues the reactions
-// on particles of later ranges (pairs straddling a range border, few after the spatial sort).
-// `run` keeps one parallel region over all steps that need no serial work, with two barriers
-// per step: drift | forces (reads everyone's positions) | queued reactions + closing half kick
-// fused with the next step's drift (ranges of equal particle count for these). Steps with an
-// insertion or a list rebuild leave the region for that serial work. No atomics, no races.
+// Threads: the particles are split into contiguous chunks of equal estimated work, their number
+// set by N alone; in each phase the threads take chunks one at a time (an atomic counter), so a
+// thread that the OS deschedules holds up only the chunk it is in. The forces of a chunk's rows
+// are written directly for its own particles; reactions on particles of later chunks are
+// queued per chunk and added, in chunk order, when the target chunk is next touched, so the
+// sums do not depend on the thread count or the schedule. `run` keeps one parallel region over
+// all steps that need no serial work, with two barriers per step: drift | forces (reads
+// everyone's positions) | queued reactions + closing half kick fused with the next step's
+// drift. Steps with an insertion or a list rebuild leave the region for that serial work.
 #include <cstdint>
 #include <vector>
 
@@ -89,7 +91,7 @@ class DemSystem {
   void refresh();
 
  private:
-  // Per-range results of the phases, read by the other threads after a barrier.
+  // Per-chunk results of the phases, read by the other threads after a barrier.
   struct alignas(64) RangeSlot {
     double max_d2 = 0;                    // largest squared displacement since the rebuild
     std::uint64_t parked = 0;             // removed at outlets in this step
@@ -102,13 +104,18 @@ class DemSystem {
   // Forces, then (kick) the closing half kick, in one parallel region (serial entry).
   void compute_forces(bool kick);
   template <bool Rolling, bool Cohesion> void compute_forces_t(bool kick);
-  // Contact forces of the rows of range t (forces of the range zeroed beforehand).
-  template <bool Rolling, bool Cohesion> void force_range(int t);
-  // Opening half kick + drift + removal of range t; zeroes its force and torque. close_first:
-  // close the previous step first (close_range fused into the same pass).
-  void drift_range(int t, bool close_first);
-  void close_range(int t);   // reactions queued for range t by earlier ranges + closing half kick
-  void apply_queued(std::size_t b, std::size_t e);  // queued reactions on particles [b, e)
+  // Contact forces of the rows of chunk c (forces of the chunk zeroed beforehand), by the
+  // thread `tid` (its batch buffers); reactions on later chunks queued, by target chunk.
+  template <bool Rolling, bool Cohesion> void force_chunk(int c, int tid);
+  // Opening half kick + drift + removal of chunk c; zeroes its force and torque. close_first:
+  // close the previous step first (close_chunk fused into the same pass).
+  void drift_chunk(int c, bool close_first);
+  void close_chunk(int c);   // reactions queued for chunk c by earlier chunks + closing half kick
+  void apply_queued(int c);  // reactions queued for chunk c, in the order of their sources
+  struct Spill { std::uint32_t j; Vec3 f, t; };
+  void queue_reactions(int chunk, const std::vector<Spill>& spill);  // sorted into spill_[chunk]
+  int chunks() const { return static_cast<int>(chunk_.size()) - 1; }
+  void split_chunks();       // chunk_ and its buffers for the current lists (at a rebuild)
   void kick_one(std::size_t i, double h, bool first);
   void fold_slots();         // removal counters from the slots (after the drift)
   bool lists_stale() const;  // a contact may be missing from the lists (after the drift)
@@ -128,12 +135,14 @@ class DemSystem {
   WallList wall_contacts_;
   CellGrid grid_;
   std::vector<Vec3> pos_at_rebuild_;
-  std::vector<std::size_t> range_;         // force ranges (one per thread) of equal work
-  std::vector<std::size_t> drift_ranges_;  // drift ranges of equal particle count
-  struct Spill { std::uint32_t j; Vec3 f, t; };
-  std::vector<std::vector<Spill>> spill_;
-  std::vector<ContactBatch> batches_;      // per force range: pairs, walls
-  std::vector<RangeSlot> slots_;
+  // Chunks: contiguous particle ranges of equal estimated work, a number that depends on N
+  // only (not on the threads), handed out to the threads one at a time in each phase.
+  std::vector<std::size_t> chunk_;
+  std::vector<std::vector<Spill>> spill_;  // per chunk: queued reactions, sorted by target chunk
+  std::vector<std::vector<std::uint32_t>> spill_start_;  // per chunk: start per target chunk
+  std::vector<std::vector<Spill>> spill_scratch_;  // per thread: reactions before the sort
+  std::vector<ContactBatch> batches_;      // per thread: pairs, walls
+  std::vector<RangeSlot> slots_;           // per chunk
   std::vector<Vec3> ext_force_, ext_torque_, drag_vel_, drag_impulse_;
   std::vector<double> drag_coeff_;
   bool has_ext_force_ = false, has_ext_torque_ = false, has_drag_ = false;
