@@ -19,7 +19,11 @@ std::string fmt(const char* f, double v) {
 }
 }  // namespace
 
-StabilityLimits stability_limits(const std::string& collision) {
+StabilityLimits stability_limits(const std::string& collision, double smagorinsky) {
+  // Recursive regularized with the Smagorinsky closure at C >= 0.1 ran the thesis T itself (8
+  // cells across 8 mm, power law, developed inlet ramped over 0.2 s) for 20 s at 0.33 m/s
+  // (tau_min - 1/2 = 9.1e-4) and 0.44 m/s (6.8e-4); docs/stability.md, session 3.
+  if (collision == "recursive_regularized" && smagorinsky >= 0.1) return {6.8e-4, 0.3};
   // Smallest tau - 1/2 at which each operator has been seen to run a scene of this kind without
   // diverging (docs/stability.md): regularized ran the half-scale thesis T (cases/quickstart.toml,
   // power law with mu_min = 0.01 Pa s, tau_min - 1/2 = 6.4e-3) for 1 s; TRT and BGK diverged in
@@ -116,12 +120,13 @@ Setup make_setup(const Scene& s) {
     drop(st.groups_mu_min);
   }
 
-  const auto lim = stability_limits(s.lattice.collision);
+  const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky);
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
     st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
                           fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
-                          " operator has been seen to survive (docs/stability.md); use lattice.collision = \"regularized\", "
-                          "a smaller voxel_size, a larger lattice.dt, or a larger fluid.mu_min, or --force to try");
+                          " operator has been seen to survive (docs/stability.md); use lattice.collision = \"recursive_regularized\" "
+                          "with lattice.smagorinsky = 0.1 (down to 6.8e-4, at a cost in accuracy), a smaller voxel_size, "
+                          "a larger lattice.dt, or a larger fluid.mu_min, or --force to try");
   if (st.u_max_lattice > lim.u_lattice_max)
     st.refusals.push_back("the largest lattice speed " + fmt("%.3g", st.u_max_lattice) + " (Mach " + fmt("%.3g", st.mach) +
                           ") exceeds " + fmt("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");

@@ -17,7 +17,7 @@ struct StabilityLimits {
   double tau_minus_half_min;  // smallest tau - 1/2 the operator survives (docs/stability.md)
   double u_lattice_max;       // largest lattice speed (Mach = u sqrt(3))
 };
-StabilityLimits stability_limits(const std::string& collision);
+StabilityLimits stability_limits(const std::string& collision, double smagorinsky);
 
 struct Setup {
   Units units{1, 1, 1};

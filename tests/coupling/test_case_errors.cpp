@@ -117,6 +117,18 @@ TEST_CASE("all shipped cases load; check passes the quickstart and refuses, with
   CHECK(n >= 10);
 }
 
+TEST_CASE("check accepts the thesis T with recursive regularized plus the Smagorinsky closure at the stability runs' time step, refuses it without") {
+  const std::string t = std::string(PROPPANT_CASES_DIR) + "/case2_t.toml";
+  // u_lattice_max 0.142 puts the inlet's mean lattice speed at 0.1, as in the 20 s stability
+  // runs (tau_min - 1/2 = 9.1e-4); the case file's 0.1 on the peak gives 6.4e-4, below them.
+  const std::string rr = " --set lattice.collision=recursive_regularized --set lattice.u_lattice_max=0.142";
+  auto r = run_cli("check " + t + rr);
+  CHECK(r.code == 2);
+  CHECK(r.out.find("lattice.smagorinsky = 0.1") != std::string::npos);
+  CHECK(run_cli("check " + t + rr + " --set lattice.smagorinsky=0.1").code == 0);
+  CHECK(run_cli("check " + t + rr + " --set lattice.smagorinsky=0.05").code == 2);
+}
+
 TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels") {
   auto s = load_scene(data + "/good_voxel_file.toml");
   CHECK(s.grid.n == std::array<int, 3>{6, 3, 3});
