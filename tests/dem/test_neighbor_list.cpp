@@ -66,7 +66,7 @@ TEST_CASE("contact history survives list rebuilds: same run with and without reb
   CHECK(x_many.z == doctest::Approx(x_none.z).epsilon(1e-12));
 }
 
-TEST_CASE("two threads give the same settling as one, memory under 1 KiB per particle") {
+TEST_CASE("two and three threads give bit-identical settling to one, memory under 1 KiB per particle") {
   SlotScene s;
   s.particles = 3000;
   s.length = 0.03;
@@ -80,12 +80,20 @@ TEST_CASE("two threads give the same settling as one, memory under 1 KiB per par
     return sys;
   };
   auto a = run(1);
-  auto b = run(2);
   CHECK(a.counters().pair_contacts > 200);
-  CHECK(a.counters().pair_contacts == b.counters().pair_contacts);
-  double dmax = 0;
-  for (std::size_t i = 0; i < a.particles().size(); ++i)
-    dmax = std::max(dmax, norm(a.particles().pos[i] - b.particles().pos[i]));
-  CHECK(dmax < 1e-12);  // same order, sums differ only in the last bits
-  CHECK(static_cast<double>(b.bytes()) / b.particles().size() < 1024);
+  // Work chunks depend on N only and queued reactions are added in chunk order, so the sums
+  // are made in the same order whatever the thread count: equal to the last bit.
+  for (int threads : {2, 3}) {
+    auto b = run(threads);
+    CHECK(a.counters().pair_contacts == b.counters().pair_contacts);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.particles().size(); ++i) {
+      const auto &pa = a.particles(), &pb = b.particles();
+      for (int k = 0; k < 3; ++k)
+        differ += pa.pos[i][k] != pb.pos[i][k] || pa.vel[i][k] != pb.vel[i][k] ||
+                  pa.omega[i][k] != pb.omega[i][k];
+    }
+    CHECK(differ == 0);
+    CHECK(static_cast<double>(b.bytes()) / b.particles().size() < 1024);
+  }
 }
