@@ -4,11 +4,15 @@
 #include <cmath>
 #include <omp.h>
 
+#include "dem/buffers.hpp"
+
 namespace proppant::dem {
 
 std::size_t PairList::bytes() const {
-  return offset.capacity() * 4 + partner.capacity() * 4 + history.capacity() * sizeof(Vec3) +
-         active.capacity();
+  std::size_t b = offset.capacity() * 4 + partner.capacity() * 4 +
+                  history.capacity() * sizeof(Vec3) + active.capacity();
+  for (const auto& s : scratch) b += s.capacity() * 4;
+  return b;
 }
 std::size_t WallList::bytes() const {
   return offset.capacity() * 4 + surface.capacity() * 4 + history.capacity() * sizeof(Vec3);
@@ -99,7 +103,8 @@ void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, 
   const RankMap rm = rank_map(grid);
   list.offset.assign(n + 1, 0);
   const int nt = threads > 0 ? threads : omp_get_max_threads();
-  std::vector<std::vector<std::uint32_t>> local(nt);
+  auto& local = list.scratch;
+  if (local.size() < static_cast<std::size_t>(nt)) local.resize(nt);
   // Chunk t covers [n t / nt, n (t+1) / nt) whatever the number of threads OpenMP gives.
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
   for (int t = 0; t < nt; ++t) {
@@ -136,9 +141,13 @@ void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, 
     }
   }
   for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
-  list.partner.resize(list.offset[n]);
-  list.history.assign(list.offset[n], Vec3{});
-  list.active.assign(list.offset[n], 0);
+  const std::size_t m = list.offset[n];
+  reserve_headroom(list.partner, m);
+  reserve_headroom(list.history, m);
+  reserve_headroom(list.active, m);
+  list.partner.resize(m);
+  list.history.assign(m, Vec3{});
+  list.active.assign(m, 0);
 #pragma omp parallel for num_threads(nt) schedule(static, 1)
   for (int t = 0; t < nt; ++t)
     std::copy(local[t].begin(), local[t].end(), list.partner.begin() + list.offset[n * t / nt]);
@@ -179,6 +188,8 @@ void build_wall_list(const ParticleData& pd, const WallSet& walls, const Surface
     }
     if (!pass) {
       for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
+      reserve_headroom(list.surface, list.offset[n]);
+      reserve_headroom(list.history, list.offset[n]);
       list.surface.resize(list.offset[n]);
       list.history.assign(list.offset[n], Vec3{});
     }
@@ -187,22 +198,32 @@ void build_wall_list(const ParticleData& pd, const WallSet& walls, const Surface
 
 std::vector<SavedContact> save_pair_contacts(const PairList& list) {
   std::vector<SavedContact> saved;
-  const std::size_t n = list.offset.empty() ? 0 : list.offset.size() - 1;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k)
-      if (norm2(list.history[k]) > 0)
-        saved.push_back({static_cast<std::uint32_t>(i), list.partner[k], list.history[k]});
+  save_pair_contacts(list, saved);
   return saved;
 }
 
 std::vector<SavedContact> save_wall_contacts(const WallList& list) {
   std::vector<SavedContact> saved;
+  save_wall_contacts(list, saved);
+  return saved;
+}
+
+void save_pair_contacts(const PairList& list, std::vector<SavedContact>& saved) {
+  saved.clear();
+  const std::size_t n = list.offset.empty() ? 0 : list.offset.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k)
+      if (norm2(list.history[k]) > 0)
+        saved.push_back({static_cast<std::uint32_t>(i), list.partner[k], list.history[k]});
+}
+
+void save_wall_contacts(const WallList& list, std::vector<SavedContact>& saved) {
+  saved.clear();
   const std::size_t n = list.offset.empty() ? 0 : list.offset.size() - 1;
   for (std::size_t i = 0; i < n; ++i)
     for (std::uint32_t k = list.offset[i]; k < list.offset[i + 1]; ++k)
       if (norm2(list.history[k]) > 0)
         saved.push_back({static_cast<std::uint32_t>(i), list.surface[k], list.history[k]});
-  return saved;
 }
 
 void restore_pair_contacts(const std::vector<SavedContact>& saved,

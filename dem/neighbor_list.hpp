@@ -22,6 +22,7 @@ struct PairList {
   std::vector<Vec3> history;           // tangential displacement, 0 when not in contact
   // 1 while history[k] may be non-zero: an open pair only touches this byte, not its history.
   std::vector<std::uint8_t> active;
+  std::vector<std::vector<std::uint32_t>> scratch;  // per thread: rows being built (kept)
   std::size_t bytes() const;
 };
 
@@ -66,6 +67,9 @@ void build_wall_list(const ParticleData& pd, const WallSet& walls, const Surface
 
 std::vector<SavedContact> save_pair_contacts(const PairList& list);
 std::vector<SavedContact> save_wall_contacts(const WallList& list);
+// The same into `saved` (cleared first; its memory is kept from rebuild to rebuild).
+void save_pair_contacts(const PairList& list, std::vector<SavedContact>& saved);
+void save_wall_contacts(const WallList& list, std::vector<SavedContact>& saved);
 // old_to_new maps old particle indices to new ones (-1: removed).
 void restore_pair_contacts(const std::vector<SavedContact>& saved,
                            const std::vector<std::int64_t>& old_to_new, PairList& list);

@@ -2,6 +2,8 @@
 
 #include <numbers>
 
+#include "dem/buffers.hpp"
+
 namespace proppant::dem {
 
 std::size_t ParticleData::add(const Vec3& x, const Vec3& v, double r, double density, int mat,
@@ -26,23 +28,21 @@ std::size_t ParticleData::add(const Vec3& x, const Vec3& v, double r, double den
   return pos.size() - 1;
 }
 
-namespace {
-template <class T>
-void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::size_t n) {
-  std::vector<T> b(n);
-  for (std::size_t k = 0; k < n; ++k) b[k] = a[order[k]];
-  a.swap(b);
-}
-}  // namespace
-
 void ParticleData::permute(const std::vector<std::uint32_t>& order) {
-  const std::size_t n = order.size();
-  apply_order(pos, order, n); apply_order(vel, order, n); apply_order(omega, order, n);
-  apply_order(force, order, n); apply_order(torque, order, n);
-  apply_order(dvel, order, n); apply_order(domega, order, n); apply_order(radius, order, n);
-  apply_order(mass, order, n); apply_order(inv_mass, order, n); apply_order(inv_inertia, order, n);
-  apply_order(insert_time, order, n); apply_order(id, order, n); apply_order(material, order, n);
-  apply_order(zone, order, n); apply_order(parked, order, n);
+  std::vector<unsigned char> scratch;
+  permute(order, scratch);
+}
+
+void ParticleData::permute(const std::vector<std::uint32_t>& order,
+                           std::vector<unsigned char>& s) {
+  gather_in_place(pos, order, s); gather_in_place(vel, order, s); gather_in_place(omega, order, s);
+  gather_in_place(force, order, s); gather_in_place(torque, order, s);
+  gather_in_place(dvel, order, s); gather_in_place(domega, order, s);
+  gather_in_place(radius, order, s); gather_in_place(mass, order, s);
+  gather_in_place(inv_mass, order, s); gather_in_place(inv_inertia, order, s);
+  gather_in_place(insert_time, order, s); gather_in_place(id, order, s);
+  gather_in_place(material, order, s); gather_in_place(zone, order, s);
+  gather_in_place(parked, order, s);
 }
 
 void ParticleData::compact(std::vector<std::int64_t>& old_to_new) {

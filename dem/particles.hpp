@@ -29,6 +29,8 @@ struct ParticleData {
                   std::uint32_t pid, double time, bool fixed = false);
   // Reorders every array: new index k holds old particle order[k].
   void permute(const std::vector<std::uint32_t>& order);
+  // The same through a reusable buffer (no allocation once the sizes are reached).
+  void permute(const std::vector<std::uint32_t>& order, std::vector<unsigned char>& scratch);
   // Removes parked particles; old_to_new[i] is the new index of old i or -1.
   void compact(std::vector<std::int64_t>& old_to_new);
   void park(std::size_t i);

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <omp.h>
 
+#include "dem/buffers.hpp"
 #include "dem/integrator.hpp"
 #include "dem/yield_barrier.hpp"
 
@@ -19,6 +20,7 @@ DemSystem::DemSystem(MaterialTable materials, WallSet walls, DemConfig config)
   spill_scratch_.resize(threads_);
   chunk_.assign(2, 0);
   split_chunks();
+  profile_.reset(threads_);
 }
 
 std::size_t DemSystem::add_particle(const Vec3& x, const Vec3& v, double radius, int material,
@@ -68,34 +70,27 @@ std::vector<double>& DemSystem::drag_coefficient() { has_drag_ = true; resize_ex
 std::vector<Vec3>& DemSystem::drag_velocity() { has_drag_ = true; resize_external(pd_.size()); return drag_vel_; }
 std::vector<Vec3>& DemSystem::drag_impulse() { has_drag_ = true; resize_external(pd_.size()); return drag_impulse_; }
 
-namespace {
-template <class T>
-void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
-  if (a.empty()) return;
-  std::vector<T> b(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) b[k] = a[order[k]];
-  a.swap(b);
-}
-}  // namespace
-
 void DemSystem::rebuild() {
+  // The buffers are members: they keep their memory from rebuild to rebuild (dem/buffers.hpp).
+  auto& scratch = rebuild_scratch_;
+  const auto reorder_all = [&](const std::vector<std::uint32_t>& order) {
+    pd_.permute(order, scratch);
+    for (auto* a : {&ext_force_, &ext_torque_, &drag_vel_, &drag_impulse_}) gather_in_place(*a, order, scratch);
+    gather_in_place(drag_coeff_, order, scratch);
+  };
   // 1. Contacts to carry over, by old index.
-  const auto saved_pairs = save_pair_contacts(pairs_);
-  const auto saved_walls = save_wall_contacts(wall_contacts_);
+  save_pair_contacts(pairs_, saved_pairs_);
+  save_wall_contacts(wall_contacts_, saved_walls_);
   // 2. Drop removed (parked) particles.
-  std::vector<std::int64_t> old_to_new;
+  auto& old_to_new = old_to_new_;
   {
-    std::vector<std::uint32_t> keep;
-    keep.reserve(pd_.size());
+    auto& keep = order_;
+    keep.clear();
     for (std::size_t i = 0; i < pd_.size(); ++i)
       if (!pd_.parked[i]) keep.push_back(static_cast<std::uint32_t>(i));
     old_to_new.assign(pd_.size(), -1);
     for (std::size_t k = 0; k < keep.size(); ++k) old_to_new[keep[k]] = static_cast<std::int64_t>(k);
-    if (keep.size() != pd_.size()) {
-      pd_.permute(keep);
-      reorder(ext_force_, keep); reorder(ext_torque_, keep); reorder(drag_coeff_, keep);
-      reorder(drag_vel_, keep); reorder(drag_impulse_, keep);
-    }
+    if (keep.size() != pd_.size()) reorder_all(keep);
     parked_ = 0;
   }
   // 3. Pending inserted particles are appended (no history).
@@ -109,19 +104,20 @@ void DemSystem::rebuild() {
     cfg_.skin = 0.4 * *std::min_element(pd_.radius.begin(), pd_.radius.end());
   // 4. Sort along the Morton curve of the cells.
   const double r_max = pd_.size() ? *std::max_element(pd_.radius.begin(), pd_.radius.end()) : 1.0;
-  const auto order = cell_sort_order(pd_, 2 * r_max + cfg_.skin, grid_, threads_);
-  pd_.permute(order);
-  reorder(ext_force_, order); reorder(ext_torque_, order); reorder(drag_coeff_, order);
-  reorder(drag_vel_, order); reorder(drag_impulse_, order);
-  std::vector<std::int64_t> sorted_pos(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) sorted_pos[order[k]] = static_cast<std::int64_t>(k);
+  order_ = cell_sort_order(pd_, 2 * r_max + cfg_.skin, grid_, threads_);
+  reorder_all(order_);
+  auto& sorted_pos = sorted_pos_;
+  sorted_pos.resize(order_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) sorted_pos[order_[k]] = static_cast<std::int64_t>(k);
   for (auto& m : old_to_new)
     if (m >= 0) m = sorted_pos[m];
   // 5. Lists, then the carried-over history.
+  const double t_lists = cfg_.profile ? PhaseProfile::now() : 0;
   build_pair_list(pd_, grid_, cfg_.skin, pairs_, threads_);
   build_wall_list(pd_, walls_, surfaces_, cfg_.skin, wall_contacts_, threads_);
-  restore_pair_contacts(saved_pairs, old_to_new, pairs_);
-  restore_wall_contacts(saved_walls, old_to_new, wall_contacts_);
+  if (cfg_.profile) profile_.rebuild_lists += PhaseProfile::now() - t_lists;
+  restore_pair_contacts(saved_pairs_, old_to_new, pairs_);
+  restore_wall_contacts(saved_walls_, old_to_new, wall_contacts_);
   pos_at_rebuild_ = pd_.pos;
   split_chunks();
   ++counters_.rebuilds;
@@ -137,7 +133,8 @@ void DemSystem::split_chunks() {
   const std::size_t n = pd_.size();
   const std::size_t nc = std::clamp<std::size_t>(n / kChunkParticles, 1, kMaxChunks);
   constexpr double kTouching = 12, kWall = 4, kParticle = 4;
-  std::vector<double> work(n + 1, 0.0);
+  auto& work = chunk_work_;
+  work.assign(n + 1, 0.0);
   for (std::size_t i = 0; i < n && nc > 1; ++i) {
     double w = kParticle + (pairs_.offset[i + 1] - pairs_.offset[i]) +
                kWall * (wall_contacts_.offset[i + 1] - wall_contacts_.offset[i]);
@@ -257,12 +254,15 @@ bool DemSystem::serial_work_due(double t) const {
 template <bool Rolling, bool Cohesion>
 void DemSystem::run_steps(std::uint64_t steps) {
   if (!forces_valid_) refresh();
+  const bool prof = cfg_.profile;
+  if (prof && profile_.threads.size() < static_cast<std::size_t>(threads_)) profile_.reset(threads_);
   std::uint64_t done = 0;
   while (done < steps) {
     std::uint64_t in_region = 0;
     bool serial = false;
     YieldBarrier barrier(threads_);
     std::atomic<int> next_drift{0}, next_force{0};  // chunk counters of the two phases
+    const double t_region = prof ? PhaseProfile::now() : 0;
 #pragma omp parallel num_threads(threads_)
     {
       const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
@@ -277,10 +277,14 @@ void DemSystem::run_steps(std::uint64_t steps) {
       double time = time_;
       std::uint64_t mine = 0;
       bool leave = false, close_first = false;
+      PhaseProfile::Thread tp;
+      PhaseProfile::Lap lap(prof);
       while (!leave) {
-        for (int c; (c = next_drift.fetch_add(1, std::memory_order_relaxed)) < nc;)
+        for (int c; (c = next_drift.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
           drift_chunk(c, close_first);
+        lap(tp.drift);
         barrier.wait();
+        lap(tp.drift_wait);
         time += cfg_.dt;
         leave = serial_work_due(time);
 #pragma omp master
@@ -292,9 +296,11 @@ void DemSystem::run_steps(std::uint64_t steps) {
           if (!leave) check_accounting();
         }
         if (leave) break;
-        for (int c; (c = next_force.fetch_add(1, std::memory_order_relaxed)) < nc;)
+        for (int c; (c = next_force.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
           force_chunk<Rolling, Cohesion>(c, tid);
+        lap(tp.force);
         barrier.wait();
+        lap(tp.force_wait);
 #pragma omp master
         next_force.store(0, std::memory_order_relaxed);
         ++mine;
@@ -303,11 +309,23 @@ void DemSystem::run_steps(std::uint64_t steps) {
         if (leave)
           for (int c = tid; c < nc; c += nth) close_chunk(c);
       }
+      lap(tp.drift);
+      if (prof) {
+        auto& p = profile_.threads[tid];
+        p.drift += tp.drift; p.drift_wait += tp.drift_wait;
+        p.force += tp.force; p.force_wait += tp.force_wait;
+        p.chunks += tp.chunks;
+      }
 #pragma omp master
       {
         in_region = mine;
         serial = done + mine < steps;
       }
+    }
+    if (prof) {
+      const double t = PhaseProfile::now();
+      profile_.region += t - t_region;
+      ++profile_.regions;
     }
     done += in_region;
     counters_.steps += in_region;
@@ -320,12 +338,17 @@ void DemSystem::run_steps(std::uint64_t steps) {
     }
     if (serial) {
       // The step whose drift asked for serial work: insertion, rebuild, then its forces.
+      PhaseProfile::Lap lap(prof);
       insert_due();
+      lap(profile_.other_serial);
       if (lists_stale()) rebuild();
+      lap(profile_.rebuild);
       compute_forces(true);
+      lap(profile_.serial_forces);
       ++counters_.steps;
       ++done;
       check_accounting();
+      ++profile_.serial_steps;
     }
   }
 }
@@ -381,6 +404,9 @@ std::size_t DemSystem::bytes() const {
   for (const auto& s : spill_scratch_) b += s.capacity() * sizeof(Spill);
   for (const auto& s : spill_start_) b += s.capacity() * sizeof(std::uint32_t);
   for (const auto& c : batches_) b += c.bytes();
+  b += (saved_pairs_.capacity() + saved_walls_.capacity()) * sizeof(SavedContact) +
+       rebuild_scratch_.capacity() + order_.capacity() * 4 +
+       (old_to_new_.capacity() + sorted_pos_.capacity()) * 8 + chunk_work_.capacity() * 8;
   return b;
 }
 

@@ -26,6 +26,7 @@
 #include "dem/material.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
+#include "dem/phase_profile.hpp"
 #include "dem/walls.hpp"
 
 namespace proppant::dem {
@@ -35,6 +36,7 @@ struct DemConfig {
   double dt = 1e-6;        // s (use auto_timestep to choose it)
   double skin = 0;         // m; 0: 0.2 x the smallest diameter present at the first rebuild
   int threads = 0;         // 0: OpenMP default
+  bool profile = false;    // time the phases of run() per thread (DemSystem::profile())
 };
 
 struct DemCounters {
@@ -74,6 +76,9 @@ class DemSystem {
   const MaterialTable& materials() const { return table_; }
   const WallSet& walls() const { return walls_; }
   const DemCounters& counters() const { return counters_; }
+  // Phase times accumulated since the last reset_profile() (only with DemConfig::profile).
+  const PhaseProfile& profile() const { return profile_; }
+  void reset_profile() { profile_.reset(threads_); }
   std::uint64_t inside() const { return pd_.size() - parked_; }
   const std::vector<Inserter>& inlets() const { return inlets_; }
   const std::vector<OutletRegion>& outlets() const { return outlets_; }
@@ -135,6 +140,12 @@ class DemSystem {
   WallList wall_contacts_;
   CellGrid grid_;
   std::vector<Vec3> pos_at_rebuild_;
+  // Rebuild buffers, kept from rebuild to rebuild (no fresh pages: dem/buffers.hpp).
+  std::vector<SavedContact> saved_pairs_, saved_walls_;
+  std::vector<unsigned char> rebuild_scratch_;
+  std::vector<std::uint32_t> order_;
+  std::vector<std::int64_t> old_to_new_, sorted_pos_;
+  std::vector<double> chunk_work_;
   // Chunks: contiguous particle ranges of equal estimated work, a number that depends on N
   // only (not on the threads), handed out to the threads one at a time in each phase.
   std::vector<std::size_t> chunk_;
@@ -150,6 +161,7 @@ class DemSystem {
   std::vector<OutletRegion> outlets_;
   std::vector<NewParticle> pending_;
   DemCounters counters_;
+  PhaseProfile profile_;
   std::uint64_t parked_ = 0;
   std::uint32_t next_id_ = 0;
   double time_ = 0;

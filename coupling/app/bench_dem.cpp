@@ -4,6 +4,7 @@
 // The scene is dem/scenes.hpp's SlotScene; --write-liggghts DIR writes the same initial state
 // for LIGGGHTS (bench/liggghts/run.sh compares the two from one run).
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <iostream>
 #include <omp.h>
 
@@ -24,6 +25,7 @@ struct DemBenchOptions {
   int warmup = 200;
   int repeat = 1;
   bool json = false;
+  bool profile = false;
   std::string liggghts_dir;
   std::string scene = "settle";
   std::string measure;
@@ -63,6 +65,22 @@ void slot_scene_io(const DemBenchOptions& o) {
             << " mu=" << table.with_wall(0).mu_s << " mur=" << table.with_wall(0).mu_r << "\n";
 }
 
+// --profile: where the wall time of a run went, per thread (ms per step), to stderr.
+void print_profile(const dem::PhaseProfile& p, std::size_t n, int threads, int steps, double wall) {
+  const double ms = 1e3 / steps;
+  std::fprintf(stderr, "profile n = %zu, %d thread(s): %.3f ms/step wall; %llu regions, %llu serial steps\n",
+               n, threads, wall * ms, static_cast<unsigned long long>(p.regions),
+               static_cast<unsigned long long>(p.serial_steps));
+  std::fprintf(stderr, "  in regions %.3f, rebuild %.3f (lists %.3f), forces after rebuild %.3f, other serial %.3f ms/step\n",
+               p.region * ms, p.rebuild * ms, p.rebuild_lists * ms, p.serial_forces * ms, p.other_serial * ms);
+  for (std::size_t k = 0; k < p.threads.size(); ++k) {
+    const auto& t = p.threads[k];
+    std::fprintf(stderr, "  thread %zu: drift %.3f + wait %.3f, forces %.3f + wait %.3f ms/step, %.1f chunks/step\n",
+                 k, t.drift * ms, t.drift_wait * ms, t.force * ms, t.force_wait * ms,
+                 static_cast<double>(t.chunks) / steps);
+  }
+}
+
 dem::MaterialTable thesis_table() {
   return dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall());
 }
@@ -89,10 +107,13 @@ std::vector<BenchRecord> run_dem_bench(const DemBenchOptions& o) {
         dem::DemConfig cfg;
         cfg.dt = ts.dt_rayleigh;
         cfg.threads = t;
+        cfg.profile = o.profile;
         auto sys = dem::make_slot_system(scene, table, cfg);
         sys.run(static_cast<std::uint64_t>(o.warmup));
         const auto rebuilds0 = sys.counters().rebuilds;
+        sys.reset_profile();
         const double wall = time_call([&] { sys.run(static_cast<std::uint64_t>(steps)); });
+        if (o.profile) print_profile(sys.profile(), n, t, steps, wall);
         const double ps = static_cast<double>(n) * steps / wall;
         const std::string v = "settle-slot-" + std::to_string(n);
         out.push_back({"dem", v, t, ps, "particle-steps/s", {}, {}});
@@ -123,6 +144,7 @@ void add_dem_bench(CLI::App& bench) {
   cmd->add_option("--warmup", o->warmup, "Untimed steps before timing (default 200)");
   cmd->add_option("--repeat", o->repeat, "Runs per setting, to show the spread (default 1)");
   cmd->add_flag("--json", o->json, "Print one JSON array of records");
+  cmd->add_flag("--profile", o->profile, "Print the wall time per step of each phase and thread (stderr)");
   cmd->add_option("--write-liggghts", o->liggghts_dir, "Also write the initial states as LIGGGHTS data files into DIR");
   cmd->add_option("--scene", o->scene, "settle (the benchmark) or a verification scene for --write-liggghts / --measure: bed, heap, heap-mur0, heap-rough");
   cmd->add_option("--measure", o->measure, "Measure a LIGGGHTS dump of --scene (bed: solid fraction, height; heap: angle of repose)");
