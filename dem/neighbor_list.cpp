@@ -97,47 +97,95 @@ std::vector<std::uint32_t> cell_sort_order(const ParticleData& pd, double cell, 
   return order;
 }
 
+namespace {
+
+// The candidates of one cell: the particles of its neighbour cells of equal or higher Morton
+// rank (every lower-ranked cell holds only lower indices: the half list needs j > i), the own
+// cell first, in ascending rank and hence ascending index, so rows need no sort.
+struct CellCandidates {
+  std::vector<double> x, y, z, r;
+  std::vector<std::uint32_t> idx;
+  std::vector<std::uint8_t> fixed;
+  void gather(const ParticleData& pd, const CellGrid& grid, const RankMap& rm,
+              const std::array<int, 3>& c) {
+    std::array<std::uint32_t, 27> ranks;
+    int nr = 0;
+    const std::uint32_t own = rm(c[0], c[1], c[2]);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int x = c[0] + dx, y = c[1] + dy, z = c[2] + dz;
+          if (x < 0 || x >= grid.n[0] || y < 0 || y >= grid.n[1] || z < 0 || z >= grid.n[2]) continue;
+          const std::uint32_t r2 = rm(x, y, z);
+          if (r2 >= own && grid.start[r2] != grid.start[r2 + 1]) ranks[nr++] = r2;
+        }
+    std::sort(ranks.begin(), ranks.begin() + nr);
+    std::size_t m = 0;
+    for (int q = 0; q < nr; ++q) m += grid.start[ranks[q] + 1] - grid.start[ranks[q]];
+    for (auto* v : {&x, &y, &z, &r}) v->resize(m);
+    idx.resize(m);
+    fixed.resize(m);
+    std::size_t k = 0;
+    for (int q = 0; q < nr; ++q)
+      for (std::uint32_t j = grid.start[ranks[q]]; j < grid.start[ranks[q] + 1]; ++j, ++k) {
+        x[k] = pd.pos[j].x;
+        y[k] = pd.pos[j].y;
+        z[k] = pd.pos[j].z;
+        r[k] = pd.radius[j];
+        idx[k] = j;
+        fixed[k] = pd.inv_mass[j] == 0;
+      }
+  }
+};
+
+}  // namespace
+
 void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, PairList& list,
                      int threads) {
   const std::size_t n = pd.size();
   const RankMap rm = rank_map(grid);
   list.offset.assign(n + 1, 0);
   const int nt = threads > 0 ? threads : omp_get_max_threads();
+  // Blocks of rows taken one at a time (a descheduled thread holds up only its block); the
+  // rows do not depend on the split.
+  const int nb = static_cast<int>(std::clamp<std::size_t>(n / 512, 1, 64));
   auto& local = list.scratch;
-  if (local.size() < static_cast<std::size_t>(nt)) local.resize(nt);
-  // Chunk t covers [n t / nt, n (t+1) / nt) whatever the number of threads OpenMP gives.
-#pragma omp parallel for num_threads(nt) schedule(static, 1)
-  for (int t = 0; t < nt; ++t) {
-    const std::size_t b = n * t / nt, e = n * (t + 1) / nt;
-    auto& out = local[t];
-    out.clear();
-    for (std::size_t i = b; i < e; ++i) {
-      const Vec3 xi = pd.pos[i];
-      const double ri = pd.radius[i];
-      const bool fixed_i = pd.inv_mass[i] == 0;
-      const auto c = cell_of(grid, xi);
-      const std::size_t before = out.size();
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int z = c[2] + dz;
-        if (z < 0 || z >= grid.n[2]) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-          const int y = c[1] + dy;
-          if (y < 0 || y >= grid.n[1]) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int x = c[0] + dx;
-            if (x < 0 || x >= grid.n[0]) continue;
-            const std::uint32_t r = rm(x, y, z);
-            for (std::uint32_t j = std::max<std::uint32_t>(grid.start[r], i + 1);
-                 j < grid.start[r + 1]; ++j) {
-              if (fixed_i && pd.inv_mass[j] == 0) continue;  // two fixed bodies never interact
-              const double cut = ri + pd.radius[j] + skin;
-              if (norm2(pd.pos[j] - xi) < cut * cut) out.push_back(j);
-            }
-          }
+  if (local.size() < static_cast<std::size_t>(nb)) local.resize(nb);
+#pragma omp parallel num_threads(nt)
+  {
+    CellCandidates cand;
+#pragma omp for schedule(dynamic, 1)
+    for (int b = 0; b < nb; ++b) {
+      const std::size_t i0 = n * b / nb, i1 = n * (b + 1) / nb;
+      auto& out = local[b];
+      out.clear();
+      std::uint32_t cell = ~0u;  // rank of the cell whose candidates `cand` holds
+      for (std::size_t i = i0; i < i1; ++i) {
+        const Vec3 xi = pd.pos[i];
+        const double ri = pd.radius[i];
+        const std::uint8_t fixed_i = pd.inv_mass[i] == 0;
+        const auto c = cell_of(grid, xi);
+        const std::uint32_t r = rm(c[0], c[1], c[2]);
+        if (r != cell) {  // the particles of a cell are consecutive (sorted by rank)
+          cand.gather(pd, grid, rm, c);
+          cell = r;
         }
+        // The own cell's particles come first in `cand`: j > i starts after i's own place.
+        const std::size_t k0 = i - grid.start[r] + 1, m = cand.idx.size();
+        const std::size_t before = out.size();
+        out.resize(before + (m > k0 ? m - k0 : 0));
+        std::uint32_t* w = out.data() + before;
+        std::size_t cnt = 0;
+        for (std::size_t k = k0; k < m; ++k) {
+          // Write always, advance by the test (no branch); two fixed bodies never interact.
+          const Vec3 d{cand.x[k] - xi.x, cand.y[k] - xi.y, cand.z[k] - xi.z};
+          const double cut = ri + cand.r[k] + skin;
+          w[cnt] = cand.idx[k];
+          cnt += (norm2(d) < cut * cut) & !(fixed_i & cand.fixed[k]);
+        }
+        out.resize(before + cnt);
+        list.offset[i + 1] = static_cast<std::uint32_t>(cnt);
       }
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(before), out.end());
-      list.offset[i + 1] = static_cast<std::uint32_t>(out.size() - before);
     }
   }
   for (std::size_t i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
@@ -148,9 +196,9 @@ void build_pair_list(const ParticleData& pd, const CellGrid& grid, double skin, 
   list.partner.resize(m);
   list.history.assign(m, Vec3{});
   list.active.assign(m, 0);
-#pragma omp parallel for num_threads(nt) schedule(static, 1)
-  for (int t = 0; t < nt; ++t)
-    std::copy(local[t].begin(), local[t].end(), list.partner.begin() + list.offset[n * t / nt]);
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
+  for (int b = 0; b < nb; ++b)
+    std::copy(local[b].begin(), local[b].end(), list.partner.begin() + list.offset[n * b / nb]);
 }
 
 SurfaceIndex::SurfaceIndex(const WallSet& walls) {
