@@ -11,10 +11,14 @@
 //   h(x) = e^x / 2 + 3 k e^(n x) - A,   x = ln gamma,
 // which is increasing and convex in x. Starting at or right of the root, Newton then decreases
 // monotonically to it; the start x0 = ln min(2A, (A / 3k)^(1/n)) is always >= the root (each term
-// alone is <= A) and within ln(2)/n of it (bracket()). The kernel warm-starts from the last
-// step's ln gamma clipped to the bracket, takes three vectorized steps, and finishes the rare cells
-// not yet converged (|dx| >= tol) with this scalar loop; a step from the left lands right of the
-// root (convexity), so all later steps are monotone.
+// alone is <= A) and within ln(2)/n of it (bracket()); a step from the left lands right of the
+// root (convexity), so all later steps are monotone. That bracketed Newton (shear_rate()) is the
+// reference and the fallback. The kernel itself (warm_tau()) takes two vectorized Halley steps
+// from the last step's ln gamma (the flow changes little per step, so the start is close):
+// 4 exponentials per cell and no logarithm (A comes from a sqrt). A block with a cell whose step
+// was not below warm_tol (start transients, acoustic noise on cells of small A, a cell leaving a
+// clamp) repeats the solve vectorized from the bracket (bracketed_tau()); a cell still not
+// converged then gets the scalar bracketed Newton.
 // The clamp is handled first: g(gamma) = gamma tau(gamma) is continuous and increasing, so
 // comparing A with g at the two clamp corners decides the branch without iterating.
 #include <algorithm>
@@ -37,7 +41,12 @@ struct PowerLaw {
   double gamma_lo = 0, gamma_hi = 0;  // shear rates at the clamp corners (lo < hi)
   double tau_lo = 0, tau_hi = 0;      // tau on the clamped branches gamma <= lo, gamma >= hi
   double g_lo = 0, g_hi = 0;          // gamma * tau at the corners
-  double three_k = 0, inv_n = 1, ln_3k = 0, ln_6k = 0;
+  double three_k = 0, inv_n = 1, ln_3k = 0, ln_6k = 0, n_three_k = 0, nn_three_k = 0;
+  double ln_gamma_lo = -700, ln_gamma_hi = 700;  // warm start stored for clamped cells
+  // Kernel solve (warm_tau): accepted when the Halley step |dx| is below this. Halley's error
+  // after the step is C dx^3 with C = (h''/2h')^2 - h'''/6h'; for this h, h^(m)/h' lies in
+  // [n^(m-1), 1], so |C| <= 1/4 and the error left in ln gamma is below 2.5e-10.
+  double warm_tol = 1e-3;
   int max_iter = 30;
   // Stop when |dx| < tol: Newton is quadratic here, so the error left is about dx^2 / 2 < 1e-12.
   double tol = 1e-6;
@@ -57,6 +66,10 @@ struct PowerLaw {
     tau_hi = 0.5 + 3.0 * (thinning ? p.nu_min : p.nu_max);
     g_lo = gamma_lo * tau_lo;
     g_hi = gamma_hi * tau_hi;
+    n_three_k = p.n * three_k;
+    nn_three_k = p.n * n_three_k;
+    if (gamma_lo > 0) ln_gamma_lo = std::clamp(std::log(gamma_lo), -700.0, 700.0);
+    if (gamma_hi < 1e300) ln_gamma_hi = std::clamp(std::log(gamma_hi), -700.0, 700.0);
   }
 
   double corner(double nu) const {
@@ -90,6 +103,52 @@ struct PowerLaw {
     const double lo = tau_lo, hi = tau_hi, glo = g_lo, ghi = g_hi;
     const double upper = vless(A, ghi) ? 0.0 : hi;
     return vless(glo, A) ? upper : lo;
+  }
+
+  // One Halley step on h (cubic convergence; h, h' and h'' share the two exponentials):
+  //   dx = 2 h h' / (2 h'^2 - h h''),  x <- x - dx.  Sets ex = e^x of the start; returns dx.
+  [[gnu::always_inline]] double halley_step(double A, double& x, double& ex) const {
+    ex = fast_exp(x);
+    const double enx = fast_exp(p.n * x);
+    const double h = 0.5 * ex + three_k * enx - A;
+    const double h1 = 0.5 * ex + n_three_k * enx, h2 = 0.5 * ex + nn_three_k * enx;
+    const double dx = 2.0 * h * h1 / (2.0 * h1 * h1 - h * h2);
+    x -= dx;
+    return dx;
+  }
+
+  // The kernel's per-cell solve, branch-free so the lane loop vectorizes. From x (in: the warm
+  // start, clipped to [-700, 700]; out: the new warm start, the corner's ln gamma on a clamped
+  // branch) kSteps Halley steps; gamma = e^(x - dx) is the last start's exponential times e^(-dx)
+  // by its Taylor series (|dx| < warm_tol: exact to round-off). Returns tau, or 0 when the last
+  // step was not below warm_tol (or not finite). Two steps by default: with the one-step
+  // acceptance, 70 % of the cells of the decaying Taylor-Green box (bench lbm) were rejected
+  // (their ln gamma moves by more than 1e-3 per step under its acoustic waves).
+  template <int kSteps = 2>
+  [[gnu::always_inline]] double warm_tau(double A, double& x) const {
+    x = vmin(700.0, vmax(-700.0, x));
+    double ex;
+    for (int s = 1; s < kSteps; ++s) halley_step(A, x, ex);
+    const double dx = halley_step(A, x, ex);
+    const double gamma = ex * (1.0 - dx * (1.0 - dx * (0.5 - dx * (1.0 / 6.0))));
+    const double tc = clamped_tau(A), tp = A / gamma;
+    // Selects on doubles, one compare each (nested or bool selects defeat GCC's if-conversion).
+    const double t_ok = vless(dx * dx, warm_tol * warm_tol) ? tp : 0.0;
+    const double corner = vless(A, g_hi) ? ln_gamma_lo : ln_gamma_hi;
+    x = vless(0.0, tc) ? corner : x;
+    return vless(0.0, tc) ? tc : t_ok;
+  }
+
+  // The retry for a lane warm_tau() did not accept, still branch-free: the warm start clipped
+  // into the root bracket (within ln(2)/n of the root) and three Halley steps, which take an
+  // error of 0.95 below warm_tol (0.95 -> ~0.2 -> ~2e-3 -> ~2e-9). Same return convention as warm_tau().
+  [[gnu::always_inline]] double bracketed_tau(double A, double x_prev, double& x) const {
+    double xlo, x0;
+    bracket_log(fast_log(vmax(A, 1e-300)), xlo, x0);
+    x = vmin(x0, vmax(xlo, x_prev));
+    double ex;
+    halley_step(A, x, ex);
+    return warm_tau<2>(A, x);
   }
 
   // Converged shear rate for A = 3 |Pi1| / (sqrt 2 rho); `guess` > 0 is a warm start.

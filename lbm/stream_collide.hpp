@@ -137,7 +137,7 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
     // (lbm/power_law.hpp) with Pi1 = Pi^neq + (uF + Fu) / (2 eps) (Guo correction).
     if constexpr (kPowerLaw) {
       const PowerLaw pl = *d.pl;  // local copy: loop-invariant parameters in registers
-      double A[kLanes], x[kLanes], dxl[kLanes], tau[kLanes];
+      double A[kLanes], x[kLanes], tau[kLanes];
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
         double p[6];
@@ -154,30 +154,33 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
         const double tr3 = (p[0] + p[1] + p[2]) * (1.0 / 3.0);
         const double d0 = p[0] - tr3, d1 = p[1] - tr3, d2 = p[2] - tr3;
         const double P2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
-        // ln A = ln(3/sqrt 2) + ln(P2)/2 - ln rho, through fast_log: a libm sqrt call (errno)
-        // would stop the loop from vectorizing.
-        const double la = 0.75203869120190940 + 0.5 * fast_log(vmax(P2, 1e-300)) - fast_log(double(b.rho[l]));
-        const double a = fast_exp(la);
-        double xlo, xhi;
-        pl.bracket_log(la, xlo, xhi);
-        double xi = vmin(vmax(double(d.gamma[c0 + l]), xlo), xhi);
-        pl.newton_step(a, xhi, xi);
-        pl.newton_step(a, xhi, xi);
-        const double dx = pl.newton_step(a, xhi, xi);
-        const double tc = pl.clamped_tau(a);
-        // On a clamped branch tau is the clamp value; the iterate xi is still kept as the warm
-        // start (the next step clips it into its own bracket).
-        const double tp = a / fast_exp(xi);
+        // A = 3 |dev Pi1| / (sqrt 2 rho); the kernels are built with -fno-math-errno, so the
+        // sqrt vectorizes.
+        const double a = 2.1213203435596424 * std::sqrt(P2) / double(b.rho[l]);
         A[l] = a;
-        tau[l] = vless(0.0, tc) ? tc : tp;
-        x[l] = xi;
-        dxl[l] = vless(0.0, tc) ? 0.0 : dx;
+        x[l] = double(d.gamma[c0 + l]);
+        tau[l] = pl.warm_tau(a, x[l]);
       }
-      for (int l = 0; l < kLanes; ++l)  // rare: cells whose Newton solve needs more steps
-        if (!(std::abs(dxl[l]) < pl.tol)) {
-          const double g = pl.shear_rate(A[l], fast_exp(x[l]), tau[l]);
-          x[l] = std::log(g);
+      // Not converged in some lane: the block repeats the solve from the root bracket
+      // (vectorized), then the bracketed scalar solve takes any lane still not converged.
+      int unconverged = 0;
+#pragma omp simd reduction(+ : unconverged)
+      for (int l = 0; l < kLanes; ++l) unconverged += !(tau[l] > 0);
+      if (unconverged) {
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+          double xn;
+          const double t = pl.bracketed_tau(A[l], double(d.gamma[c0 + l]), xn);
+          const bool redo = !(tau[l] > 0);
+          tau[l] = redo ? t : tau[l];
+          x[l] = redo ? xn : x[l];
         }
+        for (int l = 0; l < kLanes; ++l)
+          if (!(tau[l] > 0)) {
+            const double g = pl.shear_rate(A[l], std::exp(double(d.gamma[c0 + l])), tau[l]);
+            x[l] = std::log(g);
+          }
+      }
       if constexpr (kVisc == Viscosity::PowerLawSmagorinsky) {
         const double c2 = d.smagorinsky_c2;
 #pragma omp simd
@@ -187,7 +190,8 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
       for (int l = 0; l < kLanes; ++l) {
         d.gamma[c0 + l] = Real(x[l]);
         b.omega[l] = Real(1.0 / tau[l]);
-        b.omega_minus[l] = Real(1.0 / (0.5 + d.magic / (tau[l] - 0.5)));
+        // omega- = 1 / (1/2 + Lambda / (tau - 1/2)) with one division.
+        b.omega_minus[l] = Real((tau[l] - 0.5) / (0.5 * (tau[l] - 0.5) + d.magic));
       }
     } else {
 #pragma omp simd

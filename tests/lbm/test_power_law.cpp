@@ -38,6 +38,41 @@ TEST_CASE("power law: Newton shear rate solves gamma * tau(gamma) = A on every b
   }
 }
 
+TEST_CASE("power law: kernel Halley solve from a warm start matches the bracketed Newton") {
+  for (double n : {0.5, 0.727, 1.4}) {
+    const PowerLaw pl({0.01, n, 2e-3, 0.3});
+    int accepted = 0, rejected = 0;
+    for (double A = 1e-9; A < 1e3; A *= 3.7) {
+      double tref = 0;
+      const double g = pl.shear_rate(A, 0.0, tref);
+      const bool clamped = pl.clamped_tau(A) > 0;
+      // Warm starts a flow step away (|ln gamma change| <= 0.03): accepted, converged.
+      for (double shift : {0.0, 1e-3, -0.01, 0.03}) {
+        double x = std::log(g) + shift;
+        const double tau = pl.warm_tau(A, x);
+        REQUIRE(tau > 0);
+        CHECK(tau == doctest::Approx(tref).epsilon(1e-9));
+        if (!clamped) CHECK(x == doctest::Approx(std::log(g)).epsilon(1e-9).scale(1));
+        ++accepted;
+      }
+      // A cold start (a factor e^8 off) is refused by the two-step solve unless clamped; the
+      // bracketed retry converges from any start.
+      for (double shift : {-8.0, 8.0}) {
+        double x = std::log(g) + shift;
+        const double tau = pl.warm_tau(A, x);
+        if (clamped) CHECK(tau == doctest::Approx(tref));
+        else if (!(tau > 0)) ++rejected;
+        double xb = 0;
+        const double tb = pl.bracketed_tau(A, std::log(g) + shift, xb);
+        REQUIRE(tb > 0);
+        CHECK(tb == doctest::Approx(tref).epsilon(1e-9));
+      }
+    }
+    CHECK(accepted > 0);
+    CHECK(rejected > 0);
+  }
+}
+
 TEST_CASE("power law: clamps select the Newtonian branches") {
   const PowerLaw pl({0.01, 0.727, 2e-3, 0.3});
   double tau = 0;
