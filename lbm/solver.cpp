@@ -339,7 +339,11 @@ Diagnosis Solver<Real>::check() const {
     const double mach = std::sqrt(3.0 * j2) / rho;
     const bool ok = finite && rho >= cfg_.rho_min && rho <= cfg_.rho_max && mach <= cfg_.mach_max;
     if (!ok) { bad = std::min(bad, x); continue; }
-    const double tau = power_law_ ? 0.5 + 3.0 * pl_.viscosity(std::exp(double(log_gamma_[x]))) : tau_;
+    // With the closure the relaxation time includes the eddy viscosity, which needs the cell's
+    // Pi^neq: the full state (check() runs at output intervals, not per step).
+    const double tau = smagorinsky_ ? state_from(x, f).tau
+                       : power_law_ ? 0.5 + 3.0 * pl_.viscosity(std::exp(double(log_gamma_[x])))
+                                    : tau_;
     max_mach = std::max(max_mach, mach);
     min_tau = std::min(min_tau, tau);
     max_tau = std::max(max_tau, tau);

@@ -1,6 +1,7 @@
 // The Smagorinsky closure (lbm/smagorinsky.hpp) and its exact plate-flow profile (slot_flow.hpp).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -53,6 +54,17 @@ TEST_CASE("smagorinsky: solver reports the total viscosity nu_0 + C^2 gamma in a
   REQUIRE(st.shear_rate > 0);
   CHECK(st.nu == doctest::Approx(0.01 / 3 + 0.04 * st.shear_rate).epsilon(1e-10));
   CHECK(st.nu > 0.01 / 3 * 1.01);  // the closure is really on at the wall
+  // The divergence guard's tau range is the total one, not the molecular 0.51.
+  const auto d = s.check();
+  REQUIRE(d.ok);
+  double lo = 1e300, hi = 0;
+  for (std::size_t c = 0; c < s.num_fluid_cells(); ++c) {
+    lo = std::min(lo, s.cell_state(c).tau);
+    hi = std::max(hi, s.cell_state(c).tau);
+  }
+  CHECK(d.min_tau == doctest::Approx(lo).epsilon(1e-12));
+  CHECK(d.max_tau == doctest::Approx(hi).epsilon(1e-12));
+  CHECK(d.max_tau > 0.51 * 1.001);
 }
 
 TEST_CASE("smagorinsky: constant outside [0, 1] is refused") {
