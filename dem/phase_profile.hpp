@@ -2,8 +2,8 @@
 // PhaseProfile: wall time of the phases of DemSystem::run, per thread, when DemConfig::profile
 // is set (`proppant bench dem --profile`). Its purpose is to show where a 2-thread run loses
 // against twice the 1-thread speed: work per thread (drift, forces), time waiting at the two
-// barriers of a step, and the serial work between parallel regions (rebuilds, insertion, the
-// forces of the step after a rebuild). Off by default: then no clock is read.
+// barriers of a step, and the serial work between parallel regions (rebuilds, insertion).
+// Off by default: then no clock is read.
 #include <chrono>
 #include <cstdint>
 #include <vector>
@@ -19,7 +19,6 @@ struct PhaseProfile {
   double region = 0;         // s inside the step loop's parallel regions (entry to exit)
   double rebuild = 0;        // s in list rebuilds (serial parts and their own parallel loops)
   double rebuild_lists = 0;  // s of `rebuild` building the pair and wall lists (parallel loops)
-  double serial_forces = 0;  // s computing the forces of the steps that left the region
   double other_serial = 0;   // s of insertion and bookkeeping between regions
   std::uint64_t regions = 0, serial_steps = 0;
 

@@ -257,6 +257,9 @@ void DemSystem::run_steps(std::uint64_t steps) {
   const bool prof = cfg_.profile;
   if (prof && profile_.threads.size() < static_cast<std::size_t>(threads_)) profile_.reset(threads_);
   std::uint64_t done = 0;
+  // The step that left the region for serial work still needs its forces: the next region
+  // starts with them (its first iteration skips the drift), instead of a region of its own.
+  bool forces_first = false;
   while (done < steps) {
     std::uint64_t in_region = 0;
     bool serial = false;
@@ -276,26 +279,29 @@ void DemSystem::run_steps(std::uint64_t steps) {
       // Every thread takes the same decisions from the same shared data, so all leave together.
       double time = time_;
       std::uint64_t mine = 0;
-      bool leave = false, close_first = false;
+      bool leave = false, close_first = false, skip_drift = forces_first;
       PhaseProfile::Thread tp;
       PhaseProfile::Lap lap(prof);
       while (!leave) {
-        for (int c; (c = next_drift.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
-          drift_chunk(c, close_first);
-        lap(tp.drift);
-        barrier.wait();
-        lap(tp.drift_wait);
-        time += cfg_.dt;
-        leave = serial_work_due(time);
+        if (!skip_drift) {
+          for (int c; (c = next_drift.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
+            drift_chunk(c, close_first);
+          lap(tp.drift);
+          barrier.wait();
+          lap(tp.drift_wait);
+          time += cfg_.dt;
+          leave = serial_work_due(time);
 #pragma omp master
-        {
-          // Counters are reset in the phase that does not use them (a barrier on each side).
-          next_drift.store(0, std::memory_order_relaxed);
-          fold_slots();
-          time_ = time;
-          if (!leave) check_accounting();
+          {
+            // Counters are reset in the phase that does not use them (a barrier on each side).
+            next_drift.store(0, std::memory_order_relaxed);
+            fold_slots();
+            time_ = time;
+            if (!leave) check_accounting();
+          }
+          if (leave) break;
         }
-        if (leave) break;
+        skip_drift = false;
         for (int c; (c = next_force.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
           force_chunk<Rolling, Cohesion>(c, tid);
         lap(tp.force);
@@ -336,17 +342,15 @@ void DemSystem::run_steps(std::uint64_t steps) {
         counters_.wall_contacts += s.wall_contacts;
       }
     }
+    forces_first = serial;
     if (serial) {
-      // The step whose drift asked for serial work: insertion, rebuild, then its forces.
+      // The step whose drift asked for serial work: insertion and rebuild here, its forces and
+      // closing kick in the next region.
       PhaseProfile::Lap lap(prof);
       insert_due();
       lap(profile_.other_serial);
       if (lists_stale()) rebuild();
       lap(profile_.rebuild);
-      compute_forces(true);
-      lap(profile_.serial_forces);
-      ++counters_.steps;
-      ++done;
       check_accounting();
       ++profile_.serial_steps;
     }

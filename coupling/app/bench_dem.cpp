@@ -94,8 +94,8 @@ void print_profile(const dem::PhaseProfile& p, std::size_t n, int threads, int s
   std::fprintf(stderr, "profile n = %zu, %d thread(s): %.3f ms/step wall; %llu regions, %llu serial steps\n",
                n, threads, wall * ms, static_cast<unsigned long long>(p.regions),
                static_cast<unsigned long long>(p.serial_steps));
-  std::fprintf(stderr, "  in regions %.3f, rebuild %.3f (lists %.3f), forces after rebuild %.3f, other serial %.3f ms/step\n",
-               p.region * ms, p.rebuild * ms, p.rebuild_lists * ms, p.serial_forces * ms, p.other_serial * ms);
+  std::fprintf(stderr, "  in regions %.3f, rebuild %.3f (lists %.3f), other serial %.3f ms/step\n",
+               p.region * ms, p.rebuild * ms, p.rebuild_lists * ms, p.other_serial * ms);
   for (std::size_t k = 0; k < p.threads.size(); ++k) {
     const auto& t = p.threads[k];
     std::fprintf(stderr, "  thread %zu: drift %.3f + wait %.3f, forces %.3f + wait %.3f ms/step, %.1f chunks/step\n",
