@@ -45,6 +45,48 @@ struct KernelData {
 template <class Real>
 using KernelFn = void (*)(const KernelData<Real>&, std::size_t, std::size_t);
 
+// Odd-step load and store of a block with a direction whose 8 addresses are not consecutive
+// (x wrap of a periodic box, row ends next to walls): per direction a plain vector access or a
+// gather/scatter through addr. Out of line so that the common all-consecutive path stays small.
+template <class Real>
+[[gnu::noinline]] void load_mixed_block(const KernelData<Real>& d, std::size_t c0, LaneBlock<Real>& b) {
+  const Real* __restrict f = d.f;
+  const std::size_t np = d.np;
+  const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
+#pragma omp simd
+  for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
+  static_for<1, kQ>([&](auto Q) {
+    if (const std::uint32_t base = ba[Q - 1]; base != kGatherBlock) {
+      const Real* src = f + base;  // pointer first: `base + l` in 32 bits could wrap
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) b.f[Q][l] = src[l];
+    } else {
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[d.addr[(Q - 1) * np + c0 + l]];
+    }
+  });
+}
+
+template <class Real>
+[[gnu::noinline]] void store_mixed_block(const KernelData<Real>& d, std::size_t c0, const LaneBlock<Real>& b) {
+  Real* __restrict f = d.f;
+  const std::size_t np = d.np;
+  const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
+#pragma omp simd
+  for (int l = 0; l < kLanes; ++l) f[c0 + l] = b.f[0][l];
+  static_for<1, kQ>([&](auto Q) {
+    constexpr int o = opposite(Q);
+    if (const std::uint32_t base = ba[o - 1]; base != kGatherBlock) {
+      Real* dst = f + base;
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) dst[l] = b.f[Q][l];
+    } else {
+#pragma omp simd
+      for (int l = 0; l < kLanes; ++l) f[d.addr[(o - 1) * np + c0 + l]] = b.f[Q][l];
+    }
+  });
+}
+
 template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, bool kOdd>
 void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
   constexpr bool kPowerLaw = kVisc != Viscosity::Newtonian;
@@ -52,30 +94,29 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
   constexpr bool kPi = kPowerLaw || Op::kNeedsPi;
   const std::size_t np = d.np;
   Real* __restrict f = d.f;
-  const std::uint32_t* __restrict addr = d.addr;
   const std::uint32_t* __restrict block_addr = d.block_addr;
   LaneBlock<Real> b;
   for (std::size_t c0 = begin; c0 < end; c0 += kLanes) {
+    const std::uint32_t* ba = block_addr + c0 / kLanes * 18;
+    bool fast = true;
+    if constexpr (kOdd)
+      for (int q = 0; q < 18; ++q) fast = fast && ba[q] != kGatherBlock;
     // Load (stream on odd steps).
     if constexpr (!kOdd) {
       static_for<0, kQ>([&](auto Q) {
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[Q * np + c0 + l];
       });
-    } else {
+    } else if (fast) {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
-      const std::uint32_t* ba = block_addr + c0 / kLanes * 18;
       static_for<1, kQ>([&](auto Q) {
-        if (const std::uint32_t base = ba[Q - 1]; base != kGatherBlock) {
-          const Real* src = f + base;  // pointer first: `base + l` in 32 bits could wrap
+        const Real* src = f + ba[Q - 1];
 #pragma omp simd
-          for (int l = 0; l < kLanes; ++l) b.f[Q][l] = src[l];
-        } else {
-#pragma omp simd
-          for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[addr[(Q - 1) * np + c0 + l]];
-        }
+        for (int l = 0; l < kLanes; ++l) b.f[Q][l] = src[l];
       });
+    } else {
+      load_mixed_block(d, c0, b);
     }
     // Moments, force, velocity u = (sum f c + F/2) / rho.
     Real rho_[kLanes], jx_[kLanes], jy_[kLanes], jz_[kLanes];
@@ -207,21 +248,16 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) f[opposite(Q) * np + c0 + l] = b.f[Q][l];
       });
-    } else {
+    } else if (fast) {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) f[c0 + l] = b.f[0][l];
-      const std::uint32_t* ba = block_addr + c0 / kLanes * 18;
       static_for<1, kQ>([&](auto Q) {
-        constexpr int o = opposite(Q);
-        if (const std::uint32_t base = ba[o - 1]; base != kGatherBlock) {
-          Real* dst = f + base;
+        Real* dst = f + ba[opposite(Q) - 1];
 #pragma omp simd
-          for (int l = 0; l < kLanes; ++l) dst[l] = b.f[Q][l];
-        } else {
-#pragma omp simd
-          for (int l = 0; l < kLanes; ++l) f[addr[(o - 1) * np + c0 + l]] = b.f[Q][l];
-        }
+        for (int l = 0; l < kLanes; ++l) dst[l] = b.f[Q][l];
       });
+    } else {
+      store_mixed_block(d, c0, b);
     }
   }
 }
