@@ -159,9 +159,9 @@ void DemSystem::force_chunk(int chunk, int tid) {
   Vec3* force = pd_.force.data();
   Vec3* torque = pd_.torque.data();
   const std::size_t b = chunk_[chunk], e = chunk_[chunk + 1];
-  auto& spill = spill_scratch_[tid];
-  auto& cb = batches_[2 * tid];
-  auto& wb = batches_[2 * tid + 1];
+  auto& spill = scratch_[tid].spill;
+  auto& cb = scratch_[tid].pairs;
+  auto& wb = scratch_[tid].walls;
   spill.clear();
   std::uint64_t pair_contacts = 0, wall_contacts = 0;
   for (std::size_t i0 = b; i0 < e;) {

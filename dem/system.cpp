@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include "dem/buffers.hpp"
+#include "dem/chunk_queue.hpp"
 #include "dem/integrator.hpp"
 #include "dem/yield_barrier.hpp"
 
@@ -16,8 +17,7 @@ DemSystem::DemSystem(MaterialTable materials, WallSet walls, DemConfig config)
   threads_ = cfg_.threads > 0 ? cfg_.threads : omp_get_max_threads();
   rolling_ = table_.any_rolling();
   cohesion_ = table_.any_cohesion();
-  batches_.resize(2 * threads_);
-  spill_scratch_.resize(threads_);
+  scratch_.resize(threads_);
   chunk_.assign(2, 0);
   split_chunks();
   profile_.reset(threads_);
@@ -264,7 +264,9 @@ void DemSystem::run_steps(std::uint64_t steps) {
     std::uint64_t in_region = 0;
     bool serial = false;
     YieldBarrier barrier(threads_);
-    std::atomic<int> next_drift{0}, next_force{0};  // chunk counters of the two phases
+    ChunkQueue drift_q(threads_), force_q(threads_);  // the chunks of the two phases
+    drift_q.reset(chunks(), threads_);
+    force_q.reset(chunks(), threads_);
     const double t_region = prof ? PhaseProfile::now() : 0;
 #pragma omp parallel num_threads(threads_)
     {
@@ -272,7 +274,11 @@ void DemSystem::run_steps(std::uint64_t steps) {
       if (nth != barrier.threads()) {  // OpenMP gave fewer threads than asked for
 #pragma omp barrier
 #pragma omp master
-        barrier.reset(nth);
+        {
+          barrier.reset(nth);
+          drift_q.reset(chunks(), nth);
+          force_q.reset(chunks(), nth);
+        }
 #pragma omp barrier
       }
       const int nc = chunks();
@@ -284,7 +290,7 @@ void DemSystem::run_steps(std::uint64_t steps) {
       PhaseProfile::Lap lap(prof);
       while (!leave) {
         if (!skip_drift) {
-          for (int c; (c = next_drift.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
+          for (int c; (c = drift_q.take(tid)) >= 0; ++tp.chunks)
             drift_chunk(c, close_first);
           lap(tp.drift);
           barrier.wait();
@@ -294,7 +300,7 @@ void DemSystem::run_steps(std::uint64_t steps) {
 #pragma omp master
           {
             // Counters are reset in the phase that does not use them (a barrier on each side).
-            next_drift.store(0, std::memory_order_relaxed);
+            drift_q.reset(nc, nth);
             fold_slots();
             time_ = time;
             if (!leave) check_accounting();
@@ -302,13 +308,13 @@ void DemSystem::run_steps(std::uint64_t steps) {
           if (leave) break;
         }
         skip_drift = false;
-        for (int c; (c = next_force.fetch_add(1, std::memory_order_relaxed)) < nc; ++tp.chunks)
+        for (int c; (c = force_q.take(tid)) >= 0; ++tp.chunks)
           force_chunk<Rolling, Cohesion>(c, tid);
         lap(tp.force);
         barrier.wait();
         lap(tp.force_wait);
 #pragma omp master
-        next_force.store(0, std::memory_order_relaxed);
+        force_q.reset(nc, nth);
         ++mine;
         leave = done + mine == steps;
         close_first = !leave;
@@ -405,9 +411,9 @@ std::size_t DemSystem::bytes() const {
                    drag_impulse_.capacity()) * sizeof(Vec3) +
                   drag_coeff_.capacity() * sizeof(double);
   for (const auto& s : spill_) b += s.capacity() * sizeof(Spill);
-  for (const auto& s : spill_scratch_) b += s.capacity() * sizeof(Spill);
+  for (const auto& s : scratch_)
+    b += s.spill.capacity() * sizeof(Spill) + s.pairs.bytes() + s.walls.bytes();
   for (const auto& s : spill_start_) b += s.capacity() * sizeof(std::uint32_t);
-  for (const auto& c : batches_) b += c.bytes();
   b += (saved_pairs_.capacity() + saved_walls_.capacity()) * sizeof(SavedContact) +
        rebuild_scratch_.capacity() + order_.capacity() * 4 +
        (old_to_new_.capacity() + sorted_pos_.capacity()) * 8 + chunk_work_.capacity() * 8;

@@ -151,8 +151,15 @@ class DemSystem {
   std::vector<std::size_t> chunk_;
   std::vector<std::vector<Spill>> spill_;  // per chunk: queued reactions, sorted by target chunk
   std::vector<std::vector<std::uint32_t>> spill_start_;  // per chunk: start per target chunk
-  std::vector<std::vector<Spill>> spill_scratch_;  // per thread: reactions before the sort
-  std::vector<ContactBatch> batches_;      // per thread: pairs, walls
+  // Per thread: contact batches (pairs, walls) and reactions before the sort, each thread's on
+  // cache lines of its own: a vector's header (its end pointer) is written at every push_back,
+  // and unpadded neighbours made the two threads pass those lines back and forth thousands
+  // of times per step (docs/dem.md, session 4).
+  struct alignas(64) ThreadScratch {
+    ContactBatch pairs, walls;
+    std::vector<Spill> spill;
+  };
+  std::vector<ThreadScratch> scratch_;
   std::vector<RangeSlot> slots_;           // per chunk
   std::vector<Vec3> ext_force_, ext_torque_, drag_vel_, drag_impulse_;
   std::vector<double> drag_coeff_;

@@ -1,18 +1,31 @@
 #pragma once
-// YieldBarrier: the barrier of DemSystem's step loop (two per step). Waiting threads poll a
-// phase counter and call sched_yield between polls, as MPI's mpi_yield_when_idle does, instead
-// of sleeping in the kernel as libgomp's passive barrier does (OMP_WAIT_POLICY=passive).
-// Why: on a 2-vCPU virtual machine a thread asleep in a futex is woken through the hypervisor,
-// which costs tens to hundreds of microseconds per barrier, against a step of about a
-// millisecond; a yielding thread sees the release within a poll, and still hands its CPU to
-// any other runnable process while it waits (a pure spin would steal it). docs/dem.md gives
-// the measurements.
+// YieldBarrier: the barrier of DemSystem's step loop (two per step). A waiting thread polls a
+// phase counter: a short pure spin, then sched_yield between polls, as MPI's
+// mpi_yield_when_idle does, and after kYieldFor of that it sleeps in the kernel (futex) until
+// the last arrival wakes it. Why each stage (measurements in docs/dem.md, session 4):
+// - a thread asleep in a futex is woken through the hypervisor on this project's 2-vCPU
+//   machines, ~85 us per wake against a step of about a millisecond, so the usual case (the
+//   partner a few microseconds behind) must not sleep: libgomp's passive barrier sleeps at once;
+// - a yielding thread still burns its session's CPU share: the kernel shares the CPUs between
+//   sessions (autogroups) and sched_yield only lets threads of the same session run, so while
+//   another session keeps a CPU busy and the partner waits for its turn (milliseconds), a
+//   yielding waiter takes the very CPU time the partner lacks; past kYieldFor it sleeps.
 //
 // Sense by phase: a thread reads the phase, arrives (acq_rel increment); the last arrival
-// resets the count and publishes phase + 1 (release); the others wait for it (acquire). All
-// writes before the barrier in any thread are visible after it in every thread.
+// resets the count and publishes phase + 1 (release), then wakes sleepers if any; the others
+// wait for it (acquire). All writes before the barrier in any thread are visible after it in
+// every thread. No lost wake-up: a sleeper announces itself (sleepers_, seq_cst) before its
+// last check of the phase, the releaser publishes the phase (seq_cst) before reading
+// sleepers_, and the futex sleeps only while the phase still has the old value.
 #include <atomic>
+#include <chrono>
+#include <climits>
 #include <sched.h>
+#ifdef __linux__
+#include <linux/futex.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 namespace proppant::dem {
 
@@ -30,20 +43,51 @@ class YieldBarrier {
     const unsigned phase = phase_.load(std::memory_order_relaxed);
     if (count_.fetch_add(1, std::memory_order_acq_rel) == threads_ - 1) {
       count_.store(0, std::memory_order_relaxed);
-      phase_.store(phase + 1, std::memory_order_release);
+      phase_.store(phase + 1, std::memory_order_seq_cst);
+      if (sleepers_.load(std::memory_order_seq_cst) > 0) wake_all();
       return;
     }
-    // A short pure spin catches a partner that is a few microseconds behind without a
-    // system call; past that, yield on every poll.
-    for (int spin = 0; phase_.load(std::memory_order_acquire) == phase; ++spin)
-      if (spin >= kSpins) sched_yield();
+    for (int spin = 0; spin < kSpins; ++spin)
+      if (phase_.load(std::memory_order_acquire) != phase) return;
+    const auto start = std::chrono::steady_clock::now();
+    while (phase_.load(std::memory_order_acquire) == phase) {
+      if (std::chrono::steady_clock::now() - start < kYieldFor) {
+        sched_yield();
+        continue;
+      }
+      sleepers_.fetch_add(1, std::memory_order_seq_cst);
+      if (phase_.load(std::memory_order_seq_cst) == phase) sleep_while(phase);
+      sleepers_.fetch_sub(1, std::memory_order_relaxed);
+    }
   }
 
  private:
   static constexpr int kSpins = 200;
+  // Longer than the usual wait on an idle machine (at most about one chunk, ~50-100 us), far
+  // shorter than a scheduler slice (milliseconds).
+  static constexpr std::chrono::microseconds kYieldFor{300};
+
+#ifdef __linux__
+  void sleep_while(unsigned phase) {
+    // Returns at once if the phase already moved on (the kernel compares it atomically).
+    syscall(SYS_futex, reinterpret_cast<unsigned*>(&phase_), FUTEX_WAIT_PRIVATE, phase, nullptr,
+            nullptr, 0);
+  }
+  void wake_all() {
+    syscall(SYS_futex, reinterpret_cast<unsigned*>(&phase_), FUTEX_WAKE_PRIVATE, INT_MAX,
+            nullptr, nullptr, 0);
+  }
+#else
+  void sleep_while(unsigned) { sched_yield(); }  // no futex: keep yielding
+  void wake_all() {}
+#endif
+
   alignas(64) std::atomic<int> count_{0};
   alignas(64) std::atomic<unsigned> phase_{0};
+  std::atomic<int> sleepers_{0};
   int threads_;
 };
+
+static_assert(sizeof(std::atomic<unsigned>) == sizeof(unsigned));
 
 }  // namespace proppant::dem
