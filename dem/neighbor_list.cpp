@@ -21,8 +21,13 @@ std::size_t CellGrid::bytes() const { return start.capacity() * 4 + rank.capacit
 
 namespace {
 
-// Tiled Morton order: 4x4x4 tiles in x-fastest order, Z-order inside a tile. Computed
-// arithmetically, so the cell sort is a counting sort with no comparison sort.
+// Tiled Morton order: 4x4x4 tiles, Z-order inside a tile, the tiles in row order with the axis
+// of the most tiles slowest. Computed arithmetically, so the cell sort is a counting sort with
+// no comparison sort. Why the longest axis slowest: the thread chunks are contiguous ranges of
+// this order, so they become slabs across the longest axis with the smallest interfaces (in
+// the 0.2 m x 8 mm slot, x-fastest made them long interleaved strips: ~4 % of the touching
+// pairs crossed a 2-way split, each a reaction queued for the other thread; docs/dem.md,
+// session 4).
 constexpr int kTile = 4;
 std::uint32_t tile_morton(int x, int y, int z) {
   std::uint32_t m = 0;
@@ -33,10 +38,13 @@ std::uint32_t tile_morton(int x, int y, int z) {
 }
 
 struct RankMap {
-  std::array<int, 3> tiles;
+  std::array<int, 3> tiles;  // per axis
+  std::array<int, 3> axis;   // axes from fastest to slowest
   std::uint32_t operator()(int x, int y, int z) const {
+    const std::array<int, 3> c{x, y, z};
     const std::uint32_t t = static_cast<std::uint32_t>(
-        x / kTile + tiles[0] * (y / kTile + tiles[1] * (z / kTile)));
+        c[axis[0]] / kTile +
+        tiles[axis[0]] * (c[axis[1]] / kTile + tiles[axis[1]] * (c[axis[2]] / kTile)));
     return t * (kTile * kTile * kTile) + tile_morton(x % kTile, y % kTile, z % kTile);
   }
   std::size_t size() const {
@@ -45,8 +53,12 @@ struct RankMap {
 };
 
 RankMap rank_map(const CellGrid& g) {
-  return RankMap{{(g.n[0] + kTile - 1) / kTile, (g.n[1] + kTile - 1) / kTile,
-                  (g.n[2] + kTile - 1) / kTile}};
+  RankMap m{{(g.n[0] + kTile - 1) / kTile, (g.n[1] + kTile - 1) / kTile,
+             (g.n[2] + kTile - 1) / kTile},
+            {0, 1, 2}};
+  std::stable_sort(m.axis.begin(), m.axis.end(),
+                   [&](int a, int b) { return m.tiles[a] < m.tiles[b]; });
+  return m;
 }
 
 std::array<int, 3> cell_of(const CellGrid& g, const Vec3& x) {
