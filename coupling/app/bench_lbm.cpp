@@ -137,7 +137,8 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     std::cerr << "  " << v.name << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
               << s->bytes_per_update() << " B/update, " << s->num_fluid_cells() << " cells, "
               << steps << " steps each)\n";
-    out.push_back({"lbm", v.name + "-" + geo, th, best, "MLUPS", roof, best / roof});
+    // A run that diverged timed NaN arithmetic, not the kernel on a flow: the record says so.
+    out.push_back({"lbm", v.name + "-" + geo + (d.ok ? "" : "-diverged"), th, best, "MLUPS", roof, best / roof});
   }
 }
 
