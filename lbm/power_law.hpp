@@ -119,16 +119,15 @@ struct PowerLaw {
 
   // The kernel's per-cell solve, branch-free so the lane loop vectorizes. From x (in: the warm
   // start, clipped to [-700, 700]; out: the new warm start, the corner's ln gamma on a clamped
-  // branch) kSteps Halley steps; gamma = e^(x - dx) is the last start's exponential times e^(-dx)
+  // branch) two Halley steps; gamma = e^(x - dx) is the last start's exponential times e^(-dx)
   // by its Taylor series (|dx| < warm_tol: exact to round-off). Returns tau, or 0 when the last
-  // step was not below warm_tol (or not finite). Two steps by default: with the one-step
-  // acceptance, 70 % of the cells of the decaying Taylor-Green box (bench lbm) were rejected
-  // (their ln gamma moves by more than 1e-3 per step under its acoustic waves).
-  template <int kSteps = 2>
+  // step was not below warm_tol (or not finite). Two steps: with one, 70 % of the cells of the
+  // decaying Taylor-Green box (bench lbm) were rejected (their ln gamma moves by more than 1e-3
+  // per step under its acoustic waves).
   [[gnu::always_inline]] double warm_tau(double A, double& x) const {
     x = vmin(700.0, vmax(-700.0, x));
     double ex;
-    for (int s = 1; s < kSteps; ++s) halley_step(A, x, ex);
+    halley_step(A, x, ex);
     const double dx = halley_step(A, x, ex);
     const double gamma = ex * (1.0 - dx * (1.0 - dx * (0.5 - dx * (1.0 / 6.0))));
     const double tc = clamped_tau(A), tp = A / gamma;
@@ -148,7 +147,7 @@ struct PowerLaw {
     x = vmin(x0, vmax(xlo, x_prev));
     double ex;
     halley_step(A, x, ex);
-    return warm_tau<2>(A, x);
+    return warm_tau(A, x);
   }
 
   // Converged shear rate for A = 3 |Pi1| / (sqrt 2 rho); `guess` > 0 is a warm start.
