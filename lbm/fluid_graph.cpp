@@ -85,14 +85,18 @@ FluidGraph build_fluid_graph(const LabelGrid& grid) {
   }
   const std::size_t nblocks = np / kLanes;
   fg.block_addr.resize(18 * nblocks);
-  for (std::size_t b = 0; b < nblocks; ++b)
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    bool mixed = false;
     for (int q = 1; q < kQ; ++q) {
       const std::uint32_t* a = &fg.addr[(q - 1) * np + b * kLanes];
       bool run = true;
       for (int l = 1; l < kLanes; ++l) run = run && a[l] == a[0] + static_cast<std::uint32_t>(l);
       fg.block_addr[b * 18 + q - 1] = run ? a[0] : kGatherBlock;
       fg.n_gather_dirs += run ? 0 : 1;
+      mixed = mixed || !run;
     }
+    if (mixed) fg.mixed_blocks.push_back(static_cast<std::uint32_t>(b));
+  }
   return fg;
 }
 

@@ -40,6 +40,7 @@ struct FluidGraph {
   // and stores), else kGatherBlock (the kernel gathers/scatters through addr).
   std::vector<std::uint32_t> block_addr;    // 18 * n_pad / kLanes, block_addr[block * 18 + q - 1]
   std::size_t n_gather_dirs = 0;            // (block, q) pairs marked kGatherBlock
+  std::vector<std::uint32_t> mixed_blocks;  // ascending indices of blocks with a kGatherBlock entry
   std::vector<BoundaryCell> boundary_cells;
   std::vector<BoundaryLink> links;
   int n_inlets = 0, n_outlets = 0;          // 1 + highest patch index seen

@@ -65,6 +65,8 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   kd_.f = f_.data();
   kd_.addr = g_.addr.data();
   kd_.block_addr = g_.block_addr.data();
+  kd_.mixed_blocks = g_.mixed_blocks.data();
+  kd_.n_mixed = g_.mixed_blocks.size();
   kd_.np = np;
   kd_.eps = eps_.empty() ? nullptr : eps_.data();
   kd_.force = force_.empty() ? nullptr : force_.data();

@@ -31,6 +31,8 @@ struct KernelData {
   Real* f = nullptr;
   const std::uint32_t* addr = nullptr;
   const std::uint32_t* block_addr = nullptr;  // FluidGraph::block_addr (odd-step fast path)
+  const std::uint32_t* mixed_blocks = nullptr;  // FluidGraph::mixed_blocks
+  std::size_t n_mixed = 0;
   std::size_t np = 0;
   const double* eps = nullptr;    // n_pad (kEps)
   const double* force = nullptr;  // 3 * n_pad, SoA fx | fy | fz (ForceMode::Field)
@@ -87,27 +89,33 @@ template <class Real>
   });
 }
 
-template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, bool kOdd>
-void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
+// Which blocks a pass of the kernel visits and how it streams them.
+enum class Pass {
+  Even,     // blocks [begin, end): own slots only
+  OddPlain, // blocks [begin, end), all 18 directions consecutive: plain vector loads/stores
+  OddMixed  // blocks mixed_blocks[begin..end): per direction plain or gather/scatter
+};
+
+template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, Pass kPass>
+void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
   constexpr bool kPowerLaw = kVisc != Viscosity::Newtonian;
   constexpr bool kForce = kFM != ForceMode::None;
   constexpr bool kPi = kPowerLaw || Op::kNeedsPi;
+  constexpr bool kOdd = kPass != Pass::Even;
+  constexpr bool fast = kPass == Pass::OddPlain;
   const std::size_t np = d.np;
   Real* __restrict f = d.f;
-  const std::uint32_t* __restrict block_addr = d.block_addr;
   LaneBlock<Real> b;
-  for (std::size_t c0 = begin; c0 < end; c0 += kLanes) {
-    const std::uint32_t* ba = block_addr + c0 / kLanes * 18;
-    bool fast = true;
-    if constexpr (kOdd)
-      for (int q = 0; q < 18; ++q) fast = fast && ba[q] != kGatherBlock;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::size_t c0 = (kPass == Pass::OddMixed ? std::size_t(d.mixed_blocks[k]) : k) * kLanes;
+    [[maybe_unused]] const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
     // Load (stream on odd steps).
     if constexpr (!kOdd) {
       static_for<0, kQ>([&](auto Q) {
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[Q * np + c0 + l];
       });
-    } else if (fast) {
+    } else if constexpr (fast) {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
       static_for<1, kQ>([&](auto Q) {
@@ -248,7 +256,7 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) f[opposite(Q) * np + c0 + l] = b.f[Q][l];
       });
-    } else if (fast) {
+    } else if constexpr (fast) {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) f[c0 + l] = b.f[0][l];
       static_for<1, kQ>([&](auto Q) {
@@ -259,6 +267,31 @@ void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t en
     } else {
       store_mixed_block(d, c0, b);
     }
+  }
+}
+
+// One step over the cells [begin, end) (multiples of kLanes). The odd step streams the plain
+// blocks first, in order, and the mixed blocks after them. Cells are independent within a
+// step (each reads and writes only its own 19 slots), so the order does not change the
+// result. Interleaved, the mixed blocks (2 of 16 per row of the 128^3 box) cost the BGK odd
+// step 2-5 ns per cell more (session 5, CPU-time microbenchmark; the cause is not pinned down:
+// neither the gathers nor the per-block branch, both of which were measured separately).
+template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, bool kOdd>
+void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
+  const std::size_t b0 = begin / kLanes, b1 = end / kLanes;
+  if constexpr (!kOdd) {
+    stream_collide_pass<Real, Op, kVisc, kFM, kEps, Pass::Even>(d, b0, b1);
+  } else {
+    const std::uint32_t* mb = d.mixed_blocks;
+    const std::size_t m0 = std::lower_bound(mb, mb + d.n_mixed, b0) - mb;
+    const std::size_t m1 = std::lower_bound(mb, mb + d.n_mixed, b1) - mb;
+    std::size_t k = b0;
+    for (std::size_t m = m0; m < m1; ++m) {
+      stream_collide_pass<Real, Op, kVisc, kFM, kEps, Pass::OddPlain>(d, k, mb[m]);
+      k = std::size_t(mb[m]) + 1;
+    }
+    stream_collide_pass<Real, Op, kVisc, kFM, kEps, Pass::OddPlain>(d, k, b1);
+    stream_collide_pass<Real, Op, kVisc, kFM, kEps, Pass::OddMixed>(d, m0, m1);
   }
 }
 

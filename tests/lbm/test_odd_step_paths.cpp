@@ -38,6 +38,9 @@ TEST_CASE("odd step: every block path streams as the per-cell addresses say (BGK
   }
   REQUIRE(fast > 0);
   REQUIRE(fast < nblocks);
+  // The kernel streams the mixed blocks after the plain ones, from this list.
+  REQUIRE(fg.mixed_blocks.size() == nblocks - fast);
+  for (std::size_t m = 1; m < fg.mixed_blocks.size(); ++m) REQUIRE(fg.mixed_blocks[m - 1] < fg.mixed_blocks[m]);
 
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.03, 0.07);
@@ -63,9 +66,16 @@ TEST_CASE("odd step: every block path streams as the per-cell addresses say (BGK
   d.f = f.data();
   d.addr = fg.addr.data();
   d.block_addr = fg.block_addr.data();
+  d.mixed_blocks = fg.mixed_blocks.data();
+  d.n_mixed = fg.mixed_blocks.size();
   d.np = np;
   d.omega = omega;
-  select_kernel<double, BGK>(Viscosity::Newtonian, ForceMode::None, false, true)(d, 0, np);
+  // In two ranges, as two threads would, split at a mixed block (each range must find its own
+  // part of the mixed list).
+  const std::size_t split = fg.mixed_blocks[fg.mixed_blocks.size() / 2] * kLanes;
+  const auto odd = select_kernel<double, BGK>(Viscosity::Newtonian, ForceMode::None, false, true);
+  odd(d, 0, split);
+  odd(d, split, np);
   double worst = 0;
   for (int q = 0; q < kQ; ++q)
     for (std::size_t x = 0; x < fg.n_fluid; ++x)
