@@ -97,6 +97,10 @@ FluidGraph build_fluid_graph(const LabelGrid& grid) {
     }
     if (mixed) fg.mixed_blocks.push_back(static_cast<std::uint32_t>(b));
   }
+  fg.mixed_addr.reserve(fg.mixed_blocks.size() * 18 * kLanes);
+  for (const std::uint32_t b : fg.mixed_blocks)
+    for (int q = 1; q < kQ; ++q)
+      for (int l = 0; l < kLanes; ++l) fg.mixed_addr.push_back(fg.addr[(q - 1) * np + b * kLanes + l]);
   return fg;
 }
 

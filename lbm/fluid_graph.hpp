@@ -41,6 +41,9 @@ struct FluidGraph {
   std::vector<std::uint32_t> block_addr;    // 18 * n_pad / kLanes, block_addr[block * 18 + q - 1]
   std::size_t n_gather_dirs = 0;            // (block, q) pairs marked kGatherBlock
   std::vector<std::uint32_t> mixed_blocks;  // ascending indices of blocks with a kGatherBlock entry
+  // Per mixed block (in mixed_blocks order) a copy of its addresses, mixed_addr[(m * 18 + q - 1)
+  // * kLanes + lane]: the odd step's mixed pass reads them in order.
+  std::vector<std::uint32_t> mixed_addr;
   std::vector<BoundaryCell> boundary_cells;
   std::vector<BoundaryLink> links;
   int n_inlets = 0, n_outlets = 0;          // 1 + highest patch index seen

@@ -66,6 +66,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   kd_.addr = g_.addr.data();
   kd_.block_addr = g_.block_addr.data();
   kd_.mixed_blocks = g_.mixed_blocks.data();
+  kd_.mixed_addr = g_.mixed_addr.data();
   kd_.n_mixed = g_.mixed_blocks.size();
   kd_.np = np;
   kd_.eps = eps_.empty() ? nullptr : eps_.data();
@@ -385,7 +386,8 @@ double Solver<Real>::total_mass() const {
 
 template <class Real>
 double Solver<Real>::bytes_per_cell() const {
-  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes;
+  const double mixed = static_cast<double>(g_.mixed_addr.size()) * sizeof(std::uint32_t) / g_.n_pad;
+  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes + mixed;
   if (!log_gamma_.empty()) b += sizeof(Real);
   if (!eps_.empty()) b += sizeof(double);
   if (!force_.empty()) b += 3 * sizeof(double);
@@ -394,7 +396,7 @@ double Solver<Real>::bytes_per_cell() const {
 
 // Average over an even and an odd step: both read and write 19 populations; the odd step also
 // reads the block table (18 addresses per block) and, for the (block, q) pairs that gather, the
-// per-cell addresses; fields are read (gamma also written) every step.
+// per-cell addresses (from mixed_addr); fields are read (gamma also written) every step.
 template <class Real>
 double Solver<Real>::bytes_per_update() const {
   const double gathered = static_cast<double>(g_.n_gather_dirs) * kLanes / g_.n_pad;  // per cell

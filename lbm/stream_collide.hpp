@@ -32,6 +32,7 @@ struct KernelData {
   const std::uint32_t* addr = nullptr;
   const std::uint32_t* block_addr = nullptr;  // FluidGraph::block_addr (odd-step fast path)
   const std::uint32_t* mixed_blocks = nullptr;  // FluidGraph::mixed_blocks
+  const std::uint32_t* mixed_addr = nullptr;    // FluidGraph::mixed_addr
   std::size_t n_mixed = 0;
   std::size_t np = 0;
   const double* eps = nullptr;    // n_pad (kEps)
@@ -47,14 +48,16 @@ struct KernelData {
 template <class Real>
 using KernelFn = void (*)(const KernelData<Real>&, std::size_t, std::size_t);
 
-// Odd-step load and store of a block with a direction whose 8 addresses are not consecutive
-// (x wrap of a periodic box, row ends next to walls): per direction a plain vector access or a
-// gather/scatter through addr. Out of line so that the common all-consecutive path stays small.
+// Odd-step load, store and prefetch of mixed block m (a direction whose 8 addresses are not
+// consecutive: x wrap of a periodic box, row ends next to walls): per direction a plain vector
+// access or a gather/scatter through the block's own copy of its addresses (mixed_addr, read in
+// list order instead of 18 scattered rows of addr). Out of line so that the common
+// all-consecutive path stays small.
 template <class Real>
-[[gnu::noinline]] void load_mixed_block(const KernelData<Real>& d, std::size_t c0, LaneBlock<Real>& b) {
+[[gnu::noinline]] void load_mixed_block(const KernelData<Real>& d, std::size_t m, std::size_t c0, LaneBlock<Real>& b) {
   const Real* __restrict f = d.f;
-  const std::size_t np = d.np;
   const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
+  const std::uint32_t* ma = d.mixed_addr + m * 18 * kLanes;
 #pragma omp simd
   for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
   static_for<1, kQ>([&](auto Q) {
@@ -64,16 +67,16 @@ template <class Real>
       for (int l = 0; l < kLanes; ++l) b.f[Q][l] = src[l];
     } else {
 #pragma omp simd
-      for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[d.addr[(Q - 1) * np + c0 + l]];
+      for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[ma[(Q - 1) * kLanes + l]];
     }
   });
 }
 
 template <class Real>
-[[gnu::noinline]] void store_mixed_block(const KernelData<Real>& d, std::size_t c0, const LaneBlock<Real>& b) {
+[[gnu::noinline]] void store_mixed_block(const KernelData<Real>& d, std::size_t m, std::size_t c0, const LaneBlock<Real>& b) {
   Real* __restrict f = d.f;
-  const std::size_t np = d.np;
   const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
+  const std::uint32_t* ma = d.mixed_addr + m * 18 * kLanes;
 #pragma omp simd
   for (int l = 0; l < kLanes; ++l) f[c0 + l] = b.f[0][l];
   static_for<1, kQ>([&](auto Q) {
@@ -84,10 +87,39 @@ template <class Real>
       for (int l = 0; l < kLanes; ++l) dst[l] = b.f[Q][l];
     } else {
 #pragma omp simd
-      for (int l = 0; l < kLanes; ++l) f[d.addr[(o - 1) * np + c0 + l]] = b.f[Q][l];
+      for (int l = 0; l < kLanes; ++l) f[ma[(o - 1) * kLanes + l]] = b.f[Q][l];
     }
   });
 }
+
+// Software prefetch (write intent: every line is read and then written) of mixed block m's
+// populations: the hardware prefetchers do not follow the mixed pass (blocks far apart, lanes
+// at the other end of a row).
+template <class Real>
+[[gnu::noinline]] void prefetch_mixed_block(const KernelData<Real>& d, std::size_t m) {
+  const Real* f = d.f;
+  const std::size_t c0 = std::size_t(d.mixed_blocks[m]) * kLanes;
+  const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
+  const std::uint32_t* ma = d.mixed_addr + m * 18 * kLanes;
+  __builtin_prefetch(f + c0, 1);
+  for (int q = 1; q < kQ; ++q) {
+    if (const std::uint32_t base = ba[q - 1]; base != kGatherBlock) {
+      __builtin_prefetch(f + base, 1);
+      __builtin_prefetch(f + base + (kLanes - 1), 1);
+    } else {
+      for (int l = 0; l < kLanes; ++l) __builtin_prefetch(f + ma[(q - 1) * kLanes + l], 1);
+    }
+  }
+}
+
+// Prefetch distance of the plain passes: 128 bytes (two blocks of doubles) ahead in each of
+// the 19 population streams. The hardware prefetchers alone left the kernel waiting on memory
+// (session 5: BGK even step 16 -> 11 ns per cell on one thread, 2-thread rate 93 -> 174 MLUPS,
+// same-process A/B; 256 bytes ahead was no better).
+template <class Real>
+inline constexpr std::size_t kPrefetchAhead = 128 / sizeof(Real);
+// The mixed pass prefetches this many mixed blocks ahead.
+inline constexpr std::size_t kPrefetchMixed = 2;
 
 // Which blocks a pass of the kernel visits and how it streams them.
 enum class Pass {
@@ -109,22 +141,27 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
   for (std::size_t k = begin; k < end; ++k) {
     const std::size_t c0 = (kPass == Pass::OddMixed ? std::size_t(d.mixed_blocks[k]) : k) * kLanes;
     [[maybe_unused]] const std::uint32_t* ba = d.block_addr + c0 / kLanes * 18;
+    if constexpr (kPass == Pass::OddMixed)
+      if (k + kPrefetchMixed < end) prefetch_mixed_block(d, k + kPrefetchMixed);
     // Load (stream on odd steps).
     if constexpr (!kOdd) {
       static_for<0, kQ>([&](auto Q) {
+        __builtin_prefetch(f + Q * np + c0 + kPrefetchAhead<Real>, 1);
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) b.f[Q][l] = f[Q * np + c0 + l];
       });
     } else if constexpr (fast) {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) b.f[0][l] = f[c0 + l];
+      __builtin_prefetch(f + c0 + kPrefetchAhead<Real>, 1);
       static_for<1, kQ>([&](auto Q) {
         const Real* src = f + ba[Q - 1];
+        __builtin_prefetch(src + kPrefetchAhead<Real>, 1);
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) b.f[Q][l] = src[l];
       });
     } else {
-      load_mixed_block(d, c0, b);
+      load_mixed_block(d, k, c0, b);
     }
     // Moments, force, velocity u = (sum f c + F/2) / rho.
     Real rho_[kLanes], jx_[kLanes], jy_[kLanes], jz_[kLanes];
@@ -265,7 +302,7 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
         for (int l = 0; l < kLanes; ++l) dst[l] = b.f[Q][l];
       });
     } else {
-      store_mixed_block(d, c0, b);
+      store_mixed_block(d, k, c0, b);
     }
   }
 }

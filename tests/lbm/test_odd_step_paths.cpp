@@ -41,6 +41,7 @@ TEST_CASE("odd step: every block path streams as the per-cell addresses say (BGK
   // The kernel streams the mixed blocks after the plain ones, from this list.
   REQUIRE(fg.mixed_blocks.size() == nblocks - fast);
   for (std::size_t m = 1; m < fg.mixed_blocks.size(); ++m) REQUIRE(fg.mixed_blocks[m - 1] < fg.mixed_blocks[m]);
+  REQUIRE(fg.mixed_addr.size() == fg.mixed_blocks.size() * 18 * kLanes);
 
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.03, 0.07);
@@ -67,6 +68,7 @@ TEST_CASE("odd step: every block path streams as the per-cell addresses say (BGK
   d.addr = fg.addr.data();
   d.block_addr = fg.block_addr.data();
   d.mixed_blocks = fg.mixed_blocks.data();
+  d.mixed_addr = fg.mixed_addr.data();
   d.n_mixed = fg.mixed_blocks.size();
   d.np = np;
   d.omega = omega;
