@@ -47,6 +47,7 @@ struct PowerLaw {
   // after the step is C dx^3 with C = (h''/2h')^2 - h'''/6h'; for this h, h^(m)/h' lies in
   // [n^(m-1), 1], so |C| <= 1/4 and the error left in ln gamma is below 2.5e-10.
   double warm_tol = 1e-3;
+  double warm_first_tol = 0.25;  // |dx| of warm_tau's first step (exp_small's range)
   int max_iter = 30;
   // Stop when |dx| < tol: Newton is quadratic here, so the error left is about dx^2 / 2 < 1e-12.
   double tol = 1e-6;
@@ -105,47 +106,74 @@ struct PowerLaw {
     return vless(glo, A) ? upper : lo;
   }
 
-  // One Halley step on h (cubic convergence; h, h' and h'' share the two exponentials):
-  //   dx = 2 h h' / (2 h'^2 - h h''),  x <- x - dx.  Sets ex = e^x of the start; returns dx.
-  [[gnu::always_inline]] double halley_step(double A, double& x, double& ex) const {
-    ex = fast_exp(x);
-    const double enx = fast_exp(p.n * x);
+  // The Halley step on h from x with ex = e^x, enx = e^(nx) (cubic convergence; h, h' and h''
+  // share the two exponentials):  dx = 2 h h' / (2 h'^2 - h h''),  x <- x - dx.
+  [[gnu::always_inline]] double halley_dx(double A, double ex, double enx) const {
     const double h = 0.5 * ex + three_k * enx - A;
     const double h1 = 0.5 * ex + n_three_k * enx, h2 = 0.5 * ex + nn_three_k * enx;
-    const double dx = 2.0 * h * h1 / (2.0 * h1 * h1 - h * h2);
+    return 2.0 * h * h1 / (2.0 * h1 * h1 - h * h2);
+  }
+  // One Halley step with both exponentials evaluated at x. Sets ex = e^x; returns dx.
+  [[gnu::always_inline]] double halley_step(double A, double& x, double& ex) const {
+    ex = fast_exp(x);
+    const double dx = halley_dx(A, ex, fast_exp(p.n * x));
     x -= dx;
     return dx;
+  }
+  // e^t for |t| <= warm_first_tol = 0.25 by its Taylor series to t^10 (remainder
+  // 0.25^11 / 11! < 7e-15 relative).
+  [[gnu::always_inline]] static double exp_small(double t) {
+    double q = 1.0 / 3628800;
+    q = q * t + 1.0 / 362880;
+    q = q * t + 1.0 / 40320;
+    q = q * t + 1.0 / 5040;
+    q = q * t + 1.0 / 720;
+    q = q * t + 1.0 / 120;
+    q = q * t + 1.0 / 24;
+    q = q * t + 1.0 / 6;
+    q = q * t + 0.5;
+    q = q * t + 1.0;
+    return q * t + 1.0;
   }
 
   // The kernel's per-cell solve, branch-free so the lane loop vectorizes. From x (in: the warm
   // start, clipped to [-700, 700]; out: the new warm start, the corner's ln gamma on a clamped
-  // branch) two Halley steps; gamma = e^(x - dx) is the last start's exponential times e^(-dx)
-  // by its Taylor series (|dx| < warm_tol: exact to round-off). Returns tau, or 0 when the last
-  // step was not below warm_tol (or not finite). Two steps: with one, 70 % of the cells of the
-  // decaying Taylor-Green box (bench lbm) were rejected (their ln gamma moves by more than 1e-3
-  // per step under its acoustic waves).
+  // branch) two Halley steps. Only the first evaluates exponentials: the second gets
+  // e^(x - dx1) = e^x e^(-dx1) (and e^(n(x - dx1)) alike) from exp_small, which is exact to
+  // round-off when |dx1| <= warm_first_tol, a condition of acceptance; the final gamma =
+  // e^(x - dx2) likewise. This shortens the dependency chain per cell (the kernel is
+  // latency-bound there). Returns tau, or 0 when a step was not small enough (or not finite).
+  // Two steps: with one, 70 % of the cells of the decaying Taylor-Green box (bench lbm) were
+  // rejected (their ln gamma moves by more than 1e-3 per step under its acoustic waves).
   [[gnu::always_inline]] double warm_tau(double A, double& x) const {
     x = vmin(700.0, vmax(-700.0, x));
-    double ex;
-    halley_step(A, x, ex);
-    const double dx = halley_step(A, x, ex);
+    double ex = fast_exp(x), enx = fast_exp(p.n * x);
+    const double dx1 = halley_dx(A, ex, enx);
+    x -= dx1;
+    ex *= exp_small(-dx1);
+    enx *= exp_small(-p.n * dx1);
+    const double dx = halley_dx(A, ex, enx);
+    x -= dx;
     const double gamma = ex * (1.0 - dx * (1.0 - dx * (0.5 - dx * (1.0 / 6.0))));
     const double tc = clamped_tau(A), tp = A / gamma;
     // Selects on doubles, one compare each (nested or bool selects defeat GCC's if-conversion).
-    const double t_ok = vless(dx * dx, warm_tol * warm_tol) ? tp : 0.0;
+    const double t_ok1 = vless(dx * dx, warm_tol * warm_tol) ? tp : 0.0;
+    const double t_ok = vless(dx1 * dx1, warm_first_tol * warm_first_tol) ? t_ok1 : 0.0;
     const double corner = vless(A, g_hi) ? ln_gamma_lo : ln_gamma_hi;
     x = vless(0.0, tc) ? corner : x;
     return vless(0.0, tc) ? tc : t_ok;
   }
 
   // The retry for a lane warm_tau() did not accept, still branch-free: the warm start clipped
-  // into the root bracket (within ln(2)/n of the root) and three Halley steps, which take an
-  // error of 0.95 below warm_tol (0.95 -> ~0.2 -> ~2e-3 -> ~2e-9). Same return convention as warm_tau().
+  // into the root bracket (within ln(2)/n of the root), two full Halley steps, then warm_tau()
+  // (error bounds with |C| <= 1/4: 0.95 -> 0.21 -> 2.5e-3, so warm_tau's first step is far inside
+  // warm_first_tol and its second below warm_tol). Same return convention as warm_tau().
   [[gnu::always_inline]] double bracketed_tau(double A, double x_prev, double& x) const {
     double xlo, x0;
     bracket_log(fast_log(vmax(A, 1e-300)), xlo, x0);
     x = vmin(x0, vmax(xlo, x_prev));
     double ex;
+    halley_step(A, x, ex);
     halley_step(A, x, ex);
     return warm_tau(A, x);
   }

@@ -55,6 +55,13 @@ TEST_CASE("power law: kernel Halley solve from a warm start matches the brackete
         if (!clamped) CHECK(x == doctest::Approx(std::log(g)).epsilon(1e-9).scale(1));
         ++accepted;
       }
+      // Starts between warm and cold: whatever the solve accepts is converged (the second step's
+      // exponentials come from a series that holds only for a small first step).
+      for (double shift : {-1.0, -0.5, 0.2, 0.3, 0.5, 1.0}) {
+        double x = std::log(g) + shift;
+        const double tau = pl.warm_tau(A, x);
+        if (tau > 0) CHECK(tau == doctest::Approx(tref).epsilon(1e-9));
+      }
       // A cold start (a factor e^8 off) is refused by the two-step solve unless clamped; the
       // bracketed retry converges from any start.
       for (double shift : {-8.0, 8.0}) {
