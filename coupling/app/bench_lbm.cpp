@@ -76,6 +76,9 @@ void init_t_flow(lbm::Solver<Real>& s, double u, double n) {
   for (int p = 0; p < s.num_inlets(); ++p) s.set_inlet_velocity(p, {u, 0, 0});
 }
 
+inline constexpr double kTSmagorinsky = 0.1, kTLatticeSpeed = 0.05;
+inline constexpr std::int64_t kTMaxStepsPerRepeat = 20;
+
 struct Variant {
   std::string name;
   lbm::Collision c;
@@ -85,8 +88,14 @@ struct Variant {
 template <class Real>
 std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge, const Variant& v) {
   if (geo == "t1mm") {
-    ThesisT t = thesis_t(0.33, v.c, 0.1, 1e-3);
+    ThesisT t = thesis_t(0.33, v.c, kTLatticeSpeed, 1e-3);
     if (!v.power_law) { t.cfg.power_law = false; t.cfg.tau = 0.6; }
+    // The thesis fluid (tau - 1/2 ~ 1e-3) started impulsively at lattice speed 0.1 diverged at
+    // the inlet edge within 50-90 steps, with TRT also under the closure (session 5), so those
+    // timed steps were NaN arithmetic. The power-law scenes run with the Smagorinsky closure at
+    // C = 0.1 (the setup that survives the 20 s runs, docs/stability.md) at lattice speed 0.05:
+    // no variant diverged within a default bench run.
+    else t.cfg.smagorinsky = kTSmagorinsky;
     auto s = std::make_unique<lbm::Solver<Real>>(t.grid, t.cfg);
     init_t_flow(*s, t.u_lat, v.power_law ? 0.727 : 1.0);
     return s;
@@ -112,8 +121,10 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
 template <class Real>
 void bench_variant(const std::string& geo, int edge, const Variant& v, const std::vector<int>& threads,
                    double bw_of(int), int repeats, double min_time, std::vector<BenchRecord>& out) {
-  auto s = make_solver<Real>(geo, edge, v);
   for (int th : threads) {
+    // A fresh start per thread count: the T's TRT scene (closure on) diverged after ~220 steps,
+    // more than one thread count's timing takes.
+    auto s = make_solver<Real>(geo, edge, v);
     omp_set_num_threads(th);
     // Warm-up: the power-law Newton solve starts cold (scalar iterations) and settles on its
     // warm start within ~10 steps; the timed steps measure the steady kernel.
@@ -121,7 +132,10 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     auto t0 = Clock::now();
     s->run(2);
     const double per_step = seconds_since(t0) / 2;
-    const std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
+    std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
+    // The T's TRT scene diverges between 74 and 134 steps from its start even with the closure
+    // (session 5): its repetitions are kept short enough to time only the valid flow.
+    if (geo == "t1mm") steps = std::min<std::int64_t>(steps, kTMaxStepsPerRepeat);
     double best = 0;
     std::string all;
     for (int r = 0; r < repeats; ++r) {
@@ -132,13 +146,14 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
       all += " " + std::to_string(m).substr(0, 6);
     }
     const auto d = s->check();
+    const std::string closure = geo == "t1mm" && v.power_law ? "-smag0.1" : "";
     if (!d.ok) std::cerr << "bench: " << d.message() << "\n";
     const double roof = bw_of(th) * 1e9 / s->bytes_per_update() / 1e6;
-    std::cerr << "  " << v.name << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
+    std::cerr << "  " << v.name << closure << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
               << s->bytes_per_update() << " B/update, " << s->num_fluid_cells() << " cells, "
               << steps << " steps each)\n";
     // A run that diverged timed NaN arithmetic, not the kernel on a flow: the record says so.
-    out.push_back({"lbm", v.name + "-" + geo + (d.ok ? "" : "-diverged"), th, best, "MLUPS", roof, best / roof});
+    out.push_back({"lbm", v.name + closure + "-" + geo + (d.ok ? "" : "-diverged"), th, best, "MLUPS", roof, best / roof});
   }
 }
 
