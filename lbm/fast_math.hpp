@@ -3,6 +3,7 @@
 // them inside `omp simd` loops (the power-law Newton solve of lbm/power_law.hpp runs per cell per
 // step; scalar libm calls would dominate the kernel). Accuracy: relative error below 1e-15 on
 // the ranges used (tested in tests/lbm/test_fast_math.cpp against std::exp / std::log).
+#include <array>
 #include <bit>
 #include <cstdint>
 
@@ -15,6 +16,28 @@ namespace proppant::lbm {
 [[gnu::always_inline]] inline double vmin(double a, double b) { return vless(b, a) ? b : a; }
 [[gnu::always_inline]] inline double vmax(double a, double b) { return vless(a, b) ? b : a; }
 
+// 1/i! for i = 0..D, at compile time. They are exact quotients of integers below 2^53 (D <= 18),
+// so they round as the written-out literals would.
+template <int D>
+inline constexpr std::array<double, D + 1> kInvFactorial = [] {
+  std::array<double, D + 1> c{};
+  double f = 1.0;
+  for (int i = 0; i <= D; ++i) {
+    if (i > 1) f *= i;
+    c[i] = 1.0 / f;
+  }
+  return c;
+}();
+
+// e^r by its Taylor polynomial of degree D (Horner), for small |r|.
+template <int D>
+[[gnu::always_inline]] inline double exp_taylor(double r) {
+  double p = kInvFactorial<D>[D];
+#pragma GCC unroll 20
+  for (int i = D - 1; i >= 0; --i) p = p * r + kInvFactorial<D>[i];
+  return p;
+}
+
 // e^x for x in [-700, 700] (clamped): x = k ln2 + r, |r| <= ln2 / 2, e^r by a degree-13 Taylor
 // polynomial (remainder < 1e-17), times 2^k assembled in the exponent bits.
 [[gnu::always_inline]] inline double fast_exp(double x) {
@@ -24,20 +47,7 @@ namespace proppant::lbm {
   const double t = x * kLog2e + kShift;
   const double kf = t - kShift;
   const double r = (x - kf * kLn2Hi) - kf * kLn2Lo;
-  double p = 1.0 / 6227020800.0;
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  p = p * r + 1.0;
+  const double p = exp_taylor<13>(r);
   const std::int64_t k = std::bit_cast<std::int64_t>(t) - std::bit_cast<std::int64_t>(kShift);
   return p * std::bit_cast<double>((k + 1023) << 52);
 }

@@ -122,19 +122,7 @@ struct PowerLaw {
   }
   // e^t for |t| <= warm_first_tol = 0.25 by its Taylor series to t^10 (remainder
   // 0.25^11 / 11! < 7e-15 relative).
-  [[gnu::always_inline]] static double exp_small(double t) {
-    double q = 1.0 / 3628800;
-    q = q * t + 1.0 / 362880;
-    q = q * t + 1.0 / 40320;
-    q = q * t + 1.0 / 5040;
-    q = q * t + 1.0 / 720;
-    q = q * t + 1.0 / 120;
-    q = q * t + 1.0 / 24;
-    q = q * t + 1.0 / 6;
-    q = q * t + 0.5;
-    q = q * t + 1.0;
-    return q * t + 1.0;
-  }
+  [[gnu::always_inline]] static double exp_small(double t) { return exp_taylor<10>(t); }
 
   // The kernel's per-cell solve, branch-free so the lane loop vectorizes. From x (in: the warm
   // start, clipped to [-700, 700]; out: the new warm start, the corner's ln gamma on a clamped
