@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(proppant VERSION 0.1.0 LANGUAGES CXX)
 
 # Proppant transport in fracture networks: D3Q19 LBM (lbm/) + Hertz-Mindlin DEM (dem/),
-# composed only in coupling/. See README.md and docs/.
+# composed only in coupling/; verify/ and bench/ hold the verification problems and the
+# benchmarks, coupling/app/ the command line. See README.md and docs/.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -50,6 +51,8 @@ endif()
 add_subdirectory(lbm)
 add_subdirectory(dem)
 add_subdirectory(coupling)
+add_subdirectory(verify)
+add_subdirectory(bench)
 
 if(PROPPANT_TESTS)
   find_package(doctest REQUIRED)

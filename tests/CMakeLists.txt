@@ -1,10 +1,17 @@
 # One doctest executable per module; every TEST_CASE becomes its own ctest entry so that
-# `ctest -j2` spreads them and a failure names the check.
+# `ctest -j2` spreads them and a failure names the check. Each links only the library it
+# checks, so the linker keeps the solvers apart: test_lbm the fluid solver, test_dem the
+# particle solver (and the DEM scenes of verify/dem/ the tests build systems from), test_verify
+# the verification problems, test_coupling the composer and the command line.
 include(doctest)
-foreach(module lbm dem coupling)
+set(PROPPANT_TEST_LIBS_lbm proppant_lbm)
+set(PROPPANT_TEST_LIBS_dem proppant_dem proppant_verify_dem)
+set(PROPPANT_TEST_LIBS_verify proppant_verify proppant_bench)
+set(PROPPANT_TEST_LIBS_coupling proppant_app)
+foreach(module lbm dem verify coupling)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   add_executable(test_${module} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${sources})
-  target_link_libraries(test_${module} PRIVATE proppant_coupling doctest::doctest)
+  target_link_libraries(test_${module} PRIVATE ${PROPPANT_TEST_LIBS_${module}} doctest::doctest)
   target_compile_definitions(test_${module} PRIVATE
     PROPPANT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PROPPANT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"

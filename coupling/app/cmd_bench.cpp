@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "coupling/app/commands.hpp"
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 
 namespace proppant::app {
 

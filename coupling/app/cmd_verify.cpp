@@ -7,7 +7,7 @@
 
 #include "coupling/app/commands.hpp"
 #include "coupling/app/errors.hpp"
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 
 namespace proppant::app {
 

@@ -4,7 +4,7 @@
 
 #include "dem/insertion.hpp"
 #include "dem/neighbor_list.hpp"
-#include "dem/scenes.hpp"
+#include "verify/dem/scenes.hpp"
 #include "dem/system.hpp"
 
 using namespace proppant::dem;

@@ -2,7 +2,7 @@
 // the closing half kick with the next drift; it must give exactly what single steps give.
 #include <doctest/doctest.h>
 
-#include "dem/scenes.hpp"
+#include "verify/dem/scenes.hpp"
 
 using namespace proppant::dem;
 

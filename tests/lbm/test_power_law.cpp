@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "lbm/power_law.hpp"
-#include "lbm/slot_flow.hpp"
+#include "verify/lbm/slot_flow.hpp"
 
 using namespace proppant::lbm;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lbm/slot_flow.hpp"
+#include "verify/lbm/slot_flow.hpp"
 #include "lbm/smagorinsky.hpp"
 #include "lbm/solver.hpp"
 

@@ -14,7 +14,7 @@
 #include <string>
 
 #include "dem/insertion.hpp"
-#include "dem/scenes.hpp"
+#include "verify/dem/scenes.hpp"
 
 namespace proppant::dem {
 

@@ -12,10 +12,10 @@
 #include <optional>
 #include <string>
 
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 #include "dem/timestep.hpp"
-#include "dem/verification.hpp"
-#include "dem/verification_bed.hpp"
+#include "verify/dem/verification.hpp"
+#include "verify/dem/verification_bed.hpp"
 
 namespace proppant::app {
 

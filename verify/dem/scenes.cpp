@@ -1,10 +1,10 @@
-#include "dem/scenes.hpp"
+#include "verify/dem/scenes.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 
-#include "dem/verification_pour.hpp"
+#include "verify/dem/verification_pour.hpp"
 
 namespace proppant::dem {
 

@@ -12,10 +12,10 @@
 #include <omp.h>
 
 #include "coupling/app/errors.hpp"
-#include "coupling/app/report.hpp"
-#include "dem/scenes.hpp"
+#include "verify/report.hpp"
+#include "verify/dem/scenes.hpp"
 #include "dem/timestep.hpp"
-#include "dem/verification_bed.hpp"
+#include "verify/dem/verification_bed.hpp"
 
 namespace proppant::app {
 

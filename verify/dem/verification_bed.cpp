@@ -1,4 +1,4 @@
-#include "dem/verification_bed.hpp"
+#include "verify/dem/verification_bed.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "dem/timestep.hpp"
-#include "dem/verification_pour.hpp"
+#include "verify/dem/verification_pour.hpp"
 
 namespace proppant::dem {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <random>
 
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 #include "coupling/geometry.hpp"
-#include "lbm/slot_flow.hpp"
+#include "verify/lbm/slot_flow.hpp"
 #include "lbm/solver.hpp"
 
 namespace proppant::app {

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "dem/verification.hpp"
+#include "verify/dem/verification.hpp"
 
 using namespace proppant::dem;
 

@@ -1,4 +1,4 @@
-#include "dem/verification.hpp"
+#include "verify/dem/verification.hpp"
 
 #include <algorithm>
 #include <cmath>

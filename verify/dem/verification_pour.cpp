@@ -1,4 +1,4 @@
-#include "dem/verification_pour.hpp"
+#include "verify/dem/verification_pour.hpp"
 
 #include <algorithm>
 #include <cmath>

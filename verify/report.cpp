@@ -1,4 +1,4 @@
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 
 #include <chrono>
 #include <cstdio>

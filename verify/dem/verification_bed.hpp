@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "dem/scenes.hpp"
+#include "verify/dem/scenes.hpp"
 
 namespace proppant::dem {
 

@@ -1,7 +1,7 @@
 // The quick sizes of the LBM verification problems (coupling/app/verify_lbm.cpp) must pass.
 #include <doctest/doctest.h>
 
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 
 using namespace proppant::app;
 

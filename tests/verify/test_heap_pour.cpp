@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "dem/timestep.hpp"
-#include "dem/verification_bed.hpp"
-#include "dem/verification_pour.hpp"
+#include "verify/dem/verification_bed.hpp"
+#include "verify/dem/verification_pour.hpp"
 
 using namespace proppant::dem;
 

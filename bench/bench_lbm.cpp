@@ -11,9 +11,9 @@
 #include <memory>
 #include <omp.h>
 
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 #include "coupling/geometry.hpp"
-#include "lbm/slot_flow.hpp"
+#include "verify/lbm/slot_flow.hpp"
 #include "lbm/solver.hpp"
 
 namespace proppant::app {
