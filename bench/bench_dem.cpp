@@ -11,6 +11,7 @@
 #include <iostream>
 #include <omp.h>
 
+#include "bench/liggghts_io.hpp"
 #include "coupling/app/errors.hpp"
 #include "verify/report.hpp"
 #include "verify/dem/scenes.hpp"

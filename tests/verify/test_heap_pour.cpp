@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "bench/liggghts_io.hpp"
 #include "dem/timestep.hpp"
 #include "verify/dem/verification_bed.hpp"
 #include "verify/dem/verification_pour.hpp"

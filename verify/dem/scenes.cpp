@@ -1,10 +1,7 @@
 #include "verify/dem/scenes.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
-
-#include "verify/dem/verification_pour.hpp"
 
 namespace proppant::dem {
 
@@ -59,26 +56,6 @@ DemSystem make_slot_system(const SlotScene& s, const MaterialTable& table, const
   DemSystem sys(table, std::move(walls), cfg);
   fill_slot(s, sys);
   return sys;
-}
-
-void write_liggghts_data(const DemSystem& system, const SlotScene& s, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
-  const auto& pd = system.particles();
-  f.precision(17);
-  f << "LIGGGHTS data file written by proppant (dem/scenes.cpp)\n\n"
-    << pd.size() << " atoms\n3 atom types\n\n"
-    << "0 " << s.length << " xlo xhi\n0 " << s.aperture << " ylo yhi\n0 " << s.height
-    << " zlo zhi\n\nAtoms\n\n";
-  for (std::size_t i = 0; i < pd.size(); ++i)
-    f << pd.id[i] + 1 << " " << (pd.inv_mass[i] == 0 ? 3 : 1) << " " << 2 * pd.radius[i] << " "
-      << pd.mass[i] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(pd.radius[i], 3)) << " "
-      << pd.pos[i].x << " " << pd.pos[i].y << " " << pd.pos[i].z << "\n";
-  f << "\nVelocities\n\n";
-  for (std::size_t i = 0; i < pd.size(); ++i)
-    f << pd.id[i] + 1 << " " << pd.vel[i].x << " " << pd.vel[i].y << " " << pd.vel[i].z << " "
-      << pd.omega[i].x << " " << pd.omega[i].y << " " << pd.omega[i].z << "\n";
-  if (s.pour.count > 0) write_liggghts_pour(s, system.dt(), system.materials().material(0).density, path + ".pour");
 }
 
 }  // namespace proppant::dem

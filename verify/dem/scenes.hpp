@@ -3,7 +3,7 @@
 // comparison (bench/liggghts/): particles on a jittered lattice in the thesis slot
 // (L x e x H = 0.2 x 0.008 x 0.1 m, x along the slot, y across the aperture, z up), released
 // to settle under gravity. Everything is seeded, so both codes start from the same state
-// (write_liggghts_data writes it for LIGGGHTS's read_data).
+// (bench/liggghts_io.hpp writes it for LIGGGHTS's read_data).
 #include <cstdint>
 #include <string>
 
@@ -49,10 +49,5 @@ void add_slot_walls(const SlotScene& s, WallSet& walls);
 std::size_t fill_slot(const SlotScene& s, DemSystem& system, int material = 0);
 double floor_height(const SlotScene& s);  // top of the rough layer, or 0
 DemSystem make_slot_system(const SlotScene& s, const MaterialTable& table, const DemConfig& cfg);
-
-// LIGGGHTS read_data file (atom_style granular: id type diameter density x y z; Velocities),
-// particle type 1 (fixed particles type 3), walls are type 2 in the input script. For a pour
-// it also writes `path`.pour, a LIGGGHTS include file with the insertion stages.
-void write_liggghts_data(const DemSystem& system, const SlotScene& s, const std::string& path);
 
 }  // namespace proppant::dem

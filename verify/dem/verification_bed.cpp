@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 
 #include "dem/timestep.hpp"
 #include "verify/dem/verification_pour.hpp"
@@ -208,36 +206,6 @@ SlotRun run_slot_variant(SlotVariant v, std::size_t particles, int threads, doub
     run.profile = heap_profile(x, r, s);
   }
   return run;
-}
-
-bool read_liggghts_dump(const std::string& path, std::vector<Vec3>& x, std::vector<double>& r,
-                        std::string& error) {
-  std::ifstream f(path);
-  if (!f) { error = "cannot read " + path; return false; }
-  // Keep the last snapshot: "ITEM: ATOMS id type radius x y z".
-  std::string line;
-  std::vector<Vec3> xs;
-  std::vector<double> rs;
-  bool atoms = false;
-  while (std::getline(f, line)) {
-    if (line.rfind("ITEM:", 0) == 0) {
-      atoms = line.rfind("ITEM: ATOMS", 0) == 0;
-      if (atoms) { xs.clear(); rs.clear(); }
-      continue;
-    }
-    if (!atoms) continue;
-    std::istringstream is(line);
-    long id = 0;
-    int type = 0;
-    double rad = 0;
-    Vec3 p;
-    if (!(is >> id >> type >> rad >> p.x >> p.y >> p.z)) { error = "bad atom line in " + path; return false; }
-    if (type == 1) { xs.push_back(p); rs.push_back(rad); }
-  }
-  if (xs.empty()) { error = "no atoms in " + path; return false; }
-  x = xs;
-  r = rs;
-  return true;
 }
 
 }  // namespace proppant::dem

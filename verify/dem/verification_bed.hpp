@@ -71,8 +71,4 @@ struct SlotRun {
 };
 SlotRun run_slot_variant(SlotVariant v, std::size_t particles, int threads, double coarse_grain = 1);
 
-// Positions and radii of the free particles of a LIGGGHTS `dump custom ... id type radius x y z`.
-bool read_liggghts_dump(const std::string& path, std::vector<Vec3>& x, std::vector<double>& r,
-                        std::string& error);
-
 }  // namespace proppant::dem

@@ -2,7 +2,7 @@
 // A slow pour onto the floor of the thesis slot, for the angle of repose (docs/verification_dem.md):
 // particles fall from a small patch (SlotScene::pour) whose lower face is moved, every stage, to a
 // fixed gap above the current heap top, so the drop height stays a few diameters while the heap
-// grows. The same stages are written for LIGGGHTS (write_liggghts_pour, bench/liggghts/pour.in):
+// grows. The same stages are written for LIGGGHTS (bench/liggghts_io.hpp write_liggghts_pour, bench/liggghts/pour.in):
 // the same patch, rate, batch period, velocity and heap-top rule; only the random positions
 // differ (each code's own generator).
 //
@@ -36,9 +36,5 @@ InsertionPatch pour_patch(const SlotScene& s, double dt, double top, int k);
 // Pours s.pour.count particles into `sys` (walls and floor already there) and lets them settle;
 // returns the number poured. Every stage inserts at most per_stage; stages repeat until all are in.
 std::size_t run_pour(DemSystem& sys, const SlotScene& s);
-
-// LIGGGHTS include file with the same stages (regions, insert/rate/region fixes, runs), used by
-// bench/liggghts/pour.in. Seeds are primes (LIGGGHTS requires them).
-void write_liggghts_pour(const SlotScene& s, double dt, double density, const std::string& path);
 
 }  // namespace proppant::dem
