@@ -33,7 +33,12 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-if(CMAKE_BUILD_TYPE STREQUAL "Release")
+if(PROPPANT_SANITIZE)
+  # The sanitizer tree is for the checks, not the speed: -O1 halves the compile time of the
+  # instrumented kernels against -O3 (IEEE results are the same at any level: no -ffast-math,
+  # no FP contraction in ISO mode).
+  set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
+elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
 endif()
 if(PROPPANT_NATIVE)
