@@ -20,12 +20,14 @@ double time_call(const std::function<void()>& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-namespace {
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
+std::string format_value(const char* printf_format, double v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, printf_format, v);
   return buf;
 }
+
+namespace {
+std::string fmt(double v) { return format_value("%.4g", v); }
 }  // namespace
 
 void print_verify(std::ostream& os, const std::vector<VerifyRecord>& records, bool json) {

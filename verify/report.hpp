@@ -55,6 +55,9 @@ void add_dem_bench(CLI::App& bench);
 void print_verify(std::ostream& os, const std::vector<VerifyRecord>& records, bool json);
 void print_bench(std::ostream& os, const std::vector<BenchRecord>& records, bool json);
 
+// One number in a printf format (e.g. "N=%g"), for settings and tables.
+std::string format_value(const char* printf_format, double v);
+
 // Wall-clock seconds of f().
 double time_call(const std::function<void()>& f);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Small DEM scenes with exact or published answers (PHYSICS.md section 8), used by
+// Small DEM scenes with exact or published answers (docs/physics.md section 8), used by
 // `proppant verify` (coupling/app/verify_dem.cpp) and by the tests. Thesis sand throughout
 // (dem/material.hpp) unless stated; no gravity in the impacts.
 #include "dem/material.hpp"

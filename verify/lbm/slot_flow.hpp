@@ -1,5 +1,5 @@
 #pragma once
-// Fully developed power-law flow between parallel plates (PHYSICS.md section 8), used for
+// Fully developed power-law flow between parallel plates (docs/physics.md section 8), used for
 // inlet profiles and as the exact answer of the plane Poiseuille verification.
 //   unclamped:  u(s) = u_max (1 - |s|^((n+1)/n)),  u_max = u_mean (2n+1)/(n+1),  s = 2y/e in [-1, 1]
 //   clamped:    with the viscosity clamp [nu_min, nu_max] the stress sigma = G * distance from the
