@@ -1,5 +1,5 @@
 #pragma once
-// Dimensionless groups of the thesis's scaling analysis (PHYSICS.md section 6).
+// Dimensionless groups of the thesis's scaling analysis (docs/physics.md section 6).
 #include <string>
 #include <vector>
 
@@ -24,7 +24,7 @@ struct Group {
 std::vector<Group> dimensionless_groups(const FlowScales& s);
 
 // Power-law slot flow: wall shear rate 2 v (2n+1)/(n e) of the developed profile
-// u(y) = u_max (1 - |2y/e|^((n+1)/n)), u_max = v (2n+1)/(n+1) (PHYSICS.md section 8).
+// u(y) = u_max (1 - |2y/e|^((n+1)/n)), u_max = v (2n+1)/(n+1) (docs/physics.md section 8).
 double slot_wall_shear_rate(double v, double e, double n);
 // eta = k gamma^(n-1) clamped to [mu_min, mu_max].
 double power_law_viscosity(double k, double n, double gamma, double mu_min, double mu_max);

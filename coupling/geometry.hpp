@@ -1,5 +1,5 @@
 #pragma once
-// Voxel fracture networks (PHYSICS.md section 5): the label grid built from a union of fluid
+// Voxel fracture networks (docs/physics.md section 5): the label grid built from a union of fluid
 // boxes carved out of solid, with named inlet/outlet patches on box faces; or read from a voxel
 // file (.vti with an integer label array, or raw bytes). The grid gets one layer of non-fluid
 // voxels around the fluid's bounding box, so every fluid cell has all its neighbours and the

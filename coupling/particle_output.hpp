@@ -1,6 +1,6 @@
 #pragma once
 // DEM particles -> .vtp (the adapter between dem/'s plain output arrays and the VTK writer):
-// point data radius, velocity, angular_velocity, id, material, zone (PHYSICS.md section 7).
+// point data radius, velocity, angular_velocity, id, material, zone (docs/physics.md section 7).
 #include <string>
 
 #include "dem/system.hpp"

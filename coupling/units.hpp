@@ -1,5 +1,5 @@
 #pragma once
-// The one object that knows both SI and lattice units (PHYSICS.md section 1). Lattice units:
+// The one object that knows both SI and lattice units (docs/physics.md section 1). Lattice units:
 // length dx (voxel size), time dt, density rho_f (lattice density 1 = fluid density). Every
 // conversion between the case file's SI values and the solver's lattice values goes through here.
 #include <cmath>

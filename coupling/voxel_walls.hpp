@@ -1,5 +1,5 @@
 #pragma once
-// DEM wall primitives from the voxel label grid (PHYSICS.md sections 3 and 5): the solid
+// DEM wall primitives from the voxel label grid (docs/physics.md sections 3 and 5): the solid
 // surface seen from the open voxels (fluid, inlet and outlet voxels are open; inlet/outlet
 // voxels on the grid border open to the outside, they are never walls).
 //

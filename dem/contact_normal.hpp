@@ -1,5 +1,5 @@
 #pragma once
-// Hertz normal contact with the EDEM dashpot (PHYSICS.md section 3):
+// Hertz normal contact with the EDEM dashpot (docs/physics.md section 3):
 //   F_n = 4/3 E* sqrt(R*) delta^{3/2},  F_n^d = 2 sqrt(5/6) beta sqrt(S_n m*) v_n,
 //   S_n = 2 E* sqrt(R* delta).
 // The normal force is not clipped at zero (as in EDEM/LIGGGHTS by default): near separation the

@@ -1,7 +1,7 @@
 #pragma once
 // Rolling friction, EDEM's standard model ("type A", constant directional torque):
 //   tau_i = -mu_r |F_n| R_i omega_rel / |omega_rel|,  omega_rel = omega_i - omega_j
-// (PHYSICS.md section 3). A constant torque would overshoot and reverse the spin once the
+// (docs/physics.md section 3). A constant torque would overshoot and reverse the spin once the
 // rolling has stopped; the magnitude is therefore capped at what brings omega_rel exactly to
 // zero within one step: dt k (R_i/I_i + R_j/I_j) <= |omega_rel|, with k the torque per radius.
 #include "dem/vec3.hpp"

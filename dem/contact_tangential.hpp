@@ -1,5 +1,5 @@
 #pragma once
-// Mindlin no-slip tangential spring with history and Coulomb limit (PHYSICS.md section 3):
+// Mindlin no-slip tangential spring with history and Coulomb limit (docs/physics.md section 3):
 //   F_t = -S_t xi - gamma_t v_t,  S_t = 8 G* sqrt(R* delta),
 //   gamma_t = 2 sqrt(5/6) beta sqrt(S_t m*),  |F_t| <= mu_s |F_n|.
 // xi (the tangential displacement) lives with the contact; before each increment it is rotated

@@ -1,5 +1,5 @@
 #pragma once
-// Insertion at inlet patches and removal at outlet regions (PHYSICS.md section 3).
+// Insertion at inlet patches and removal at outlet regions (docs/physics.md section 3).
 //
 // A patch is an axis-aligned rectangle (SI) with the side the particles enter. Particles are
 // inserted in batches every `period` seconds (each batch forces a neighbour-list rebuild, so
@@ -19,7 +19,7 @@
 
 namespace proppant::dem {
 
-inline constexpr double kLbPerGal = 119.83;  // kg/m^3 per lb/gal (PHYSICS.md section 3)
+inline constexpr double kLbPerGal = 119.83;  // kg/m^3 per lb/gal (docs/physics.md section 3)
 
 struct InsertionPatch {
   std::string name = "inlet";

@@ -1,5 +1,5 @@
 #pragma once
-// Velocity Verlet (PHYSICS.md section 3): half kick, drift, forces, half kick; rotation with the
+// Velocity Verlet (docs/physics.md section 3): half kick, drift, forces, half kick; rotation with the
 // same half kicks of omega by torque / I, I = 2/5 m R^2 (spheres need no orientation).
 // The contact dashpots depend on velocity, which plain velocity Verlet only knows at mid-step
 // (first-order error in the restitution, ~3% at 15 steps per contact). The first half kick
@@ -7,7 +7,7 @@
 // v(n+1) ~ v(n+1/2) + dv for the dashpots and rolling friction (second order; the spring
 // history integrates the mid-step velocity, the midpoint rule). docs/dem.md shows the gain.
 //
-// Stiff drag (PHYSICS.md section 4): a per-particle linear drag F_d = c (u - v) is integrated
+// Stiff drag (docs/physics.md section 4): a per-particle linear drag F_d = c (u - v) is integrated
 // exactly over each half kick with the other forces F frozen, i.e. the exact exponential
 // relaxation of m dv/dt = F + c (u - v):
 //   v(h) = v + (F/m + lambda (u - v)) h phi(lambda h),  lambda = c/m,  phi(z) = (1 - e^{-z})/z.

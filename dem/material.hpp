@@ -1,5 +1,5 @@
 #pragma once
-// Materials and the pair properties of PHYSICS.md section 3, derived once per material pair so
+// Materials and the pair properties of docs/physics.md section 3, derived once per material pair so
 // that the contact kernels only read a small table.
 //
 // Damping. The spec's coefficient beta = -ln e / sqrt(ln^2 e + pi^2) (EDEM/LIGGGHTS) is exact
@@ -24,7 +24,7 @@ struct Material {
   double cohesion = 0;          // cohesion energy density k_c, J/m^3 (0: none)
 };
 
-// Thesis materials (PHYSICS.md section 3): sand E = 2.5e7 Pa (G = 1e7 Pa), walls G = 1e10 Pa.
+// Thesis materials (docs/physics.md section 3): sand E = 2.5e7 Pa (G = 1e7 Pa), walls G = 1e10 Pa.
 Material thesis_sand();
 Material thesis_wall();
 
@@ -44,14 +44,14 @@ struct PairProperties {
 };
 
 // Pair of materials: e, mu_s, mu_r, cohesion are the arithmetic means of the two materials
-// (equal materials give their own values); the elastic moduli combine as in PHYSICS.md.
+// (equal materials give their own values); the elastic moduli combine as in docs/physics.md section 3.1.
 PairProperties pair_properties(const Material& a, const Material& b, DampingModel model);
 
 double spec_beta(double e);              // -ln e / sqrt(ln^2 e + pi^2)
 double hertz_restitution(double beta);   // restitution of the Hertz contact with that beta
 double calibrated_beta(double e);        // beta with hertz_restitution(beta) == e
 // Hertz elastic contact duration at approach speed v: 2.868 (m*^2/(R* E*^2 v))^{1/5}, with the
-// constant evaluated exactly (PHYSICS.md section 8 rounds it to 2.87).
+// constant evaluated exactly (usually rounded to 2.87, docs/physics.md section 8).
 double hertz_contact_time(double m_star, double r_star, double e_star, double v);
 
 // All pair properties of a scene: materials[k] for particles, one wall material.

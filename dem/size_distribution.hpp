@@ -1,5 +1,5 @@
 #pragma once
-// Particle sizes (PHYSICS.md section 3): monodisperse, a US mesh range "30/70" (passes the 30
+// Particle sizes (docs/physics.md section 3): monodisperse, a US mesh range "30/70" (passes the 30
 // sieve, retained on the 70: diameters uniform by number between the two openings), or a list
 // of mesh sizes with mass fractions "10:0.5,40:0.5" (each mesh size stands for the opening of its
 // sieve, as the thesis's 10/20/40 mesh = 2.00/0.841/0.420 mm). Openings: ASTM E11 (the table in

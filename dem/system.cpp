@@ -238,7 +238,7 @@ void DemSystem::fold_slots() {
 }
 
 bool DemSystem::lists_stale() const {
-  // A particle moved more than half the skin since the last rebuild (PHYSICS.md section 3).
+  // A particle moved more than half the skin since the last rebuild (docs/physics.md section 3).
   double max_d2 = 0;
   for (const auto& s : slots_) max_d2 = std::max(max_d2, s.max_d2);
   return need_rebuild_ || 4 * max_d2 > cfg_.skin * cfg_.skin;

@@ -1,6 +1,6 @@
 #pragma once
 // DemSystem: particles + materials + walls + neighbour lists + insertion/removal, advanced by
-// velocity Verlet (PHYSICS.md section 3). SI units; it knows nothing of the fluid: the coupling
+// velocity Verlet (docs/physics.md section 3). SI units; it knows nothing of the fluid: the coupling
 // supplies per-particle external forces/torques and a linear drag (coefficient, target
 // velocity) before each step, and reads back the drag impulse.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Automatic DEM timestep (PHYSICS.md section 3): a fraction (default 0.2) of the Rayleigh time
+// Automatic DEM timestep (docs/physics.md section 3): a fraction (default 0.2) of the Rayleigh time
 // of the smallest particle, T_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766), G = E / (2(1+nu)),
 // and at least `steps_per_contact` (default 20) steps per Hertz contact at the largest expected
 // impact speed (the shortest contact: the smallest particle, against its own kind and the wall).

@@ -1,6 +1,6 @@
 #pragma once
 // A plain 3-vector for the DEM kernels: no expression templates, everything inlines, so the
-// contact kernels read like the equations of PHYSICS.md section 3.
+// contact kernels read like the equations of docs/physics.md section 3.
 #include <cmath>
 
 namespace proppant::dem {

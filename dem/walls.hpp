@@ -1,5 +1,5 @@
 #pragma once
-// Wall primitives (static, SI) and their contact geometry with a sphere (PHYSICS.md section 3:
+// Wall primitives (static, SI) and their contact geometry with a sphere (docs/physics.md section 3:
 // walls use the particle law with the wall material and R* = R_i).
 //
 // Primitives: infinite plane; axis-aligned rectangle (one-sided face); axis-aligned edge

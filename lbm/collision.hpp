@@ -1,5 +1,5 @@
 #pragma once
-// Collision operators on a block of kLanes cells (PHYSICS.md section 2). Each operator is a
+// Collision operators on a block of kLanes cells (docs/physics.md section 2). Each operator is a
 // struct with one static function; the kernel picks one at compile time (no per-cell dispatch).
 // Inputs per lane: populations f, equilibria feq, relaxation rate omega (= 1/tau), and the Guo
 // source S (only when kForce). Pi is the non-equilibrium second moment (regularized only).

@@ -1,7 +1,7 @@
 #pragma once
 // Recursive regularized collision (Malaspinas 2015, "Increasing stability and accuracy of the
 // lattice Boltzmann scheme: recursivity and regularization", arXiv:1505.06900; Coreixas et al.
-// 2017, Phys. Rev. E 96, 033306). PHYSICS.md section 2 names the regularized family; this member
+// 2017, Phys. Rev. E 96, 033306). docs/physics.md section 2 names the regularized family; this member
 // is the one the stability study (docs/stability.md) picked for the thesis T-fracture regime.
 //
 // As the projected regularized operator (lbm/collision.hpp), the populations are rebuilt every

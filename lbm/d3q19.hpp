@@ -1,5 +1,5 @@
 #pragma once
-// D3Q19 lattice descriptor (PHYSICS.md section 2): velocities c_q, weights w_q (1/3, 1/18 x 6,
+// D3Q19 lattice descriptor (docs/physics.md section 2): velocities c_q, weights w_q (1/3, 1/18 x 6,
 // 1/36 x 12), c_s^2 = 1/3. Ordering: q = 0 rest; then pairs (q, q+1) for odd q are opposite
 // directions, so opposite(q) is a bit flip of the pair index. Lattice units throughout lbm/.
 #include <array>

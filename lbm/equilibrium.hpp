@@ -1,5 +1,5 @@
 #pragma once
-// Second-order equilibrium in the volume-averaged (Guo-Zhao 2002) form, PHYSICS.md sections 2, 4:
+// Second-order equilibrium in the volume-averaged (Guo-Zhao 2002) form, docs/physics.md sections 2, 4:
 //   f_q^eq = w_q rho [1 + c.u / c_s^2 + (c.u)^2 / (2 c_s^4 eps) - u.u / (2 c_s^2 eps)]
 // with eps the fluid fraction (eps = 1: the plain LBM equilibrium), and the Guo forcing source
 // (without its (1 - omega/2) prefactor), F the body-force density:

@@ -1,6 +1,6 @@
 #pragma once
 // Voxel label grid: the fracture network as the LBM (and, through coupling/, the DEM walls)
-// sees it. PHYSICS.md section 5.
+// sees it. docs/physics.md section 5.
 //
 // Convention: a label is one byte. 0 = solid (wall), 1 = fluid. Boundary voxels are non-fluid
 // voxels adjacent to fluid where a boundary condition replaces plain bounce-back:

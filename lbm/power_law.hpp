@@ -1,5 +1,5 @@
 #pragma once
-// Power-law (Ostwald-de Waele) relaxation, PHYSICS.md section 2, in lattice units:
+// Power-law (Ostwald-de Waele) relaxation, docs/physics.md section 2, in lattice units:
 //   nu(gamma) = k * gamma^(n-1), clamped to [nu_min, nu_max]   (kinematic, rho_f absorbed in k)
 //   tau = 1/2 + nu / c_s^2 = 1/2 + 3 nu.
 // The shear rate comes from the non-equilibrium second moment: with P = |dev Pi1|_F (Frobenius

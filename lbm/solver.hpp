@@ -1,5 +1,5 @@
 #pragma once
-// The D3Q19 fluid solver over the fluid cells of a LabelGrid (PHYSICS.md sections 2, 4, 5).
+// The D3Q19 fluid solver over the fluid cells of a LabelGrid (docs/physics.md sections 2, 4, 5).
 // Lattice units only. One Solver<Real> per run; Real is the population precision (double or
 // float). The variant (collision operator, Newtonian or power law, forcing, epsilon) is fixed
 // by SolverConfig and picked as one compiled kernel per parity (lbm/stream_collide.hpp).

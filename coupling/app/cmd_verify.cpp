@@ -1,5 +1,5 @@
 // `proppant verify [NAME...] [--quick] [--json]`: the verification problems with exact or
-// published answers (PHYSICS.md section 8), so that users can run them too. Exit code 1 when any
+// published answers (docs/physics.md section 8), so that users can run them too. Exit code 1 when any
 // record fails.
 #include <CLI/CLI.hpp>
 #include <algorithm>

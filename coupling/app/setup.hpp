@@ -1,5 +1,5 @@
 #pragma once
-// What a scene becomes before it runs (PHYSICS.md section 1): units, lattice parameters, their
+// What a scene becomes before it runs (docs/physics.md section 1): units, lattice parameters, their
 // stability check, the dimensionless groups, sizes and memory. `proppant check` prints it;
 // `proppant run` prints it and refuses the same setups unless --force.
 #include <iosfwd>

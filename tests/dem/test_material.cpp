@@ -7,7 +7,7 @@
 
 using namespace proppant::dem;
 
-TEST_CASE("pair properties follow PHYSICS.md section 3 for the thesis materials") {
+TEST_CASE("pair properties follow docs/physics.md section 3 for the thesis materials") {
   const auto pp = pair_properties(thesis_sand(), thesis_sand(), DampingModel::spec_beta);
   // 1/E* = 2 (1 - 0.0625) / 2.5e7, 1/G* = 2 * 2 (1.75)(1.25) / 2.5e7
   CHECK(pp.e_star == doctest::Approx(2.5e7 / 1.875).epsilon(1e-12));
@@ -40,7 +40,7 @@ TEST_CASE("Hertz contact time and Rayleigh time of the thesis sand") {
   const double es = 2.5e7 / 1.875;
   const double tc = hertz_contact_time(0.5 * m, 0.5 * r, es, 0.5);
   const double approx = 2.87 * std::pow(0.25 * m * m / (0.5 * r * es * es * 0.5), 0.2);
-  CHECK(tc == doctest::Approx(approx).epsilon(0.002));  // PHYSICS.md's rounded 2.87
+  CHECK(tc == doctest::Approx(approx).epsilon(0.002));  // the 2.87 of the usual rounded formula
   // dt = 0.2 T_R = 3.63e-6 s for 0.65 mm thesis sand (the LIGGGHTS reference timestep).
   CHECK(0.2 * rayleigh_time(r, 2660, 2.5e7, 0.25) == doctest::Approx(3.63e-6).epsilon(1e-3));
   MaterialTable t({thesis_sand()}, thesis_wall());

@@ -1,4 +1,4 @@
-// D3Q19 descriptor, equilibrium and Guo source moments (PHYSICS.md sections 2, 4).
+// D3Q19 descriptor, equilibrium and Guo source moments (docs/physics.md sections 2, 4).
 #include <doctest/doctest.h>
 
 #include <cmath>
