@@ -256,18 +256,6 @@ void build_wall_list(const ParticleData& pd, const WallSet& walls, const Surface
   }
 }
 
-std::vector<SavedContact> save_pair_contacts(const PairList& list) {
-  std::vector<SavedContact> saved;
-  save_pair_contacts(list, saved);
-  return saved;
-}
-
-std::vector<SavedContact> save_wall_contacts(const WallList& list) {
-  std::vector<SavedContact> saved;
-  save_wall_contacts(list, saved);
-  return saved;
-}
-
 void save_pair_contacts(const PairList& list, std::vector<SavedContact>& saved) {
   saved.clear();
   const std::size_t n = list.offset.empty() ? 0 : list.offset.size() - 1;

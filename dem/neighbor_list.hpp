@@ -1,5 +1,5 @@
 #pragma once
-// Neighbour search: linked cells + Verlet lists with a skin (PHYSICS.md section 3, ARCHITECTURE.md
+// Neighbour search: linked cells + Verlet lists with a skin (docs/physics.md section 3, ARCHITECTURE.md
 // "data layout hints"). At every rebuild the particles are sorted by cell along a Morton
 // (Z-order) curve, so neighbours in space are neighbours in memory, then a half list (each pair
 // once, owned by the lower index) is built over the 27 surrounding cells. Cells are sized by the
@@ -65,9 +65,8 @@ struct SurfaceIndex {
 void build_wall_list(const ParticleData& pd, const WallSet& walls, const SurfaceIndex& surfaces,
                      double skin, WallList& list, int threads);
 
-std::vector<SavedContact> save_pair_contacts(const PairList& list);
-std::vector<SavedContact> save_wall_contacts(const WallList& list);
-// The same into `saved` (cleared first; its memory is kept from rebuild to rebuild).
+// The contact histories of the list into `saved` (cleared first; its memory is kept from
+// rebuild to rebuild).
 void save_pair_contacts(const PairList& list, std::vector<SavedContact>& saved);
 void save_wall_contacts(const WallList& list, std::vector<SavedContact>& saved);
 // old_to_new maps old particle indices to new ones (-1: removed).

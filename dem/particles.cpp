@@ -45,19 +45,6 @@ void ParticleData::permute(const std::vector<std::uint32_t>& order,
   gather_in_place(parked, order, s);
 }
 
-void ParticleData::compact(std::vector<std::int64_t>& old_to_new) {
-  const std::size_t n = size();
-  old_to_new.assign(n, -1);
-  std::vector<std::uint32_t> keep;
-  keep.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!parked[i]) {
-      old_to_new[i] = static_cast<std::int64_t>(keep.size());
-      keep.push_back(static_cast<std::uint32_t>(i));
-    }
-  if (keep.size() != n) permute(keep);
-}
-
 void ParticleData::park(std::size_t i) {
   // Far from everything and from each other (no contact can form), not integrated.
   pos[i] = {1e6 + 10.0 * static_cast<double>(i), 1e6, 1e6};

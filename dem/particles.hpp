@@ -3,7 +3,7 @@
 // the kernels stream through the few arrays they need. Everything SI.
 //
 // Removal parks a particle (far away, fixed, zero velocity) so that indices stay valid until the
-// next neighbour-list rebuild, where `compact` drops it; insertion appends and forces a rebuild.
+// next neighbour-list rebuild, which drops it (DemSystem); insertion appends and forces a rebuild.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -31,8 +31,6 @@ struct ParticleData {
   void permute(const std::vector<std::uint32_t>& order);
   // The same through a reusable buffer (no allocation once the sizes are reached).
   void permute(const std::vector<std::uint32_t>& order, std::vector<unsigned char>& scratch);
-  // Removes parked particles; old_to_new[i] is the new index of old i or -1.
-  void compact(std::vector<std::int64_t>& old_to_new);
   void park(std::size_t i);
   std::size_t bytes() const;  // heap bytes held (capacities)
 };
