@@ -1,7 +1,7 @@
 // `proppant bench dem [--particles N] [--threads N] [--steps N] [--json]`: particle-steps per
 // second while N particles of the thesis sand (0.65 mm, Hertz-Mindlin + EDEM rolling friction,
 // dt = 0.2 Rayleigh time) settle in the 0.2 x 0.1 m x 8 mm slot, and the memory per particle.
-// The scene is dem/scenes.hpp's SlotScene; --write-liggghts DIR writes the same initial state
+// The scene is verify/dem/scenes.hpp's SlotScene; --write-liggghts DIR writes the same initial state
 // for LIGGGHTS (bench/liggghts/run.sh compares the two from one run).
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -36,7 +36,7 @@ struct DemBenchOptions {
 };
 
 // --scene bed|heap|heap-mur0|heap-rough: write that verification scene for LIGGGHTS, or
-// measure a LIGGGHTS dump of it, with the code `proppant verify` uses (dem/verification_bed.hpp).
+// measure a LIGGGHTS dump of it, with the code `proppant verify` uses (verify/dem/verification_bed.hpp).
 void slot_scene_io(const DemBenchOptions& o) {
   dem::SlotVariant v;
   if (!dem::parse_variant(o.scene, v))
