@@ -127,10 +127,8 @@ void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u,
 template void apply_boundaries(lbm::Solver<double>&, const Scene&, const Units&, double);
 template void apply_boundaries(lbm::Solver<float>&, const Scene&, const Units&, double);
 
-namespace {
-
 template <class Real>
-std::vector<io::Field> si_fields(const lbm::Solver<Real>& solver, const Units& u) {
+std::vector<io::Field> fluid_fields_si(const lbm::Solver<Real>& solver, const Units& u) {
   const auto f = solver.grid_fields();
   auto scaled = [](std::vector<double> v, auto fn) {
     for (auto& x : v) x = fn(x);
@@ -145,6 +143,11 @@ std::vector<io::Field> si_fields(const lbm::Solver<Real>& solver, const Units& u
       {"labels", 1, f.label},
   };
 }
+
+template std::vector<io::Field> fluid_fields_si(const lbm::Solver<double>&, const Units&);
+template std::vector<io::Field> fluid_fields_si(const lbm::Solver<float>&, const Units&);
+
+namespace {
 
 template <class Real>
 RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress) {
@@ -180,7 +183,7 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
     char name[64];
     std::snprintf(name, sizeof name, "fluid_%06d.vti", r.outputs);
     const std::string path = (fs::path(out_dir) / name).string();
-    io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, si_fields(solver, u));
+    io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, fluid_fields_si(solver, u));
     pvd.add(double(t) * u.dt(), path);
     ++r.outputs;
   };

@@ -7,6 +7,7 @@
 #include "coupling/progress.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/units.hpp"
+#include "coupling/vtk_io.hpp"
 #include "lbm/solver.hpp"
 
 namespace proppant {
@@ -31,6 +32,10 @@ double power_law_profile_shape(double s_over_e, double n);
 template <class Real>
 void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u, double t);
 double ramp_factor(double t, double ramp_time);
+
+// The solver's fields in SI for the .vti: velocity, pressure, viscosity, shear rate, epsilon, labels.
+template <class Real>
+std::vector<io::Field> fluid_fields_si(const lbm::Solver<Real>& solver, const Units& u);
 
 // Runs to scene.run.end_time; writes out_dir/fluid_*.vti + fluid.pvd, out_dir/monitors.csv.
 // A divergence stops the run with a diagnosis; everything written so far stays valid.

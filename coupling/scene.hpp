@@ -80,6 +80,7 @@ struct CouplingSpec {
   std::string drag = "gidaspow";   // "gidaspow", "gidaspow_blend", "di_felice", "beetstra"
   double kernel_width = 3;         // smoothing half-width, in particle diameters
   std::string slurry_viscosity = "none";  // "none", "krieger_dougherty"
+  std::string mode = "two_way";    // "two_way", "one_way" (fluid frozen once converged)
 };
 
 struct RunSpec {

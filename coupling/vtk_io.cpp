@@ -183,16 +183,16 @@ void write_text_atomic(const std::string& path, const std::string& text) {
 // time series, so it is written here.
 PvdSeries::PvdSeries(std::string pvd_path) : path_(std::move(pvd_path)) {}
 
-void PvdSeries::add(double time, const std::string& file) {
+void PvdSeries::add(double time, const std::string& file, int part) {
   const fs::path base = fs::absolute(path_).parent_path();
   std::string rel = fs::absolute(file).lexically_relative(base).string();
   if (rel.empty()) rel = file;
-  entries_.emplace_back(time, rel);
+  entries_.push_back({time, part, rel});
   std::ostringstream s;
   s.precision(12);
   s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-  for (const auto& [t, f] : entries_)
-    s << "    <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << f << "\"/>\n";
+  for (const auto& e : entries_)
+    s << "    <DataSet timestep=\"" << e.time << "\" part=\"" << e.part << "\" file=\"" << e.file << "\"/>\n";
   s << "  </Collection>\n</VTKFile>\n";
   write_text_atomic(path_, s.str());
 }

@@ -45,12 +45,15 @@ PolyRead read_vtp(const std::string& path);
 class PvdSeries {
  public:
   explicit PvdSeries(std::string pvd_path);
-  void add(double time, const std::string& file);
+  // part: index of the dataset within one time step (a coupled run writes the fluid .vti as
+  // part 0 and the particle .vtp as part 1; ParaView opens them as one multiblock series).
+  void add(double time, const std::string& file, int part = 0);
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
-  std::vector<std::pair<double, std::string>> entries_;
+  struct Entry { double time; int part; std::string file; };
+  std::vector<Entry> entries_;
 };
 
 // Write a text file atomically (temporary name, then rename).

@@ -68,26 +68,6 @@ void slot_scene_io(const DemBenchOptions& o) {
             << " mu=" << table.with_wall(0).mu_s << " mur=" << table.with_wall(0).mu_r << "\n";
 }
 
-// CPU seconds used so far by the whole machine (/proc/stat) and by this process (getrusage):
-// their difference over a timed run is what other processes took of the CPUs meanwhile, which
-// decides whether a 2-thread figure on this shared 2-core machine means anything.
-struct CpuClock {
-  double machine = 0, self = 0;
-  static CpuClock now() {
-    CpuClock c;
-    std::ifstream stat("/proc/stat");
-    std::string cpu;
-    double user = 0, nice = 0, sys = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
-    if (stat >> cpu >> user >> nice >> sys >> idle >> iowait >> irq >> softirq >> steal)
-      c.machine = (user + nice + sys + irq + softirq + steal) / static_cast<double>(sysconf(_SC_CLK_TCK));
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
-    c.self = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-             1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-    return c;
-  }
-};
-
 // --profile: where the wall time of a run went, per thread (ms per step), to stderr.
 void print_profile(const dem::PhaseProfile& p, std::size_t n, int threads, int steps, double wall) {
   const double ms = 1e3 / steps;

@@ -1,5 +1,6 @@
 // Case file (TOML) -> validated Scene. The schema is written down in docs/case-format.md; every
 // key read here is listed there with its unit, default and range.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -9,6 +10,7 @@
 #include "coupling/app/errors.hpp"
 #include "coupling/app/case_loader.hpp"
 #include "coupling/app/toml_reader.hpp"
+#include "coupling/driver/patches.hpp"
 #include "dem/size_distribution.hpp"
 
 namespace proppant::app {
@@ -78,6 +80,44 @@ SizeClass read_size(TableReader& r) {
   s << c.d_min * 1e3 << " mm";
   c.label = s.str();
   return c;
+}
+
+// Grains must fit every fracture they can reach and the inlet they enter through
+// (docs/coupled-run.md "Input checks"): a parcel (cg x the largest diameter) narrower than the
+// aperture of every box, and an inlet patch wider than a parcel in both directions, with an
+// inflow to carry them in.
+void check_particles_fit(TableReader& p, const Scene& s, bool injected) {
+  const auto& P = s.particles;
+  double d_max = 0;
+  for (const auto& c : P.sizes) d_max = std::max(d_max, c.d_max);
+  const double parcel = d_max * P.coarse_graining;
+  const std::string size_key = p.has("size_class") ? "size_class" : p.has("mesh") ? "mesh" : "diameter";
+  const std::string key = P.coarse_graining > 1 && p.has("coarse_graining") ? "coarse_graining" : size_key;
+  for (const auto& b : s.boxes) {
+    const double e = std::min({b.hi[0] - b.lo[0], b.hi[1] - b.lo[1], b.hi[2] - b.lo[2]});
+    if (parcel >= e)
+      p.fail(key, "grains that fit the fracture: a parcel of " + num(parcel * 1e3) + " mm (coarse_graining " +
+             num(P.coarse_graining) + " x largest diameter " + num(d_max * 1e3) + " mm) does not fit the " +
+             num(e * 1e3) + " mm aperture of box '" + b.name + "'");
+  }
+  if (!injected)
+    p.fail(size_key, "particles that are injected: particles are enabled but neither 'rate' (particles/s) nor "
+                     "'loading_lb_per_gal' is given (or set enabled = false)");
+  for (std::size_t k = 0; k < s.inlets.size(); ++k) {
+    if (s.inlets[k].name != P.inlet) continue;
+    const auto patch = driver::find_patch(s.grid, lbm::inlet_label(int(k)));
+    if (patch.empty()) p.fail("inlet", "an inlet facing fluid; inlet '" + P.inlet + "' has no voxel next to a fluid voxel");
+    for (int a = 0; a < 3; ++a) {
+      if (a == patch.axis) continue;
+      const double w = patch.hi_m[a] - patch.lo_m[a];
+      if (w <= parcel)
+        p.fail("inlet", "an inlet wide enough for the grains: inlet '" + P.inlet + "' is " + num(w * 1e3) +
+               " mm across, not wider than a parcel (" + num(parcel * 1e3) + " mm)");
+    }
+    if (!(s.inlets[k].velocity > 0))
+      p.fail("inlet", "an inlet with inflow to carry the grains in: inlet '" + P.inlet + "' has velocity " +
+             num(s.inlets[k].velocity) + " m/s");
+  }
 }
 
 void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
@@ -304,6 +344,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       for (const auto& in : s.inlets) found |= in.name == P.inlet;
       if (!found) p->fail("inlet", "no inlet named '" + P.inlet + "' (see [[boundaries.inlet]])");
     }
+    if (P.enabled) check_particles_fit(*p, s, has_rate || has_load);
     p->finish({"diameter", "mesh", "inlet"});
   }
 
@@ -330,8 +371,21 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 
   if (auto c = top.table("coupling")) {
     s.coupling.drag = c->choice("drag", "gidaspow", {"gidaspow", "gidaspow_blend", "di_felice", "beetstra"});
-    s.coupling.kernel_width = c->real("kernel_width", 3.0, 0, 100, "particle diameters", true);
+    s.coupling.kernel_width = c->real("kernel_width", 3.0, 0.5, 10, "particle diameters");
+    if (s.particles.enabled && !s.particles.sizes.empty()) {
+      // The kernel must reach past the cell a grain sits in, or its volume lands in one cell
+      // whatever its position (docs/coupled-run.md "Input checks").
+      double d_min = 1e300;
+      for (const auto& sc : s.particles.sizes) d_min = std::min(d_min, sc.d_min);
+      const double half = s.coupling.kernel_width * d_min * s.particles.coarse_graining;
+      if (half < 0.5 * s.voxel_size)
+        c->fail("kernel_width", "a smoothing half-width of at least half a voxel: " + num(s.coupling.kernel_width) +
+                " x " + num(d_min * s.particles.coarse_graining * 1e3) + " mm = " + num(half * 1e3) +
+                " mm is below half the voxel size " + num(0.5 * s.voxel_size * 1e3) + " mm; raise coupling.kernel_width to at least " +
+                num(std::ceil(0.5 * s.voxel_size / (d_min * s.particles.coarse_graining) * 10) / 10));
+    }
     s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
+    s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
     c->finish();
   }
 

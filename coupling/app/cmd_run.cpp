@@ -10,20 +10,56 @@
 #include "coupling/app/commands.hpp"
 #include "coupling/app/errors.hpp"
 #include "coupling/app/setup.hpp"
+#include "coupling/driver/coupled_run.hpp"
 #include "coupling/fluid_run.hpp"
 #include "coupling/geometry.hpp"
 
 namespace proppant::app {
 
+namespace {
+
+void run_with_particles(const Scene& s, const Setup& st) {
+  driver::CoupledOptions o;
+  o.dem.particle_rate = st.particle_rate;
+  o.dem.dem_dt_max = st.dem_dt.dt;
+  o.dem.threads = omp_get_max_threads();
+  o.inlet_flow_rate = st.inlet_flow_rate;
+  std::cout << "mode            " << driver::mode_name(driver::mode_of(s)) << "\n"
+            << "output          " << s.output.dir << "/ (geometry.vti, run.pvd = fluid_*.vti + particles_*.vtp, "
+            << "monitors.csv, dune_profiles.csv); " << omp_get_max_threads() << " thread(s)\n";
+  Progress progress(s.run.end_time);
+  const driver::CoupledResult r = driver::run_coupled(s, st.units, o, s.output.dir, progress);
+  std::cout << "stepper         " << r.stepper << "\n";
+  if (r.diverged) {
+    std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
+              << "       output written so far is valid (" << r.outputs << " outputs in " << s.output.dir
+              << "/run.pvd, monitors.csv)\n";
+    throw ExitRequest{3};
+  }
+  std::printf("done            %lld LBM steps x %d DEM sub-steps (%.3g s), %.4g s simulated in %.1f s wall; %d outputs\n",
+              r.steps, r.substeps, r.dem_dt, r.sim_time, r.wall_s, r.outputs);
+  std::printf("particles       injected %llu, inside %llu, removed %llu (accounting %s)\n",
+              (unsigned long long)r.injected, (unsigned long long)r.inside, (unsigned long long)r.removed,
+              r.accounting_exact ? "exact" : "BROKEN");
+  std::printf("time split      LBM %.1f s, DEM %.1f s, coupling %.1f s, monitors %.1f s, output %.1f s\n",
+              r.times.lbm, r.times.dem, r.times.coupling, r.monitor_s, r.output_s);
+  std::cout << "equilibrium     " << r.equilibrium << "\n";
+  if (!r.accounting_exact) throw ExitRequest{3};
+}
+
+}  // namespace
+
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a scene: VTK output, monitor tables");
-  struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false; };
+  struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false, uncoupled = false; };
   auto o = std::make_shared<Opts>();
   cmd->add_option("case", o->file, "Case file (TOML)")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set run.end_time=0.05 (repeatable)")->allow_extra_args(false);
   cmd->add_option("--threads", o->threads, "OpenMP threads (default: run.threads, else all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "Output directory (default: output.dir, else runs/<case name>)");
   cmd->add_flag("--force", o->force, "Run a setup outside the known stable range");
+  cmd->add_flag("--uncoupled", o->uncoupled,
+                "Run grains and fluid side by side without exchange (a DEM check; only while this build has no coupler)");
   cmd->footer("Examples:\n  proppant run cases/quickstart.toml\n"
               "  proppant run cases/case2_t.toml --set run.end_time=0.05 --set particles.enabled=false --out runs/smoke");
   cmd->callback([o] {
@@ -37,26 +73,32 @@ void add_run_command(CLI::App& app) {
       std::cerr << "error: " << o->file << ": setup outside the stable range (see REFUSED above; --force to run anyway)\n";
       throw ExitRequest{2};
     }
-    if (s.particles.enabled)
-      throw InputError(o->file + ": particles.enabled: the LBM-DEM coupled driver is not in this build yet; "
-                       "run the fluid alone with --set particles.enabled=false");
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(s.output.dir, ec);
     if (ec) throw InputError(s.output.dir + ": cannot create the output directory (" + ec.message() + ")");
     if (s.output.geometry) geom::write_label_vti((fs::path(s.output.dir) / "geometry.vti").string(), s.grid);
-    std::cout << "output          " << s.output.dir << "/ (geometry.vti, fluid.pvd, monitors.csv); "
-              << omp_get_max_threads() << " thread(s)\n";
-    Progress progress(s.run.end_time);
-    RunResult r = run_fluid(s, st.units, s.output.dir, progress);
-    if (r.diverged) {
-      std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
-                << "       output written so far is valid (" << r.outputs << " fluid files in " << s.output.dir << ")\n";
-      throw ExitRequest{3};
+    if (!s.particles.enabled) {
+      // Fluid only: no DEM object is built (the path of coupling/fluid_run).
+      std::cout << "output          " << s.output.dir << "/ (geometry.vti, fluid.pvd, monitors.csv); "
+                << omp_get_max_threads() << " thread(s)\n";
+      Progress progress(s.run.end_time);
+      RunResult r = run_fluid(s, st.units, s.output.dir, progress);
+      if (r.diverged) {
+        std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
+                  << "       output written so far is valid (" << r.outputs << " fluid files in " << s.output.dir << ")\n";
+        throw ExitRequest{3};
+      }
+      const double mlups = double(st.fluid_cells) * double(r.steps) / r.wall_s / 1e6;
+      std::printf("done            %lld steps, %.4g s simulated in %.1f s wall (%.1f MLUPS); %d fluid outputs\n",
+                  r.steps, r.sim_time, r.wall_s, mlups, r.outputs);
+      return;
     }
-    const double mlups = double(st.fluid_cells) * double(r.steps) / r.wall_s / 1e6;
-    std::printf("done            %lld steps, %.4g s simulated in %.1f s wall (%.1f MLUPS); %d fluid outputs\n",
-                r.steps, r.sim_time, r.wall_s, mlups, r.outputs);
+    if (!driver::kExchangeAvailable && !o->uncoupled)
+      throw InputError(o->file + ": particles.enabled: this build has no fluid-particle exchange yet, so a run "
+                       "with particles would not be coupled; run the fluid alone with --set particles.enabled=false, "
+                       "or the grains beside the fluid without exchange with --uncoupled");
+    run_with_particles(s, st);
   });
 }
 

@@ -2,7 +2,10 @@
 // Records that `proppant verify` and `proppant bench` print, as a table for people or as one
 // JSON array (--json) for scripts. The JSON is emitted with toml++'s json_formatter, so no
 // extra dependency is needed.
+#include <fstream>
 #include <functional>
+#include <sys/resource.h>
+#include <unistd.h>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -51,9 +54,30 @@ std::vector<VerifyProblem> all_verify_problems();
 // Bench subcommands, each adds itself under `proppant bench` (bench_lbm.cpp, bench_dem.cpp).
 void add_lbm_bench(CLI::App& bench);
 void add_dem_bench(CLI::App& bench);
+void add_coupled_bench(CLI::App& bench);
 
 void print_verify(std::ostream& os, const std::vector<VerifyRecord>& records, bool json);
 void print_bench(std::ostream& os, const std::vector<BenchRecord>& records, bool json);
+
+// CPU seconds used so far by the whole machine (/proc/stat) and by this process (getrusage):
+// their difference over a timed run is what other processes took of the CPUs meanwhile, which
+// decides whether a 2-thread figure on this shared 2-core machine means anything.
+struct CpuClock {
+  double machine = 0, self = 0;
+  static CpuClock now() {
+    CpuClock c;
+    std::ifstream stat("/proc/stat");
+    std::string cpu;
+    double user = 0, nice = 0, sys = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
+    if (stat >> cpu >> user >> nice >> sys >> idle >> iowait >> irq >> softirq >> steal)
+      c.machine = (user + nice + sys + irq + softirq + steal) / static_cast<double>(sysconf(_SC_CLK_TCK));
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    c.self = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+             1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+    return c;
+  }
+};
 
 // Wall-clock seconds of f().
 double time_call(const std::function<void()>& f);

@@ -1,0 +1,124 @@
+// `proppant bench coupled [--case FILE] [--sim-time S] [--threads N] [--project FILE] [--json]`:
+// wall time per simulated second of a coupled run (default: the quickstart), split into LBM,
+// DEM contacts and integration, neighbour search (list rebuilds), coupling (exchange) and
+// output (VTK + monitors); then a projection for a thesis case at full resolution to its end
+// time from the measured cost per cell update and per particle-step (docs/coupled-run.md
+// "Speed", with the assumptions printed).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <omp.h>
+
+#include "coupling/app/case_loader.hpp"
+#include "coupling/app/errors.hpp"
+#include "coupling/app/report.hpp"
+#include "coupling/app/setup.hpp"
+#include "coupling/driver/coupled_run.hpp"
+
+namespace proppant::app {
+
+namespace {
+
+struct CoupledBenchOptions {
+  std::string case_file = std::string(PROPPANT_SOURCE_DIR) + "/cases/quickstart.toml";
+  std::string project = std::string(PROPPANT_SOURCE_DIR) + "/cases/case2_t.toml";
+  double sim_time = 1.0;
+  double project_time = 20.0;
+  int threads = 2;
+  bool json = false, uncoupled = false;
+};
+
+std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
+  omp_set_num_threads(o.threads);
+  char end[64];
+  std::snprintf(end, sizeof end, "run.end_time=%.9g", o.sim_time);
+  Scene s = load_scene(o.case_file, {end});
+  if (!s.particles.enabled) throw InputError(o.case_file + ": bench coupled needs a scene with particles");
+  if (!driver::kExchangeAvailable && !o.uncoupled)
+    throw InputError("bench coupled: this build has no fluid-particle exchange; --uncoupled times the grains "
+                     "beside the fluid without it");
+  const Setup st = make_setup(s);
+  const auto dir = std::filesystem::temp_directory_path() / ("proppant_bench_coupled_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  driver::CoupledOptions co;
+  co.dem = {st.particle_rate, st.dem_dt.dt, o.threads};
+  co.inlet_flow_rate = st.inlet_flow_rate;
+  co.profile = true;
+  Progress progress(s.run.end_time);
+  const CpuClock c0 = CpuClock::now();
+  const auto r = driver::run_coupled(s, st.units, co, dir.string(), progress);
+  const CpuClock c1 = CpuClock::now();
+  std::filesystem::remove_all(dir);
+  if (r.diverged) throw InputError("bench coupled: the run went unstable: " + r.diagnosis);
+
+  const double per = 1.0 / r.sim_time;
+  const double contacts = std::max(0.0, r.times.dem - r.neighbour_s);
+  const double output = r.output_s + r.monitor_s;
+  const std::string v = s.name;
+  std::vector<BenchRecord> out;
+  auto rec = [&](const std::string& what, double value, const std::string& unit) {
+    out.push_back({"coupled", v + "-" + what, o.threads, value, unit, {}, {}});
+  };
+  rec("total", r.wall_s * per, "wall s per simulated s");
+  rec("lbm", r.times.lbm * per, "wall s per simulated s");
+  rec("dem-contacts", contacts * per, "wall s per simulated s");
+  rec("neighbour-search", r.neighbour_s * per, "wall s per simulated s");
+  rec("coupling", r.times.coupling * per, "wall s per simulated s");
+  rec("output", output * per, "wall s per simulated s");
+  rec("other-cpu", std::max(0.0, (c1.machine - c0.machine) - (c1.self - c0.self)) / r.wall_s,
+      "CPUs used by other processes");
+  const double lbm_cost = r.cell_updates > 0 ? r.times.lbm / r.cell_updates : 0;        // s per cell update
+  const double dem_cost = r.particle_steps > 0 ? r.times.dem / r.particle_steps : 0;    // s per particle-step
+  rec("lbm-cost", lbm_cost > 0 ? 1e-6 / lbm_cost : 0, "MLUPS");
+  rec("dem-cost", dem_cost > 0 ? 1 / dem_cost : 0, "particle-steps/s");
+  std::fprintf(stderr,
+               "%s: %.3g s simulated in %.1f s wall on %d threads; %llu parcels inside at the end (%llu injected); "
+               "stepper: %s\n",
+               v.c_str(), r.sim_time, r.wall_s, o.threads, (unsigned long long)r.inside,
+               (unsigned long long)r.injected, r.stepper.c_str());
+
+  // Projection: the same costs per cell update and per particle-step applied to the full case.
+  if (!o.project.empty() && lbm_cost > 0 && dem_cost > 0) {
+    std::snprintf(end, sizeof end, "run.end_time=%.9g", o.project_time);
+    Scene p = load_scene(o.project, {end});
+    const Setup ps = make_setup(p);
+    const double cells = double(ps.fluid_cells);
+    const double lbm_steps = o.project_time / ps.units.dt();
+    const double dem_steps = o.project_time / ps.dem_dt.dt;
+    // Grains inside grow as rate x t (none leave: an upper bound), so their mean is rate x T / 2.
+    const double cg = p.particles.coarse_graining;
+    const double mean_inside = ps.particle_rate / (cg * cg * cg) * o.project_time / 2;
+    const double t_lbm = cells * lbm_steps * lbm_cost;
+    const double t_dem = mean_inside * dem_steps * dem_cost;
+    const std::string pv = p.name + "-projected-" + std::to_string(int(o.project_time)) + "s";
+    out.push_back({"coupled", pv + "-total", o.threads, (t_lbm + t_dem) / 3600, "h (projected)", 8.0, {}});
+    out.push_back({"coupled", pv + "-lbm", o.threads, t_lbm / 3600, "h (projected)", {}, {}});
+    out.push_back({"coupled", pv + "-dem", o.threads, t_dem / 3600, "h (projected)", {}, {}});
+    std::fprintf(stderr,
+                 "projection %s to %.3g s: %.0f fluid cells x %.3g LBM steps at %.1f MLUPS; mean %.3g grains inside "
+                 "(rate %.4g /s x T / 2, no removal) x %.3g DEM steps (dt %.3g s) at %.3g particle-steps/s, both "
+                 "costs as measured above (the DEM cost at the bench's particle count, not at a dense 3e5-grain bed)\n",
+                 p.name.c_str(), o.project_time, cells, lbm_steps, 1e-6 / lbm_cost, mean_inside, dem_steps,
+                 ps.dem_dt.dt, 1 / dem_cost);
+  }
+  return out;
+}
+
+}  // namespace
+
+void add_coupled_bench(CLI::App& bench) {
+  auto* cmd = bench.add_subcommand("coupled", "Coupled LBM-DEM: wall time per simulated second, split, and a thesis-case projection");
+  auto o = std::make_shared<CoupledBenchOptions>();
+  cmd->add_option("--case", o->case_file, "Scene to time (default cases/quickstart.toml)");
+  cmd->add_option("--sim-time", o->sim_time, "Simulated seconds to run (default 1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads, "OpenMP threads (default 2)")->check(CLI::PositiveNumber);
+  cmd->add_option("--project", o->project, "Scene to project to --project-time (default cases/case2_t.toml; '' for none)");
+  cmd->add_option("--project-time", o->project_time, "Simulated seconds of the projection (default 20)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--uncoupled", o->uncoupled, "Time grains beside the fluid without exchange (only while this build has no coupler)");
+  cmd->add_flag("--json", o->json, "Print one JSON array of records");
+  cmd->callback([o] { print_bench(std::cout, run_coupled_bench(*o), o->json); });
+}
+
+}  // namespace proppant::app

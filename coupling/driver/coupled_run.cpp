@@ -1,0 +1,223 @@
+#include "coupling/driver/coupled_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "coupling/dem_materials.hpp"
+#include "coupling/monitors/monitor_set.hpp"
+#include "coupling/particle_output.hpp"
+#include "coupling/vtk_io.hpp"
+
+namespace proppant::driver {
+
+namespace {
+
+std::string fmt(const char* f, auto... a) {
+  char b[512];
+  std::snprintf(b, sizeof b, f, a...);
+  return b;
+}
+
+// First grain that is not finite, faster than vmax or outside the grid's box; "" if none.
+std::string grain_diagnosis(const dem::DemSystem& dem, const lbm::LabelGrid& g, double vmax) {
+  const auto& pd = dem.particles();
+  for (std::size_t i = 0; i < pd.size(); ++i) {
+    if (pd.parked[i]) continue;
+    const auto& x = pd.pos[i];
+    const auto& v = pd.vel[i];
+    const double speed = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    const bool finite = std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z) && std::isfinite(speed);
+    bool inside = true;
+    int c[3] = {0, 0, 0};
+    for (int a = 0; a < 3; ++a) {
+      c[a] = finite ? int(std::floor((x[a] - g.origin[a]) / g.dx)) : -1;
+      inside &= c[a] >= 0 && c[a] < g.n[a];
+    }
+    if (finite && speed <= vmax && inside) continue;
+    const char* why = !finite ? "is not finite" : speed > vmax ? "is faster than the blow-up speed" : "has left the grid";
+    std::string m = fmt("grain id %u (radius %.4g m) %s: position (%.6g, %.6g, %.6g) m, velocity (%.4g, %.4g, %.4g) m/s, "
+                        "|v| = %.4g m/s (limit %.4g m/s)", unsigned(pd.id[i]), pd.radius[i], why, x.x, x.y, x.z,
+                        v.x, v.y, v.z, speed, vmax);
+    if (finite && inside) m += fmt(", in cell (%d, %d, %d)", c[0], c[1], c[2]);
+    m += "; a DEM step too large for the contacts (dem.timestep_fraction) or a drag too stiff for the sub-step";
+    return m;
+  }
+  return "";
+}
+
+template <class Real>
+CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, const std::string& out_dir,
+                       Progress& progress) {
+  namespace fs = std::filesystem;
+  CoupledResult r;
+  r.out_dir = out_dir;
+  lbm::Solver<Real> solver(s.grid, coupled_fluid_config(s, u));
+  apply_boundaries(solver, s, u, 0.0);
+  solver.initialize_uniform();
+  double ramp_end = 0, v_in = 0;
+  for (const auto& in : s.inlets) ramp_end = std::max(ramp_end, in.ramp_time), v_in = std::max(v_in, in.velocity);
+
+  DemInputs di = o.dem;
+  DemAssembly da = build_dem(s, u, di);
+  dem::DemSystem& dem = *da.dem;
+  r.substeps = da.substeps;
+  r.dem_dt = dem.dt();
+  if (o.profile) dem.reset_profile();
+
+  std::unique_ptr<Stepper<Real>> stepper = std::make_unique<FluidBesideGrains<Real>>(solver, dem, da.substeps);
+  r.stepper = stepper->description();
+  r.coupled = stepper->coupled();
+
+  // Monitors.
+  monitors::MonitorConfig mc;
+  mc.segments = s.boxes.empty() ? std::vector<monitors::Segment>{monitors::segment_from_grid(s.grid, "domain")}
+                                : monitors::segments_from_boxes(s.boxes, s.voxel_size);
+  for (const auto& in : s.inlets) mc.inlet_names.push_back(in.name);
+  for (const auto& ot : s.outlets) mc.outlet_names.push_back(ot.name);
+  mc.removal_names = da.outlet_names;
+  mc.zones.v_rest = 0.03 * std::max(v_in, 1e-3);
+  const double d_parcel = size_distribution(s.particles).min_diameter() * s.particles.coarse_graining;
+  mc.equilibrium_floor = 2 * d_parcel;
+  mc.equilibrium_window = std::min(1.0, 0.25 * s.run.end_time);
+  const auto& seg0 = mc.segments.front();
+  mc.primary_volume = (seg0.hi[0] - seg0.lo[0]) * (seg0.hi[1] - seg0.lo[1]) * (seg0.hi[2] - seg0.lo[2]);
+  mc.inlet_flow_rate = o.inlet_flow_rate;
+  monitors::MonitorSet mon(mc, out_dir);
+  monitors::FlowMonitor flow(s.grid, int(s.inlets.size()), int(s.outlets.size()));
+
+  const long long steps = std::llround(std::ceil(s.run.end_time / u.dt() - 1e-9));
+  const double out_dt = s.run.output_interval > 0 ? s.run.output_interval : s.run.end_time;
+  const double mon_dt = s.run.monitor_interval > 0 ? s.run.monitor_interval : out_dt / 10;
+  const long long out_every = std::max(1LL, std::llround(out_dt / u.dt()));
+  const long long mon_every = std::max(1LL, std::llround(mon_dt / u.dt()));
+  const long long check_every = std::min(mon_every, 50LL);
+  const double vmax = o.blowup_speed > 0 ? o.blowup_speed : std::max(1.0, 20 * v_in);
+
+  io::PvdSeries pvd((fs::path(out_dir) / "run.pvd").string());
+  const bool write_fluid = s.output.fluid, write_grains = s.output.particles;
+  auto write_output = [&](double t) {
+    const double w0 = progress.wall();
+    if (write_fluid) {
+      auto fields = fluid_fields_si(solver, u);
+      const auto sf = stepper->solid_fraction();
+      std::vector<double> solid(s.grid.size(), 0.0);
+      if (!sf.empty())
+        for (std::size_t c = 0; c < sf.size(); ++c) solid[solver.grid_index_of(c)] = sf[c];
+      else
+        for (const auto& f : fields)
+          if (f.name == "epsilon")
+            for (std::size_t gi = 0; gi < solid.size(); ++gi) solid[gi] = s.grid.label[gi] == lbm::kFluid ? 1.0 - f.values[gi] : 0.0;
+      fields.push_back({"solid_fraction", 1, std::move(solid)});
+      const std::string path = (fs::path(out_dir) / fmt("fluid_%06d.vti", r.outputs)).string();
+      io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, fields);
+      pvd.add(t, path, 0);
+    }
+    if (write_grains) {
+      const std::string path = (fs::path(out_dir) / fmt("particles_%06d.vtp", r.outputs)).string();
+      write_particles_vtp(path, dem);
+      pvd.add(t, path, 1);
+    }
+    ++r.outputs;
+    r.output_s += progress.wall() - w0;
+  };
+  auto sample = [&](double t, long long step) {
+    const double w0 = progress.wall();
+    mon.sample(t, step, dem, flow.sample(solver, u));
+    r.monitor_s += progress.wall() - w0;
+  };
+  auto status = [&] {
+    const auto c = monitors::particle_counts(dem);
+    return fmt("inside %llu injected %llu removed %llu", (unsigned long long)c.inside,
+               (unsigned long long)c.injected, (unsigned long long)c.removed_total());
+  };
+  auto finish = [&](long long t) {
+    const auto c = monitors::particle_counts(dem);
+    r.steps = t;
+    r.sim_time = double(t) * u.dt();
+    r.injected = c.injected;
+    r.inside = c.inside;
+    r.removed = c.removed_total();
+    r.accounting_exact = c.exact();
+    r.times = stepper->times();
+    if (o.profile) r.neighbour_s = dem.profile().rebuild;
+    for (std::size_t k = 0; k < mc.segments.size(); ++k) {
+      const auto te = mon.equilibrium_time(k);
+      r.equilibrium += (k ? "; " : "") + mc.segments[k].name + ": " +
+                       (te ? fmt("%.3g s", *te) : std::string("not reached"));
+    }
+    r.wall_s = progress.wall();
+  };
+
+  // One-way: the fluid alone, inlets ramped, until its velocity field changes by less than
+  // spinup_tol (relative, per 100 steps) or spinup_max; then it is frozen and only the grains move.
+  if (mode_of(s) == Mode::OneWay) {
+    std::vector<double> prev = solver.grid_fields().velocity;
+    long long k = 0;
+    const long long kmax = std::max(100LL, std::llround(o.spinup_max / u.dt()));
+    for (; k < kmax; ++k) {
+      if (double(k) * u.dt() <= ramp_end) apply_boundaries(solver, s, u, double(k) * u.dt());
+      solver.step();
+      if ((k + 1) % 100 || double(k + 1) * u.dt() <= ramp_end) continue;
+      std::vector<double> cur = solver.grid_fields().velocity;
+      double dmax = 0, umax = 0;
+      for (std::size_t i = 0; i < cur.size(); ++i) dmax = std::max(dmax, std::abs(cur[i] - prev[i])), umax = std::max(umax, std::abs(cur[i]));
+      prev = std::move(cur);
+      if (dmax <= o.spinup_tol * umax) { ++k; break; }
+    }
+    if (const auto d = solver.check(); !d.ok) {
+      r.diverged = true;
+      r.diagnosis = "fluid spin-up: " + d.message();
+      finish(0);
+      return r;
+    }
+    r.spinup_time = double(k) * u.dt();
+    stepper->freeze_fluid();
+    ramp_end = -1;  // boundaries stay as converged
+  }
+  sample(0, 0);
+  write_output(0);
+  for (long long t = 1; t <= steps; ++t) {
+    if (double(t - 1) * u.dt() <= ramp_end) apply_boundaries(solver, s, u, double(t - 1) * u.dt());
+    stepper->step();
+    r.particle_steps += double(dem.inside()) * da.substeps;
+    if (!stepper->fluid_frozen()) r.cell_updates += double(solver.num_fluid_cells());
+    // Grains every step (a runaway grain must be caught before the next list rebuild sees it),
+    // the fluid every check interval.
+    {
+      std::string why = grain_diagnosis(dem, s.grid, vmax);
+      if (why.empty() && (t % check_every == 0 || t == steps))
+        if (const auto d = solver.check(); !d.ok) why = "fluid: " + d.message();
+      if (!why.empty()) {
+        r.diverged = true;
+        r.diagnosis = why + fmt(" at t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s, dx = %.4g m)",
+                                double(t) * u.dt(), t, u.dt(), da.substeps, dem.dt(), u.dx());
+        // Keep every output readable: a last monitor row and output of the state that failed.
+        sample(double(t) * u.dt(), t);
+        write_output(double(t) * u.dt());
+        finish(t);
+        return r;
+      }
+    }
+    const bool out_due = t % out_every == 0 || t == steps;
+    if (t % mon_every == 0 || out_due) sample(double(t) * u.dt(), t);
+    if (out_due) write_output(double(t) * u.dt());
+    progress.update(double(t) * u.dt(), status());
+  }
+  finish(steps);
+  progress.finish(r.sim_time, status());
+  r.wall_s = progress.wall();
+  return r;
+}
+
+}  // namespace
+
+CoupledResult run_coupled(const Scene& s, const Units& u, const CoupledOptions& o, const std::string& out_dir,
+                          Progress& progress) {
+  if (s.lattice.precision == "single") return run_impl<float>(s, u, o, out_dir, progress);
+  return run_impl<double>(s, u, o, out_dir, progress);
+}
+
+}  // namespace proppant::driver

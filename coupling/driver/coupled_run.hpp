@@ -1,0 +1,47 @@
+#pragma once
+// A run with particles (ARCHITECTURE.md "One coupled step"): the LBM solver with the fluid
+// fraction and force fields, the DEM system from the scene, a Stepper for the mode, and at
+// intervals the monitors (CSV) and one output per interval in out_dir/run.pvd holding the fluid
+// .vti (part 0, with the solid fraction) and the particle .vtp (part 1). Every check interval
+// the fluid (density, Mach) and the grains (finite, not faster than the blow-up speed, inside
+// the grid) are checked; a failure stops the run with a diagnosis naming the cell or the grain,
+// after writing a last output and monitor row, so every file stays readable.
+#include <string>
+
+#include "coupling/driver/assembly.hpp"
+#include "coupling/driver/stepper.hpp"
+#include "coupling/fluid_run.hpp"
+#include "coupling/progress.hpp"
+
+namespace proppant::driver {
+
+struct CoupledOptions {
+  DemInputs dem;
+  double inlet_flow_rate = 0;   // m^3/s through the particle inlet (for "primary volumes")
+  bool profile = false;         // time the DEM phases (bench coupled)
+  double blowup_speed = 0;      // m/s; 0: 20 x the largest inlet velocity (at least 1 m/s)
+  double spinup_max = 2.0;      // s, one-way mode: longest fluid spin-up before freezing
+  double spinup_tol = 1e-3;     // one-way: relative change of the velocity field per 100 steps
+};
+
+struct CoupledResult : RunResult {
+  std::string stepper;          // Stepper::description()
+  bool coupled = false;
+  int substeps = 0;
+  double dem_dt = 0;
+  std::uint64_t injected = 0, inside = 0, removed = 0;
+  bool accounting_exact = true;
+  StepTimes times;
+  double output_s = 0, monitor_s = 0;
+  double neighbour_s = 0;       // DEM list rebuilds (only with profile)
+  double spinup_time = 0;       // s of fluid spin-up before the grains (one-way)
+  double particle_steps = 0;    // sum over DEM steps of the grains inside
+  double cell_updates = 0;      // fluid cells x LBM steps advanced with the grains
+  std::string equilibrium;      // per segment "name: t_eq" or "not reached"
+  std::string out_dir;
+};
+
+CoupledResult run_coupled(const Scene& s, const Units& u, const CoupledOptions& o,
+                          const std::string& out_dir, Progress& progress);
+
+}  // namespace proppant::driver
