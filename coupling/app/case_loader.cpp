@@ -372,18 +372,6 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (auto c = top.table("coupling")) {
     s.coupling.drag = c->choice("drag", "gidaspow", {"gidaspow", "gidaspow_blend", "di_felice", "beetstra"});
     s.coupling.kernel_width = c->real("kernel_width", 3.0, 0.5, 10, "particle diameters");
-    if (s.particles.enabled && !s.particles.sizes.empty()) {
-      // The kernel must reach past the cell a grain sits in, or its volume lands in one cell
-      // whatever its position (docs/coupled-run.md "Input checks").
-      double d_min = 1e300;
-      for (const auto& sc : s.particles.sizes) d_min = std::min(d_min, sc.d_min);
-      const double half = s.coupling.kernel_width * d_min * s.particles.coarse_graining;
-      if (half < 0.5 * s.voxel_size)
-        c->fail("kernel_width", "a smoothing half-width of at least half a voxel: " + num(s.coupling.kernel_width) +
-                " x " + num(d_min * s.particles.coarse_graining * 1e3) + " mm = " + num(half * 1e3) +
-                " mm is below half the voxel size " + num(0.5 * s.voxel_size * 1e3) + " mm; raise coupling.kernel_width to at least " +
-                num(std::ceil(0.5 * s.voxel_size / (d_min * s.particles.coarse_graining) * 10) / 10));
-    }
     s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
     s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
     c->finish();

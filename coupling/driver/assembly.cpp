@@ -50,6 +50,7 @@ DemAssembly build_dem(const Scene& s, const Units& u, const DemInputs& in) {
   cfg.dt = u.dt() / a.substeps;
   cfg.skin = s.dem.skin * sizes.min_diameter() * cg;
   cfg.threads = in.threads;
+  cfg.profile = in.profile;
   a.dem = std::make_unique<dem::DemSystem>(material_table(s), walls_from_labels(s.grid), cfg);
 
   // Particle inlet: the patch's rectangle on its fluid-side face, grains entering along the

@@ -24,6 +24,7 @@ struct DemInputs {
   double particle_rate = 0;  // real particles/s through the particle inlet
   double dem_dt_max = 0;     // s, largest stable DEM step (dem/timestep)
   int threads = 0;
+  bool profile = false;      // DEM phase clocks (bench coupled)
 };
 
 struct DemAssembly {

@@ -61,6 +61,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
   for (const auto& in : s.inlets) ramp_end = std::max(ramp_end, in.ramp_time), v_in = std::max(v_in, in.velocity);
 
   DemInputs di = o.dem;
+  di.profile = di.profile || o.profile;
   DemAssembly da = build_dem(s, u, di);
   dem::DemSystem& dem = *da.dem;
   r.substeps = da.substeps;
@@ -142,7 +143,11 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.removed = c.removed_total();
     r.accounting_exact = c.exact();
     r.times = stepper->times();
-    if (o.profile) r.neighbour_s = dem.profile().rebuild;
+    if (o.profile) {
+      const auto& p = dem.profile();
+      r.neighbour_s = p.rebuild;
+      r.dem_profiled_s = p.region + p.rebuild + p.other_serial;
+    }
     for (std::size_t k = 0; k < mc.segments.size(); ++k) {
       const auto te = mon.equilibrium_time(k);
       r.equilibrium += (k ? "; " : "") + mc.segments[k].name + ": " +

@@ -34,6 +34,7 @@ struct CoupledResult : RunResult {
   StepTimes times;
   double output_s = 0, monitor_s = 0;
   double neighbour_s = 0;       // DEM list rebuilds (only with profile)
+  double dem_profiled_s = 0;    // all of DemSystem::run by its phase clocks (only with profile)
   double spinup_time = 0;       // s of fluid spin-up before the grains (one-way)
   double particle_steps = 0;    // sum over DEM steps of the grains inside
   double cell_updates = 0;      // fluid cells x LBM steps advanced with the grains

@@ -20,8 +20,10 @@ namespace proppant::driver {
 // stepper is FluidBesideGrains and `proppant run` asks for --uncoupled.
 inline constexpr bool kExchangeAvailable = false;
 
+// Wall time of the steps, accumulated (s). `total` always; the parts where the stepper can
+// time them apart (the driver fills the DEM part from the DEM's phase clocks otherwise).
 struct StepTimes {
-  double lbm = 0, dem = 0, coupling = 0;  // s of wall time, accumulated
+  double total = 0, lbm = 0, dem = 0, coupling = 0;
 };
 
 template <class Real>
@@ -60,6 +62,7 @@ class FluidBesideGrains final : public Stepper<Real> {
     const double t2 = this->now();
     this->times_.dem += t1 - t0;
     this->times_.lbm += t2 - t1;
+    this->times_.total += t2 - t0;
   }
   bool coupled() const override { return false; }
   std::string description() const override {
