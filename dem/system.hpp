@@ -84,6 +84,7 @@ class DemSystem {
   const std::vector<OutletRegion>& outlets() const { return outlets_; }
   double time() const { return time_; }
   double dt() const { return cfg_.dt; }
+  const DemConfig& config() const { return cfg_; }
   double skin() const { return cfg_.skin; }
   int threads() const { return threads_; }
   bool rolling_enabled() const { return rolling_; }

@@ -8,6 +8,7 @@
 
 #include "coupling/app/errors.hpp"
 #include "coupling/app/case_loader.hpp"
+#include "coupling/drag/drag_laws.hpp"
 #include "coupling/app/toml_reader.hpp"
 #include "dem/size_distribution.hpp"
 
@@ -329,8 +330,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   }
 
   if (auto c = top.table("coupling")) {
-    s.coupling.drag = c->choice("drag", "gidaspow", {"gidaspow", "gidaspow_blend", "di_felice", "beetstra"});
-    s.coupling.kernel_width = c->real("kernel_width", 3.0, 0, 100, "particle diameters", true);
+    std::vector<std::string> drags;  // the one table of drag laws (coupling/drag/drag_laws.hpp)
+    for (const auto& l : coupling::drag::drag_laws()) drags.emplace_back(l.name);
+    s.coupling.drag = c->choice("drag", "gidaspow", drags);
+    s.coupling.kernel_width = c->real("kernel_width", 3.0, 0.5, 10, "particle diameters");
+    s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
+    s.coupling.dem_substeps = int(c->integer("dem_substeps", 0, 0, 100000));
+    s.coupling.relinearize_every = int(c->integer("relinearize_every", 0, 0, 100000));
     s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
     c->finish();
   }

@@ -1,0 +1,258 @@
+// The coupled step (docs/coupling.md section 5).
+#include "coupling/exchange/coupler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace proppant::coupling::exchange {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+}  // namespace
+
+template <class Real>
+FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::DemSystem& dem,
+                                                 const Units& units, const CouplerConfig& cfg)
+    : fluid_(fluid), dem_(dem), units_(units), cfg_(cfg) {
+  if (!fluid.config().epsilon_field)
+    throw std::invalid_argument("coupler: the fluid solver needs SolverConfig::epsilon_field");
+  if (cfg.mode == CouplingMode::TwoWay && !fluid.config().force_field)
+    throw std::invalid_argument("coupler: two-way coupling needs SolverConfig::force_field");
+  if (!cfg.drag) throw std::invalid_argument("coupler: no drag law");
+  if (!(cfg.kernel_width > 0) || !(cfg.min_half_width_cells > 0))
+    throw std::invalid_argument("coupler: kernel width and its minimum must be positive");
+  if (!(cfg.coarse_graining >= 1)) throw std::invalid_argument("coupler: coarse graining must be >= 1");
+  if (!(cfg.eps_min_fluid > 0 && cfg.eps_min_fluid <= cfg.eps_min_drag && cfg.eps_min_drag < 1))
+    throw std::invalid_argument("coupler: need 0 < eps_min_fluid <= eps_min_drag < 1");
+  const double ratio = units.dt() / dem.dt();
+  substeps_ = cfg.dem_substeps > 0 ? cfg.dem_substeps : static_cast<int>(std::lround(ratio));
+  if (substeps_ < 1 || std::abs(substeps_ * dem.dt() - units.dt()) > 1e-9 * units.dt())
+    throw std::invalid_argument("coupler: the LBM step (" + std::to_string(units.dt()) +
+                                " s) must be an integer number of DEM steps (" + std::to_string(dem.dt()) +
+                                " s); " + std::to_string(substeps_) + " sub-steps do not match");
+  if (cfg.relinearize_every < 0) throw std::invalid_argument("coupler: relinearize_every must be >= 0");
+  const auto& g = fluid.graph();
+  fc_ = FluidCells::of(fluid.grid(), g.cell_of_grid, g.n_fluid);
+  fc_.dx = units.dx();
+  alpha_s_.assign(g.n_fluid, 0.0);
+  fields_.resize(g.n_fluid);
+  for (auto& f : force_acc_) f.assign(g.n_fluid, 0.0);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::read_fluid_fields() {
+  const std::size_t n = fc_.n_fluid;
+  const auto eps = fluid_.epsilon();
+  // Only the cells of the stencils and their face neighbours (for grad p) are read, unless
+  // they are most of the domain: cell_state() costs about a collision per cell.
+  std::size_t in_stencils = 0;
+  for (const auto& s : stencils_) in_stencils += s.cell.size();
+  const bool all = 7 * in_stencils >= n;
+  if (!all) {
+    needed_.assign(n, 0);
+    const std::size_t nx = fc_.n[0], ny = fc_.n[1];
+    for (const auto& s : stencils_)
+      for (auto c : s.cell) {
+        if (needed_[c]) continue;
+        needed_[c] = 1;
+        const std::size_t g = fluid_.grid_index_of(c);
+        const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
+                                  static_cast<long long>(g / (nx * ny))};
+        for (int a = 0; a < 3; ++a)
+          for (int sgn = -1; sgn <= 1; sgn += 2) {
+            long long q[3] = {ijk[0], ijk[1], ijk[2]};
+            q[a] += sgn;
+            if (q[a] < 0 || q[a] >= fc_.n[a]) {
+              if (!fc_.periodic[a]) continue;
+              q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
+            }
+            const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
+            if (nb >= 0) needed_[nb] = 2 | needed_[nb];
+          }
+      }
+  }
+#pragma omp parallel for schedule(static) if (n > 4096)
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!all && !needed_[c]) continue;
+    const lbm::CellState s = fluid_.cell_state(c);
+    fields_.rho[c] = s.rho;
+    for (int a = 0; a < 3; ++a) fields_.u[a][c] = s.u[a];
+    fields_.nu[c] = s.nu;
+    fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
+  }
+  pressure_gradient(fc_, fields_);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::update_stencils() {
+  const auto& pd = dem_.particles();
+  const std::size_t n = pd.size();
+  pos_.resize(n);
+  half_width_.resize(n);
+  volume_.resize(n);
+  skip_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pos_[i] = {pd.pos[i].x, pd.pos[i].y, pd.pos[i].z};
+    // The kernel's width follows the parcel's diameter: its volume is cg^3 grains'.
+    half_width_[i] = half_width_cells(2 * pd.radius[i], fc_.dx, cfg_.kernel_width, cfg_.min_half_width_cells);
+    volume_[i] = sphere_volume(pd.radius[i]);
+    skip_[i] = pd.parked[i];
+  }
+  build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::refresh_solid_fraction() {
+  update_stencils();
+  const auto r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
+  last_.volume_particles = r.volume_particles - r.volume_missed;
+  last_.volume_deposited = r.volume_deposited;
+  last_.missed = r.missed;
+  last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  if (cfg_.mode == CouplingMode::TwoWay) fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::linearize_drag() {
+  auto& pd = dem_.particles();
+  const std::size_t n = pd.size();
+  auto& coeff = dem_.drag_coefficient();
+  auto& uvel = dem_.drag_velocity();
+  auto& fext = dem_.external_force();
+  at_particle_.resize(n);
+  std::uint32_t max_id = 0;
+  for (std::size_t i = 0; i < n; ++i) max_id = std::max(max_id, pd.id[i]);
+  if (explicit_force_by_id_.size() <= max_id) explicit_force_by_id_.resize(max_id + 1, {0, 0, 0});
+  const dem::Vec3 g = dem_.config().gravity;
+  const double cg = cfg_.coarse_graining, cg3 = cg * cg * cg;
+  const double rho_f = units_.rho();
+  const double gp_scale = units_.pressure_to_si(1.0) / units_.dx();
+#pragma omp parallel for schedule(static) if (n > 2048)
+  for (std::size_t i = 0; i < n; ++i) {
+    ParticleFluid& pf = at_particle_[i];
+    if (skip_[i] || stencils_[i].empty()) {
+      pf = ParticleFluid{};
+      coeff[i] = 0;
+      fext[i] = {0, 0, 0};
+      explicit_force_by_id_[pd.id[i]] = {0, 0, 0};
+      continue;
+    }
+    const FluidAtParticle f = interpolate(stencils_[i], fields_);
+    for (int a = 0; a < 3; ++a) {
+      pf.u_f[a] = units_.velocity_to_si(f.u_f[a]);
+      pf.grad_p[a] = f.grad_p[a] * gp_scale + cfg_.imposed_pressure_gradient[a];
+    }
+    pf.mu = units_.dynamic_viscosity_to_si(f.nu);
+    pf.eps = std::clamp(f.eps, cfg_.eps_min_drag, 1.0);
+    const dem::Vec3 v = pd.vel[i];
+    const double sx = pf.u_f[0] - v.x, sy = pf.u_f[1] - v.y, sz = pf.u_f[2] - v.z;
+    drag::DragInput in;
+    in.d = 2 * pd.radius[i] / cg;  // the primary grain (docs/coupling.md 5.3)
+    in.slip = std::sqrt(sx * sx + sy * sy + sz * sz);
+    in.eps = pf.eps;
+    in.mu = pf.mu;
+    in.rho_f = rho_f;
+    pf.drag_coefficient = cg3 * cfg_.drag(in);
+    const double V = sphere_volume(pd.radius[i]);
+    dem::Vec3 fp{0, 0, 0};
+    if (cfg_.pressure_gradient) fp = {-V * pf.grad_p[0], -V * pf.grad_p[1], -V * pf.grad_p[2]};
+    dem::Vec3 fb{0, 0, 0};
+    if (cfg_.buoyancy) fb = (-rho_f * V) * g;
+    if (pd.inv_mass[i] == 0) {  // fixed: not integrated by the DEM; drag evaluated here
+      coeff[i] = 0;
+      fext[i] = fp + fb;
+      explicit_force_by_id_[pd.id[i]] = {fp.x + pf.drag_coefficient * (pf.u_f[0] - v.x),
+                                         fp.y + pf.drag_coefficient * (pf.u_f[1] - v.y),
+                                         fp.z + pf.drag_coefficient * (pf.u_f[2] - v.z)};
+    } else {
+      explicit_force_by_id_[pd.id[i]] = {fp.x, fp.y, fp.z};
+      coeff[i] = pf.drag_coefficient;
+      uvel[i] = {pf.u_f[0], pf.u_f[1], pf.u_f[2]};
+      fext[i] = fp + fb;
+    }
+  }
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::collect_reactions(double h) {
+  auto& pd = dem_.particles();
+  const std::size_t n = pd.size();
+  auto& imp = dem_.drag_impulse();
+  reaction_.assign(n, {0, 0, 0});
+  std::array<double, 3> received{0, 0, 0};
+  for (std::size_t i = 0; i < n; ++i) {
+    std::array<double, 3> m{imp[i].x, imp[i].y, imp[i].z};
+    imp[i] = {0, 0, 0};
+    if (pd.id[i] < explicit_force_by_id_.size() && !pd.parked[i])
+      for (int a = 0; a < 3; ++a) m[a] += h * explicit_force_by_id_[pd.id[i]][a];
+    for (int a = 0; a < 3; ++a) {
+      received[a] += m[a];
+      reaction_[i][a] = -m[a];
+    }
+  }
+  for (int a = 0; a < 3; ++a) last_.to_particles[a] += received[a];
+  if (cfg_.mode != CouplingMode::TwoWay) return;
+  // Momentum (SI, N s) -> lattice force density held over one LBM step on a unit cell:
+  // force_to_lattice(momentum / dt_LBM).
+  const double scale = units_.force_to_lattice(1.0 / units_.dt());
+  const auto spread = spread_vectors(stencils_, reaction_, scale,
+                                     {std::span<double>(force_acc_[0]), std::span<double>(force_acc_[1]),
+                                      std::span<double>(force_acc_[2])});
+  for (int a = 0; a < 3; ++a) last_.to_fluid[a] += spread[a] / scale;
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::step() {
+  last_ = ExchangeTotals{};
+  const bool two_way = cfg_.mode == CouplingMode::TwoWay;
+  if (first_) {
+    refresh_solid_fraction();
+    read_fluid_fields();
+    first_ = false;
+  } else if (two_way) {
+    read_fluid_fields();
+  }
+  for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
+  const int every = cfg_.relinearize_every > 0 ? std::min(cfg_.relinearize_every, substeps_) : substeps_;
+  for (int done = 0; done < substeps_;) {
+    linearize_drag();
+    const int k = std::min(every, substeps_ - done);
+    dem_.run(static_cast<std::uint64_t>(k));
+    done += k;
+    update_stencils();  // positions after the segment: the reactions and the next linearization
+    collect_reactions(k * dem_.dt());
+  }
+  const auto r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
+  last_.volume_particles = r.volume_particles - r.volume_missed;
+  last_.volume_deposited = r.volume_deposited;
+  last_.missed = r.missed;
+  last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  if (two_way) {
+    fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
+    const double nf = static_cast<double>(fc_.n_fluid);
+    for (int a = 0; a < 3; ++a) {
+      double add = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
+      if (cfg_.remove_mean_reaction && nf > 0) add -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
+      auto out = fluid_.force(a);
+      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add;
+    }
+    fluid_.step();
+  }
+  for (int a = 0; a < 3; ++a) {
+    total_.to_particles[a] += last_.to_particles[a];
+    total_.to_fluid[a] += last_.to_fluid[a];
+  }
+  total_.volume_particles = last_.volume_particles;
+  total_.volume_deposited = last_.volume_deposited;
+  total_.missed = last_.missed;
+  total_.max_solid_fraction = std::max(total_.max_solid_fraction, last_.max_solid_fraction);
+}
+
+template class FluidParticleCoupler<double>;
+template class FluidParticleCoupler<float>;
+
+}  // namespace proppant::coupling::exchange

@@ -1,0 +1,146 @@
+#pragma once
+// The coupled step of the unresolved LBM-DEM (docs/coupling.md section 5; PHYSICS.md section 4).
+//
+// FluidParticleCoupler<Real> holds references to the fluid solver, the DEM and the unit
+// converter and advances both by one LBM step per step():
+//   1. fluid fields of the last LBM step per cell (rho, superficial U, nu, grad p), fixed;
+//   2. per particle: interpolate u_f, nu, grad p, eps with the kernel stencil; drag
+//      coefficient c from the drag law (primary diameter, times cg^3 for a parcel); pressure-
+//      gradient force -V grad p and buoyancy -rho_f V g as an external force; c and u_f handed
+//      to the DEM, which integrates F = c (u_f - v) exactly (no overshoot for any c dt/m);
+//   3. N DEM sub-steps (N dt_DEM = dt_LBM). The drag is re-linearized (c recomputed from the
+//      current slip |u_f - v|, with u_f at the current position) every `relinearize_every`
+//      sub-steps; 0 (the default) = once per LBM step. docs/verification_coupled.md gives the
+//      measured error of that choice;
+//   4. stencils at the new positions; solid fraction deposited -> eps = max(1 - alpha_s,
+//      eps_min_fluid) written to the solver;
+//   5. two-way: the reaction of the drag impulse the DEM accumulated (drag_impulse()) and of
+//      the pressure-gradient force, spread with the same stencils as a force density held over
+//      the LBM step (Guo forcing). The momentum given to the fluid is minus what the particles
+//      received from the fluid, to round-off. Buoyancy (the hydrostatic part, which the LBM does
+//      not carry: its pressure is the dynamic one) has no reaction in the cells;
+//   6. one LBM step.
+// One-way: the fluid is frozen (fields read once at the first step, no LBM step, nothing spread).
+//
+// Fixed particles (inv_mass = 0, a frozen bed) are not integrated by the DEM; their drag
+// c (u_f - v) is evaluated here and its reaction spread the same way.
+//
+// Coarse graining (cg >= 1): a DEM parcel of diameter D = cg d stands for cg^3 grains of
+// diameter d; its drag is cg^3 times one grain's drag at the same slip (docs/coupling.md 5.3),
+// and it deposits its own volume. The contact scaling is the DEM's business (docs/coupling.md).
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/deposition.hpp"
+#include "coupling/exchange/interpolation.hpp"
+#include "coupling/exchange/kernel.hpp"
+#include "coupling/units.hpp"
+#include "dem/system.hpp"
+#include "lbm/solver.hpp"
+
+namespace proppant::coupling::exchange {
+
+enum class CouplingMode { OneWay, TwoWay };
+
+struct CouplerConfig {
+  drag::DragLaw drag = &drag::gidaspow;
+  double kernel_width = 3;          // kernel half-width in primary-grain diameters
+  double min_half_width_cells = 1;  // lower bound of the half-width, cells (grains << dx)
+  int dem_substeps = 0;             // 0: dt_LBM / dt_DEM, which must then be an integer
+  CouplingMode mode = CouplingMode::TwoWay;
+  int relinearize_every = 0;        // DEM sub-steps between drag re-linearizations; 0 = per LBM step
+  // Floors on the fluid fraction (docs/coupling.md 2.3): for the fluid equations (the 1/eps of
+  // the equilibrium) and for drag (the laws are fitted down to random close packing).
+  double eps_min_fluid = 0.3;
+  double eps_min_drag = 0.36;
+  bool pressure_gradient = true;    // -V grad p on the particles (and its reaction)
+  bool buoyancy = true;             // -rho_f V g on the particles
+  double coarse_graining = 1;       // cg: parcels of cg^3 grains
+  // Imposed mean pressure gradient (Pa/m, SI) of a periodic flow (packed-bed verification):
+  // the fluid gets the body-force density -grad p, the particles -V grad p on top of the
+  // interpolated gradient, its reaction spread like the others (docs/coupling.md 5.2).
+  std::array<double, 3> imposed_pressure_gradient{0, 0, 0};
+  // Periodic suspensions: subtract the mean of the spread reaction over the fluid cells, the
+  // mean pressure gradient that carries the particles' buoyant weight in a box without a
+  // bottom (settling verification). The fluid then gets zero net momentum from the particles;
+  // ExchangeTotals::to_fluid reports the reaction before the subtraction.
+  bool remove_mean_reaction = false;
+};
+
+// Momentum exchanged during one step() (SI, N s), volumes, and particles the kernel missed.
+struct ExchangeTotals {
+  std::array<double, 3> to_particles{0, 0, 0};  // drag + pressure-gradient impulse received by the particles
+  std::array<double, 3> to_fluid{0, 0, 0};      // force density spread x cell volume x dt_LBM
+  double volume_particles = 0, volume_deposited = 0;  // m^3
+  std::size_t missed = 0;                       // particles with no fluid cell in their support
+  double max_solid_fraction = 0;                // largest alpha_s of a cell (unfloored)
+};
+
+template <class Real>
+class FluidParticleCoupler {
+ public:
+  // The solver must have been built with epsilon_field and force_field (two-way) enabled.
+  FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::DemSystem& dem, const Units& units,
+                       const CouplerConfig& cfg);
+
+  void step();
+  void run(std::int64_t steps) { for (std::int64_t s = 0; s < steps; ++s) step(); }
+
+  int substeps() const { return substeps_; }
+  const CouplerConfig& config() const { return cfg_; }
+  // Per fluid cell (solver order), unfloored, after the last deposition.
+  std::span<const double> solid_fraction() const { return alpha_s_; }
+  const ExchangeTotals& last_exchange() const { return last_; }
+  // Summed over all steps so far.
+  const ExchangeTotals& total_exchange() const { return total_; }
+  // Fluid values at each particle from the last interpolation (SI; particle order of that time).
+  struct ParticleFluid {
+    std::array<double, 3> u_f{0, 0, 0};   // m/s, interstitial
+    std::array<double, 3> grad_p{0, 0, 0};// Pa/m
+    double mu = 0;                        // Pa s
+    double eps = 1;                       // fluid fraction used by the drag (floored)
+    double drag_coefficient = 0;          // kg/s
+  };
+  std::span<const ParticleFluid> particle_fluid() const { return at_particle_; }
+  // Cell fields read from the solver at the start of the last step (lattice).
+  const CellFields& cell_fields() const { return fields_; }
+  const FluidCells& fluid_cells() const { return fc_; }
+
+  // Recomputes stencils and the solid fraction from the current particle positions and writes
+  // eps to the solver (called by the first step(); call after moving particles by hand).
+  void refresh_solid_fraction();
+
+ private:
+  void read_fluid_fields();
+  void update_stencils();   // stencils (and volumes, skip flags) at the current positions
+  void linearize_drag();    // c, u_f and the pressure-gradient force at the current stencils
+  // Reactions of the segment just run (duration h): drag impulse, pressure-gradient force,
+  // explicit drag of fixed particles; added into the solver's force field (two-way).
+  void collect_reactions(double h);
+
+  lbm::Solver<Real>& fluid_;
+  dem::DemSystem& dem_;
+  Units units_;
+  CouplerConfig cfg_;
+  FluidCells fc_;
+  int substeps_ = 1;
+  bool first_ = true;
+  std::vector<Stencil> stencils_;
+  std::vector<double> alpha_s_, half_width_, volume_;
+  std::vector<unsigned char> skip_, needed_;
+  std::vector<std::array<double, 3>> pos_;
+  CellFields fields_;
+  std::vector<ParticleFluid> at_particle_;
+  // Fluid forces applied explicitly per particle id (N): the pressure-gradient force, and the
+  // drag of fixed particles. The DEM permutes its arrays at rebuilds and appends new particles
+  // with zero external force, so the reaction is looked up by id.
+  std::vector<std::array<double, 3>> explicit_force_by_id_;
+  std::vector<std::array<double, 3>> reaction_;        // scratch: per-particle momentum to the fluid
+  std::array<std::vector<double>, 3> force_acc_;       // lattice force density of this step
+  ExchangeTotals last_, total_;
+};
+
+}  // namespace proppant::coupling::exchange

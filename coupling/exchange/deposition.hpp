@@ -1,0 +1,47 @@
+#pragma once
+// Solid fraction per fluid cell from particle volumes (docs/coupling.md section 2), the fluid
+// fraction handed to the fluid equations with its floor, and the spreading of particle
+// reactions as a force density -- all with the stencils of exchange/kernel.hpp.
+//
+// alpha_s(c) = sum_p V_p w_p(c) / dx^3. A coarse-grained parcel of diameter cg d deposits its
+// own volume (cg^3 grains). Floor for the fluid equations: the Guo-Zhao equilibrium divides by
+// eps, and a cell whose deposited alpha_s exceeds the packing limit (a bed pressed against a
+// wall, where renormalization concentrates the weights) would make the fluid equations stiff
+// or meaningless; eps_fluid = max(1 - alpha_s, eps_min_fluid). The solid fraction itself is
+// kept unfloored (monitors, the conservation check).
+#include <array>
+#include <span>
+#include <vector>
+
+#include "coupling/exchange/kernel.hpp"
+
+namespace proppant::coupling::exchange {
+
+struct DepositResult {
+  double volume_particles = 0;   // sum of the volumes handed in, m^3
+  double volume_deposited = 0;   // sum over the stencils of V_p * sum(weights), m^3 (equal to round-off)
+  std::size_t missed = 0;        // particles with an empty stencil (outside the grid, in walls, parked)
+  double volume_missed = 0;      // their volume, m^3
+};
+
+// Stencils of every particle (x: SI centres, h: half-width in cells per particle; skip[i] != 0
+// gives particle i an empty stencil). stencils is resized to pos.size().
+void build_stencils(const FluidCells& fc, std::span<const std::array<double, 3>> pos,
+                    std::span<const double> half_width, std::span<const unsigned char> skip,
+                    std::vector<Stencil>& stencils);
+
+// alpha_s (length n_fluid) is overwritten with sum_p V_p w_p(c) / cell_volume.
+DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
+                                     double cell_volume, std::span<double> alpha_s);
+
+// eps = max(1 - alpha_s, eps_min) per cell.
+void fluid_fraction(std::span<const double> alpha_s, double eps_min, std::span<double> eps);
+
+// Adds sum_p value_p w_p(c) * scale to field[axis][c] for each axis: spreads per-particle
+// vectors (reaction forces) onto the cells. Returns sum_p value_p * scale * sum(weights) per
+// axis (equal to the total handed in when every stencil is non-empty).
+std::array<double, 3> spread_vectors(std::span<const Stencil> stencils,
+                                     std::span<const std::array<double, 3>> value, double scale,
+                                     std::array<std::span<double>, 3> field);
+
+}  // namespace proppant::coupling::exchange

@@ -1,0 +1,153 @@
+// The coupled step (docs/coupling.md section 5): stiff drag relaxation, momentum exchange,
+// modes, coarse graining.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+
+#include "coupling/exchange/coupler.hpp"
+#include "coupling/units.hpp"
+#include "dem/system.hpp"
+#include "lbm/solver.hpp"
+
+using namespace proppant;
+using namespace proppant::coupling;
+using exchange::CouplerConfig;
+using exchange::CouplingMode;
+using exchange::FluidParticleCoupler;
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+// A fully periodic box of n^3 cells of 1 mm, fluid of viscosity mu at tau = 0.8; the DEM with
+// no walls at dt_LBM / substeps.
+struct Box {
+  Units units{1, 1, 1};
+  std::unique_ptr<lbm::Solver<double>> fluid;
+  std::unique_ptr<dem::DemSystem> dem;
+
+  Box(int n, double mu, int substeps, dem::Vec3 gravity, lbm::Vec3 u0 = {0, 0, 0}) {
+    const double dx = 1e-3, rho = 1000, tau = 0.8;
+    const double nu_lat = (tau - 0.5) / 3;
+    units = Units(dx, nu_lat * dx * dx / (mu / rho), rho);
+    lbm::LabelGrid g({n, n, n}, dx, lbm::kFluid);
+    g.periodic = {true, true, true};
+    lbm::SolverConfig sc;
+    sc.collision = lbm::Collision::BGK;
+    sc.tau = tau;
+    sc.epsilon_field = true;
+    sc.force_field = true;
+    fluid = std::make_unique<lbm::Solver<double>>(g, sc);
+    fluid->initialize_uniform(1.0, {units.velocity_to_lattice(u0[0]), units.velocity_to_lattice(u0[1]),
+                                    units.velocity_to_lattice(u0[2])});
+    dem::DemConfig dc;
+    dc.gravity = gravity;
+    dc.dt = units.dt() / substeps;
+    dc.threads = 1;
+    dem = std::make_unique<dem::DemSystem>(dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall()),
+                                           dem::WallSet{}, dc);
+  }
+
+  // Raw lattice momentum sum_q f_q c_q = rho u - F/2 over the fluid cells.
+  std::array<double, 3> fluid_momentum() const {
+    std::array<double, 3> j{0, 0, 0};
+    auto& f = *fluid;
+    for (std::size_t c = 0; c < f.num_fluid_cells(); ++c) {
+      const auto s = f.cell_state(c);
+      for (int a = 0; a < 3; ++a) j[a] += s.rho * s.u[a] - 0.5 * f.force(a)[c];
+    }
+    return j;
+  }
+};
+}  // namespace
+
+TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without overshoot (tau_p < DEM step)") {
+  // d = 0.149 mm, rho_s = 2660: tau_p = rho_s d^2 / (18 mu) = 5.5e-6 s. The DEM step is
+  // dt_LBM / 10 = 1.67e-5 s, three relaxation times.
+  const double mu = 0.6, d = 0.149e-3;
+  Box b(8, mu, 10, {0, 0, -9.81}, {0.05, 0, 0});
+  const double tau_p = 2660 * d * d / (18 * mu);
+  REQUIRE(b.dem->dt() > 2.5 * tau_p);
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, d / 2);
+  CouplerConfig cc;
+  cc.drag = &drag::gidaspow;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  CHECK(cp.substeps() == 10);
+  double prev = 0;
+  for (int s = 0; s < 20; ++s) {
+    cp.step();
+    const double v = b.dem->particles().vel[0].x;
+    const double u = cp.particle_fluid()[0].u_f[0];
+    CHECK(v >= prev - 1e-15);        // monotone
+    CHECK(v <= u * (1 + 1e-12));     // never past the fluid
+    prev = v;
+  }
+  // After 200 DEM steps (600 tau_p) the slip is at the round-off of the fluid's own change.
+  const double u = cp.particle_fluid()[0].u_f[0];
+  CHECK(std::abs(b.dem->particles().vel[0].x - u) < 1e-6 * u);
+  // Vertically it settles at the Stokes velocity with Wen-Yu's eps^-2.65 (eps ~ 1 here):
+  // (rho_s - rho_f) g d^2 / (18 mu) = 3.3e-5 m/s, a few percent at most from hindrance.
+  const double vs = (2660 - 1000) * 9.81 * d * d / (18 * mu);
+  CHECK(-b.dem->particles().vel[0].z == doctest::Approx(vs).epsilon(0.02));
+}
+
+TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to round-off") {
+  Box b(10, 0.01, 8, {0, 0, -9.81});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(0.5e-3, 9.5e-3), uv(-0.05, 0.05);
+  for (int i = 0; i < 40; ++i)
+    b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {uv(rng), uv(rng), uv(rng)}, 0.325e-3);
+  CouplerConfig cc;
+  cc.drag = &drag::di_felice;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  for (int s = 0; s < 15; ++s) {
+    const auto j0 = b.fluid_momentum();
+    cp.step();
+    const auto j1 = b.fluid_momentum();
+    const auto& ex = cp.last_exchange();
+    for (int a = 0; a < 3; ++a) {
+      const double fluid_si = b.units.force_to_si(j1[a] - j0[a]) * b.units.dt();
+      const double scale = std::abs(ex.to_particles[a]) + 1e-30;
+      CHECK(std::abs(ex.to_fluid[a] + ex.to_particles[a]) <= 1e-12 * scale);
+      CHECK(std::abs(fluid_si + ex.to_particles[a]) <= 1e-9 * scale);
+    }
+    CHECK(ex.volume_deposited == doctest::Approx(ex.volume_particles).epsilon(1e-13));
+    CHECK(ex.missed == 0);
+  }
+}
+
+TEST_CASE("one-way coupling leaves the fluid untouched and still drags the particles") {
+  Box b(8, 0.01, 4, {0, 0, 0}, {0.02, 0, 0});
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.mode = CouplingMode::OneWay;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  const auto j0 = b.fluid_momentum();
+  cp.run(5);
+  const auto j1 = b.fluid_momentum();
+  CHECK(j1[0] == doctest::Approx(j0[0]).epsilon(1e-15));
+  CHECK(b.fluid->time_step() == 0);
+  CHECK(b.dem->particles().vel[0].x > 0.001);
+}
+
+TEST_CASE("coarse-grained parcel: drag is cg^3 times the primary grain's at the same slip") {
+  // A parcel of 2 x 0.3 mm in a fluid moving at 1 cm/s, at rest: c = 8 c(0.3 mm) with Stokes.
+  Box b(8, 0.01, 4, {0, 0, 0}, {0.01, 0, 0});
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, 0.3e-3);  // parcel diameter 0.6 mm
+  CouplerConfig cc;
+  cc.drag = &drag::stokes;
+  cc.coarse_graining = 2;
+  cc.mode = CouplingMode::OneWay;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  cp.step();
+  CHECK(cp.particle_fluid()[0].drag_coefficient == doctest::Approx(8 * 3 * kPi * 0.01 * 0.3e-3).epsilon(1e-12));
+}
+
+TEST_CASE("coupler refuses an LBM step that is not a whole number of DEM steps") {
+  Box b(6, 0.01, 4, {0, 0, 0});
+  CouplerConfig cc;
+  cc.dem_substeps = 3;
+  CHECK_THROWS_AS(FluidParticleCoupler<double>(*b.fluid, *b.dem, b.units, cc), std::invalid_argument);
+}
