@@ -11,6 +11,7 @@ std::vector<VerifyProblem> all_verify_problems() {
   std::vector<VerifyProblem> all;
   add_lbm_verify_problems(all);
   add_dem_verify_problems(all);
+  add_coupled_verify_problems(all);
   return all;
 }
 

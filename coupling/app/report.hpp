@@ -46,6 +46,7 @@ struct BenchRecord {
 // Problem sets, one function per module, each in its own file (verify_lbm.cpp, verify_dem.cpp).
 void add_lbm_verify_problems(std::vector<VerifyProblem>& out);
 void add_dem_verify_problems(std::vector<VerifyProblem>& out);
+void add_coupled_verify_problems(std::vector<VerifyProblem>& out);  // verify_coupled.cpp
 std::vector<VerifyProblem> all_verify_problems();
 
 // Bench subcommands, each adds itself under `proppant bench` (bench_lbm.cpp, bench_dem.cpp).

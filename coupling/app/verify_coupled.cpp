@@ -1,0 +1,370 @@
+// Verification problems of the coupling (coupling/exchange, docs/verification_coupled.md),
+// registered for `proppant verify`:
+//   settling_sphere   one sphere in a quiescent periodic box, Newtonian and power-law fluid,
+//                     against the terminal velocity of the drag law it uses, at the fluid
+//                     fraction and viscosity the coupling hands the law; by dx/d and kernel width;
+//   packed_bed_ergun  flow through a frozen bed (alpha_s = 0.4) driven by an imposed pressure
+//                     gradient: superficial velocity against Ergun's equation;
+//   exchange_conservation  momentum given to the fluid against what the particles received,
+//                     measured from the LBM populations, and deposited volume;
+//   drag_relinearization  error of re-linearizing the drag once per LBM step against every DEM
+//                     step (sphere settling from rest, Re ~ 40).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <string>
+
+#include "coupling/app/report.hpp"
+#include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/coupler.hpp"
+#include "coupling/units.hpp"
+#include "dem/system.hpp"
+#include "lbm/solver.hpp"
+
+namespace proppant::app {
+
+namespace {
+
+using coupling::exchange::CouplerConfig;
+using coupling::exchange::CouplingMode;
+using coupling::exchange::FluidParticleCoupler;
+namespace drag = coupling::drag;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRhoS = 2660, kRhoF = 1000, kG = 9.81;
+
+std::string fmt(const char* f, double v) {
+  char b[96];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+VerifyRecord rec(std::string problem, std::string setting, std::string metric, double value,
+                 double tol, double wall) {
+  return {std::move(problem), std::move(setting), std::move(metric), value, tol,
+          std::isfinite(value) && value <= tol, wall};
+}
+
+VerifyRecord info(std::string problem, std::string setting, std::string metric, double value) {
+  VerifyRecord r{std::move(problem), std::move(setting), "info:" + metric, value, NAN, true, 0};
+  return r;
+}
+
+// A periodic box of n^3 cells, fluid at rest, DEM without walls.
+struct PeriodicBox {
+  Units units{1, 1, 1};
+  std::unique_ptr<lbm::Solver<double>> fluid;
+  std::unique_ptr<dem::DemSystem> dem;
+};
+
+struct FluidChoice {
+  bool power_law = false;
+  double mu = 0.01;                   // Newtonian viscosity, Pa s
+  double k = 0.0122, n = 0.727;       // power law (the thesis fluid)
+  double mu_min = 1e-3, mu_max = 0.6;
+};
+
+PeriodicBox make_box(int n, double dx, double dt, const FluidChoice& fl, int substeps, dem::Vec3 g) {
+  PeriodicBox b;
+  b.units = Units(dx, dt, kRhoF);
+  lbm::LabelGrid grid({n, n, n}, dx, lbm::kFluid);
+  grid.periodic = {true, true, true};
+  lbm::SolverConfig sc;
+  sc.collision = lbm::Collision::TRT;
+  sc.epsilon_field = true;
+  sc.force_field = true;
+  if (fl.power_law) {
+    sc.power_law = true;
+    sc.power_law_params = {b.units.consistency_to_lattice(fl.k, fl.n), fl.n,
+                           b.units.dynamic_viscosity_to_lattice(fl.mu_min),
+                           b.units.dynamic_viscosity_to_lattice(fl.mu_max)};
+  } else {
+    sc.tau = b.units.tau_of_viscosity(fl.mu);
+  }
+  b.fluid = std::make_unique<lbm::Solver<double>>(grid, sc);
+  dem::DemConfig dc;
+  dc.gravity = g;
+  dc.dt = dt / substeps;
+  dc.threads = 1;
+  b.dem = std::make_unique<dem::DemSystem>(dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall()),
+                                           dem::WallSet{}, dc);
+  return b;
+}
+
+// Terminal velocity of the drag law: (rho_s - rho_f) V g = c(w) w, by bisection on w.
+double law_terminal_velocity(drag::DragLaw law, double d, double eps, double mu) {
+  const double W = (kRhoS - kRhoF) * kPi * d * d * d / 6 * kG;
+  double lo = 0, hi = 10;
+  for (int it = 0; it < 200; ++it) {
+    const double w = 0.5 * (lo + hi);
+    drag::DragInput in{d, w, eps, mu, kRhoF};
+    (law(in) * w > W ? hi : lo) = w;
+  }
+  return 0.5 * (lo + hi);
+}
+
+struct SettleResult {
+  double v = 0, v_law = 0, eps = 1, mu = 0, re = 0, h_cells = 0;
+  int steps = 0;
+  bool steady = false;
+};
+
+// One sphere of diameter d settling in a periodic box (the mean reaction removed: the box has
+// no bottom). dx = ratio * d; the LBM step is chosen so that the law's terminal velocity
+// (estimated at eps = 1 and the Newtonian or mean viscosity) is 0.03 in lattice units.
+SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double d, double ratio,
+                    double kernel_width, bool quick) {
+  const double dx = ratio * d;
+  const double mu_est = fl.power_law ? 0.01 : fl.mu;
+  const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
+  double dt = 0.03 * dx / v_est;
+  // Keep tau - 1/2 of the estimate viscosity within [0.02, 0.5] (TRT's accurate range here).
+  const double nu_lat = mu_est / kRhoF * dt / (dx * dx);
+  if (nu_lat < 0.02 / 3) dt *= (0.02 / 3) / nu_lat;
+  if (nu_lat > 0.5 / 3) dt *= (0.5 / 3) / nu_lat;
+  // Power law: the quiescent far field sits at the upper clamp; keep its tau at most 2.
+  if (fl.power_law) dt = std::min(dt, 0.5 * dx * dx * kRhoF / fl.mu_max);
+  const double h_cells = coupling::exchange::half_width_cells(d, dx, kernel_width, 1.0);
+  const int n = std::max(quick ? 16 : 24, static_cast<int>(std::ceil(6 * h_cells)) + 4);
+  auto b = make_box(n, dx, dt, fl, 4, {0, 0, -kG});
+  const double c = 0.5 * n * dx;
+  b.dem->add_particle({c, c, c}, {0, 0, 0}, d / 2);
+  CouplerConfig cc;
+  cc.drag = law.fn;
+  cc.kernel_width = kernel_width;
+  cc.remove_mean_reaction = true;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  SettleResult r;
+  r.h_cells = h_cells;
+  const int max_steps = quick ? 3000 : 20000;
+  double prev = 0;
+  for (int s = 1; s <= max_steps; ++s) {
+    cp.step();
+    r.steps = s;
+    if (s % 200 == 0) {
+      const double v = -b.dem->particles().vel[0].z;
+      if (!std::isfinite(v)) break;
+      if (std::abs(v - prev) < 2e-5 * std::abs(v)) {
+        r.steady = true;
+        break;
+      }
+      prev = v;
+    }
+  }
+  const auto& pf = cp.particle_fluid()[0];
+  r.v = -b.dem->particles().vel[0].z;
+  r.eps = pf.eps;
+  r.mu = pf.mu;
+  r.v_law = law_terminal_velocity(law.fn, d, pf.eps, pf.mu);
+  r.re = pf.eps * kRhoF * r.v_law * d / pf.mu;
+  return r;
+}
+
+std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  const char* P = "settling_sphere";
+  struct Case { const char* fluid; FluidChoice fl; double d; };
+  FluidChoice viscous;  viscous.mu = 0.1;
+  FluidChoice water_ish; water_ish.mu = 0.01;
+  FluidChoice thesis;   thesis.power_law = true;
+  const std::vector<Case> cases = o.quick ? std::vector<Case>{{"mu=0.01", water_ish, 0.65e-3}}
+                                          : std::vector<Case>{{"mu=0.1", viscous, 0.65e-3},
+                                                              {"mu=0.01", water_ish, 0.65e-3},
+                                                              {"power_law", thesis, 0.65e-3}};
+  const std::vector<double> ratios = o.quick ? std::vector<double>{1.5} : std::vector<double>{0.7, 1.5, 4.0};
+  const std::vector<double> widths = o.quick ? std::vector<double>{3.0} : std::vector<double>{1.5, 3.0};
+  const auto& law = *drag::find_drag_law("gidaspow");
+  for (const auto& cs : cases)
+    for (double ratio : ratios)
+      for (double kw : widths) {
+        SettleResult r;
+        const double wall = time_call([&] { r = settle(law, cs.fl, cs.d, ratio, kw, o.quick); });
+        const std::string set = std::string(cs.fluid) + " d=0.65mm" + fmt(" dx/d=%.2g", ratio) +
+                                fmt(" kernel=%.2gd", kw) + fmt(" (h=%.2g cells)", r.h_cells) +
+                                fmt(" Re=%.3g", r.re) + (r.steady ? "" : " NOT STEADY");
+        out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
+        out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
+        out.push_back(info(P, set, "eps_at_particle", r.eps));
+        if (cs.fl.power_law) out.push_back(info(P, set, "mu_at_particle_Pa_s", r.mu));
+      }
+  return out;
+}
+
+// Frozen bed: one fixed sphere per cell centre, dx = d (pi / (6 alpha))^(1/3), so alpha_s is
+// exactly uniform (the bell's weights at unit spacing sum to a constant). Driven by an imposed
+// pressure gradient G; Ergun: G = 150 alpha^2 mu U / (eps^3 d^2) + 1.75 alpha rho U^2 / (eps^3 d).
+struct BedResult { double U = 0, U_ergun = 0, re = 0; int steps = 0; bool steady = false; };
+
+BedResult packed_bed(double alpha, double mu, double U_target, bool quick) {
+  const double d = 0.65e-3, eps = 1 - alpha;
+  const double dx = d * std::cbrt(kPi / (6 * alpha));
+  const double A = 150 * alpha * alpha * mu / (eps * eps * eps * d * d);
+  const double B = 1.75 * alpha * kRhoF / (eps * eps * eps * d);
+  const double G = A * U_target + B * U_target * U_target;
+  // The fluid side of the drag is explicit: keep beta dt / (eps rho_f) at 0.3 (stability of the
+  // explicit reaction on a frozen bed, docs/coupling.md 5.4), beta = eps^2 G / U.
+  const double beta = eps * eps * G / U_target;
+  const double dt = 0.3 * eps * kRhoF / beta;
+  FluidChoice fl;
+  fl.mu = mu;
+  const int n = quick ? 6 : 8;
+  auto b = make_box(n, dx, dt, fl, 1, {0, 0, 0});
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        b.dem->add_particle({(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx}, {0, 0, 0}, d / 2, 0, true);
+  CouplerConfig cc;
+  cc.drag = &drag::gidaspow;
+  cc.kernel_width = 3;
+  cc.imposed_pressure_gradient = {-G, 0, 0};
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  BedResult r;
+  r.U_ergun = U_target;
+  double prev = 0;
+  for (int s = 1; s <= 20000; ++s) {
+    cp.step();
+    r.steps = s;
+    if (s % 50 == 0) {
+      double U = 0;
+      for (std::size_t c = 0; c < b.fluid->num_fluid_cells(); ++c) U += b.fluid->cell_state(c).u[0];
+      U = b.units.velocity_to_si(U / b.fluid->num_fluid_cells());
+      r.U = U;
+      if (!std::isfinite(U)) break;
+      if (std::abs(U - prev) < 1e-7 * std::abs(U)) {
+        r.steady = true;
+        break;
+      }
+      prev = U;
+    }
+  }
+  r.re = kRhoF * r.U * d / mu;
+  return r;
+}
+
+std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  struct Case { double alpha, mu, U; };
+  const std::vector<Case> cases = o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3}}
+                                          : std::vector<Case>{{0.4, 0.1, 1e-3}, {0.4, 0.001, 0.05},
+                                                              {0.5, 0.01, 0.01}, {0.3, 0.01, 0.01}};
+  for (const auto& cs : cases) {
+    BedResult r;
+    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick); });
+    const std::string set = fmt("alpha_s=%.2g", cs.alpha) + fmt(" mu=%.3g", cs.mu) + fmt(" Re_s=%.3g", r.re) +
+                            " gidaspow" + (r.steady ? "" : " NOT STEADY");
+    out.push_back(rec("packed_bed_ergun", set, "rel_err_superficial_velocity", std::abs(r.U / r.U_ergun - 1), 0.05, wall));
+  }
+  return out;
+}
+
+std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  FluidChoice fl;
+  fl.mu = 0.01;
+  const double dx = 1e-3, dt = (0.3 / 3) * dx * dx / (fl.mu / kRhoF);
+  auto b = make_box(10, dx, dt, fl, 8, {0, 0, -kG});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(0, 10e-3), uv(-0.05, 0.05);
+  for (int i = 0; i < 60; ++i) {
+    const double d = i % 4 == 0 ? 2e-3 : 0.65e-3;  // grains larger than a cell among them
+    b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {uv(rng), uv(rng), uv(rng)}, d / 2);
+  }
+  CouplerConfig cc;
+  cc.drag = &drag::gidaspow_blend;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  const auto momentum = [&] {
+    std::array<double, 3> j{0, 0, 0};
+    for (std::size_t c = 0; c < b.fluid->num_fluid_cells(); ++c) {
+      const auto s = b.fluid->cell_state(c);
+      for (int a = 0; a < 3; ++a) j[a] += s.rho * s.u[a] - 0.5 * b.fluid->force(a)[c];
+    }
+    return j;
+  };
+  double worst = 0, worst_vol = 0;
+  const int steps = o.quick ? 10 : 50;
+  const double wall = time_call([&] {
+    for (int s = 0; s < steps; ++s) {
+      const auto j0 = momentum();
+      cp.step();
+      const auto j1 = momentum();
+      const auto& ex = cp.last_exchange();
+      double mag = 0, err = 0;
+      for (int a = 0; a < 3; ++a) {
+        const double fluid_si = b.units.force_to_si(j1[a] - j0[a]) * b.units.dt();
+        mag = std::max(mag, std::abs(ex.to_particles[a]));
+        err = std::max(err, std::abs(fluid_si + ex.to_particles[a]));
+      }
+      worst = std::max(worst, err / mag);
+      worst_vol = std::max(worst_vol, std::abs(ex.volume_deposited / ex.volume_particles - 1));
+    }
+  });
+  const std::string set = "60 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
+  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-9, wall));
+  out.push_back(rec("exchange_conservation", set, "max_rel_volume_error", worst_vol, 1e-12, 0));
+  return out;
+}
+
+// Sphere settling from rest in water-like fluid (one-way, the fluid at rest: only the drag's
+// time integration differs). Reference: re-linearized every DEM step with 8x finer DEM steps.
+std::vector<VerifyRecord> drag_relinearization(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  FluidChoice fl;
+  fl.mu = 0.002;
+  const double d = 0.65e-3, dx = 1e-3;
+  const double v_t = law_terminal_velocity(&drag::gidaspow, d, 1.0, fl.mu);
+  const double dt = 0.03 * dx / v_t;
+  const double tau_p = kRhoS * d * d / (18 * fl.mu);
+  const int lbm_steps = static_cast<int>(std::ceil(5 * tau_p / dt));
+  const auto history = [&](int substeps, int every) {
+    auto b = make_box(8, dx, dt, fl, substeps, {0, 0, -kG});
+    b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, d / 2);
+    CouplerConfig cc;
+    cc.drag = &drag::gidaspow;
+    cc.mode = CouplingMode::OneWay;
+    cc.relinearize_every = every;
+    FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+    std::vector<double> v;
+    for (int s = 0; s < lbm_steps; ++s) {
+      cp.step();
+      v.push_back(-b.dem->particles().vel[0].z);
+    }
+    return v;
+  };
+  const int N = o.quick ? 10 : 20;
+  std::vector<double> ref, once, each;
+  const double wall = time_call([&] {
+    ref = history(8 * N, 1);
+    once = history(N, 0);
+    each = history(N, 1);
+  });
+  double e_once = 0, e_each = 0;
+  for (std::size_t s = 0; s < ref.size(); ++s) {
+    e_once = std::max(e_once, std::abs(once[s] - ref[s]) / v_t);
+    e_each = std::max(e_each, std::abs(each[s] - ref[s]) / v_t);
+  }
+  const double re = kRhoF * v_t * d / fl.mu;
+  const std::string set = fmt("Re_t=%.3g", re) + fmt(" tau_p/dt_LBM=%.3g", tau_p / dt) + " N=" + std::to_string(N);
+  out.push_back(rec("drag_relinearization", set + " once per LBM step", "max_err_over_v_t", e_once, 0.02, wall));
+  out.push_back(rec("drag_relinearization", set + " every DEM step", "max_err_over_v_t", e_each, 0.02, 0));
+  out.push_back(rec("drag_relinearization", set + " once per LBM step", "terminal_rel_err",
+                    std::abs(once.back() / ref.back() - 1), 1e-6, 0));
+  return out;
+}
+
+}  // namespace
+
+void add_coupled_verify_problems(std::vector<VerifyProblem>& out) {
+  out.push_back({"settling_sphere",
+                 "coupled: one sphere in quiescent fluid (Newtonian, power law) vs its drag law's terminal velocity, by dx/d and kernel width",
+                 settling_sphere});
+  out.push_back({"packed_bed_ergun", "coupled: flow through a frozen bed vs Ergun's pressure drop (5 %)", packed_bed_ergun});
+  out.push_back({"exchange_conservation", "coupled: fluid momentum gain = -particle momentum gain, deposited volume",
+                 exchange_conservation});
+  out.push_back({"drag_relinearization", "coupled: drag re-linearized once per LBM step vs every DEM step (settling from rest)",
+                 drag_relinearization});
+}
+
+}  // namespace proppant::app
