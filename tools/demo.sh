@@ -10,10 +10,7 @@ echo "== proppant check cases/quickstart.toml"
 "$proppant" check "$top/cases/quickstart.toml" "$@"
 echo
 echo "== proppant run cases/quickstart.toml --out $out"
-# DEMO_UNCOUPLED=1: grains beside the fluid without exchange (only for a build without the coupler).
-extra=()
-[ -n "${DEMO_UNCOUPLED:-}" ] && extra+=(--uncoupled)
-"$proppant" run "$top/cases/quickstart.toml" --out "$out" "${extra[@]}" "$@"
+"$proppant" run "$top/cases/quickstart.toml" --out "$out" "$@"
 t1=$(date +%s)
 plots=()
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then

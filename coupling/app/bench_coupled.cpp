@@ -16,6 +16,7 @@
 #include "coupling/app/report.hpp"
 #include "coupling/app/setup.hpp"
 #include "coupling/driver/coupled_run.hpp"
+#include "coupling/fluid_run.hpp"
 
 namespace proppant::app {
 
@@ -27,7 +28,7 @@ struct CoupledBenchOptions {
   double sim_time = 1.0;
   double project_time = 20.0;
   int threads = 2;
-  bool json = false, uncoupled = false;
+  bool json = false;
 };
 
 std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
@@ -36,14 +37,21 @@ std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
   std::snprintf(end, sizeof end, "run.end_time=%.9g", o.sim_time);
   Scene s = load_scene(o.case_file, {end});
   if (!s.particles.enabled) throw InputError(o.case_file + ": bench coupled needs a scene with particles");
-  if (!driver::kExchangeAvailable && !o.uncoupled)
-    throw InputError("bench coupled: this build has no fluid-particle exchange; --uncoupled times the grains "
-                     "beside the fluid without it");
   const Setup st = make_setup(s);
   const auto dir = std::filesystem::temp_directory_path() / ("proppant_bench_coupled_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   driver::CoupledOptions co;
-  co.dem = {st.particle_rate, st.dem_dt.dt, o.threads};
+  co.dem = {st.particle_rate, st.dem_dt.dt, o.threads, true};
+  // The LBM step's cost, timed apart on a solver of the same configuration (the coupler runs it
+  // inside its step): the mean of 40 steps after 10 untimed ones.
+  double lbm_step_s = 0;
+  {
+    lbm::Solver<double> probe(s.grid, driver::coupled_fluid_config(s, st.units));
+    apply_boundaries(probe, s, st.units, 1e9);
+    probe.initialize_uniform();
+    probe.run(10);
+    lbm_step_s = time_call([&] { probe.run(40); }) / 40;
+  }
   co.inlet_flow_rate = st.inlet_flow_rate;
   co.profile = true;
   Progress progress(s.run.end_time);
@@ -54,7 +62,10 @@ std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
   if (r.diverged) throw InputError("bench coupled: the run went unstable: " + r.diagnosis);
 
   const double per = 1.0 / r.sim_time;
-  const double contacts = std::max(0.0, r.times.dem - r.neighbour_s);
+  const double lbm_s = r.cell_updates > 0 ? lbm_step_s * double(r.steps) : 0;
+  const double dem_s = r.dem_profiled_s;
+  const double coupling_s = std::max(0.0, r.times.total - lbm_s - dem_s);
+  const double contacts = std::max(0.0, dem_s - r.neighbour_s);
   const double output = r.output_s + r.monitor_s;
   const std::string v = s.name;
   std::vector<BenchRecord> out;
@@ -62,17 +73,19 @@ std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
     out.push_back({"coupled", v + "-" + what, o.threads, value, unit, {}, {}});
   };
   rec("total", r.wall_s * per, "wall s per simulated s");
-  rec("lbm", r.times.lbm * per, "wall s per simulated s");
+  rec("lbm", lbm_s * per, "wall s per simulated s");
   rec("dem-contacts", contacts * per, "wall s per simulated s");
   rec("neighbour-search", r.neighbour_s * per, "wall s per simulated s");
-  rec("coupling", r.times.coupling * per, "wall s per simulated s");
+  rec("coupling", coupling_s * per, "wall s per simulated s");
   rec("output", output * per, "wall s per simulated s");
   rec("other-cpu", std::max(0.0, (c1.machine - c0.machine) - (c1.self - c0.self)) / r.wall_s,
       "CPUs used by other processes");
-  const double lbm_cost = r.cell_updates > 0 ? r.times.lbm / r.cell_updates : 0;        // s per cell update
-  const double dem_cost = r.particle_steps > 0 ? r.times.dem / r.particle_steps : 0;    // s per particle-step
+  const double lbm_cost = r.cell_updates > 0 ? lbm_s / r.cell_updates : 0;                // s per cell update
+  // DEM and coupling together per particle-step: both scale with the grains.
+  const double dem_cost = r.particle_steps > 0 ? (dem_s + coupling_s) / r.particle_steps : 0;
   rec("lbm-cost", lbm_cost > 0 ? 1e-6 / lbm_cost : 0, "MLUPS");
-  rec("dem-cost", dem_cost > 0 ? 1 / dem_cost : 0, "particle-steps/s");
+  rec("dem+coupling-cost", dem_cost > 0 ? 1 / dem_cost : 0, "particle-steps/s");
+  rec("coupling/dem", dem_s > 0 ? coupling_s / dem_s : 0, "ratio (target <= 0.25)");
   std::fprintf(stderr,
                "%s: %.3g s simulated in %.1f s wall on %d threads; %llu parcels inside at the end (%llu injected); "
                "stepper: %s\n",
@@ -116,7 +129,6 @@ void add_coupled_bench(CLI::App& bench) {
   cmd->add_option("--threads", o->threads, "OpenMP threads (default 2)")->check(CLI::PositiveNumber);
   cmd->add_option("--project", o->project, "Scene to project to --project-time (default cases/case2_t.toml; '' for none)");
   cmd->add_option("--project-time", o->project_time, "Simulated seconds of the projection (default 20)")->check(CLI::PositiveNumber);
-  cmd->add_flag("--uncoupled", o->uncoupled, "Time grains beside the fluid without exchange (only while this build has no coupler)");
   cmd->add_flag("--json", o->json, "Print one JSON array of records");
   cmd->callback([o] { print_bench(std::cout, run_coupled_bench(*o), o->json); });
 }

@@ -41,8 +41,8 @@ void run_with_particles(const Scene& s, const Setup& st) {
   std::printf("particles       injected %llu, inside %llu, removed %llu (accounting %s)\n",
               (unsigned long long)r.injected, (unsigned long long)r.inside, (unsigned long long)r.removed,
               r.accounting_exact ? "exact" : "BROKEN");
-  std::printf("time split      LBM %.1f s, DEM %.1f s, coupling %.1f s, monitors %.1f s, output %.1f s\n",
-              r.times.lbm, r.times.dem, r.times.coupling, r.monitor_s, r.output_s);
+  std::printf("wall time       coupled steps %.1f s, monitors %.1f s, output %.1f s (split: proppant bench coupled)\n",
+              r.times.total, r.monitor_s, r.output_s);
   std::cout << "equilibrium     " << r.equilibrium << "\n";
   if (!r.accounting_exact) throw ExitRequest{3};
 }
@@ -51,15 +51,13 @@ void run_with_particles(const Scene& s, const Setup& st) {
 
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a scene: VTK output, monitor tables");
-  struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false, uncoupled = false; };
+  struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false; };
   auto o = std::make_shared<Opts>();
   cmd->add_option("case", o->file, "Case file (TOML)")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set run.end_time=0.05 (repeatable)")->allow_extra_args(false);
   cmd->add_option("--threads", o->threads, "OpenMP threads (default: run.threads, else all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "Output directory (default: output.dir, else runs/<case name>)");
   cmd->add_flag("--force", o->force, "Run a setup outside the known stable range");
-  cmd->add_flag("--uncoupled", o->uncoupled,
-                "Run grains and fluid side by side without exchange (a DEM check; only while this build has no coupler)");
   cmd->footer("Examples:\n  proppant run cases/quickstart.toml\n"
               "  proppant run cases/case2_t.toml --set run.end_time=0.05 --set particles.enabled=false --out runs/smoke");
   cmd->callback([o] {
@@ -94,10 +92,9 @@ void add_run_command(CLI::App& app) {
                   r.steps, r.sim_time, r.wall_s, mlups, r.outputs);
       return;
     }
-    if (!driver::kExchangeAvailable && !o->uncoupled)
-      throw InputError(o->file + ": particles.enabled: this build has no fluid-particle exchange yet, so a run "
-                       "with particles would not be coupled; run the fluid alone with --set particles.enabled=false, "
-                       "or the grains beside the fluid without exchange with --uncoupled");
+    if (s.coupling.slurry_viscosity != "none")
+      throw InputError(o->file + ": coupling.slurry_viscosity: '" + s.coupling.slurry_viscosity +
+                       "' is not in the coupled step of this build; use \"none\"");
     run_with_particles(s, st);
   });
 }

@@ -31,6 +31,20 @@ int dem_substeps(double lbm_dt, double dem_dt_max) {
   return std::max(1, int(std::ceil(lbm_dt / dem_dt_max * (1 - 1e-12))));
 }
 
+coupling::exchange::CouplerConfig coupler_config(const Scene& s, int substeps) {
+  coupling::exchange::CouplerConfig c;
+  const auto* law = coupling::drag::find_drag_law(s.coupling.drag);
+  if (!law) throw std::invalid_argument("coupler_config: unknown drag law '" + s.coupling.drag + "'");
+  c.drag = law->fn;
+  c.kernel_width = s.coupling.kernel_width;
+  c.dem_substeps = substeps;
+  c.mode = s.coupling.mode == "one_way" ? coupling::exchange::CouplingMode::OneWay
+                                        : coupling::exchange::CouplingMode::TwoWay;
+  c.relinearize_every = s.coupling.relinearize_every;
+  c.coarse_graining = s.particles.coarse_graining;
+  return c;
+}
+
 lbm::SolverConfig coupled_fluid_config(const Scene& s, const Units& u) {
   lbm::SolverConfig c = fluid_config(s, u);
   c.epsilon_field = true;
@@ -43,7 +57,8 @@ DemAssembly build_dem(const Scene& s, const Units& u, const DemInputs& in) {
   const double cg = P.coarse_graining;
   const dem::SizeDistribution sizes = size_distribution(P);
   DemAssembly a;
-  a.substeps = dem_substeps(u.dt(), in.dem_dt_max);
+  // coupling.dem_substeps fixes N (the case loader checks it against the stable DEM step).
+  a.substeps = s.coupling.dem_substeps > 0 ? s.coupling.dem_substeps : dem_substeps(u.dt(), in.dem_dt_max);
 
   dem::DemConfig cfg;
   cfg.gravity = {0, 0, -9.81};

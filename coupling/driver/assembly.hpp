@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "coupling/scene.hpp"
+#include "coupling/exchange/coupler.hpp"
 #include "coupling/units.hpp"
 #include "dem/system.hpp"
 #include "lbm/solver.hpp"
@@ -38,6 +39,10 @@ struct DemAssembly {
 
 // DEM steps per LBM step so that lbm_dt / substeps <= dem_dt_max.
 int dem_substeps(double lbm_dt, double dem_dt_max);
+
+// The coupler's configuration from the scene: drag law from the one table, kernel width,
+// mode, sub-steps (those of the assembled DEM), re-linearization, coarse graining.
+coupling::exchange::CouplerConfig coupler_config(const Scene& s, int substeps);
 
 DemAssembly build_dem(const Scene& s, const Units& u, const DemInputs& in);
 

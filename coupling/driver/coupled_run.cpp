@@ -68,9 +68,12 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
   r.dem_dt = dem.dt();
   if (o.profile) dem.reset_profile();
 
-  std::unique_ptr<Stepper<Real>> stepper = std::make_unique<FluidBesideGrains<Real>>(solver, dem, da.substeps);
-  r.stepper = stepper->description();
-  r.coupled = stepper->coupled();
+  std::unique_ptr<CoupledStepper<Real>> stepper;
+  auto make_stepper = [&] {
+    stepper = std::make_unique<CoupledStepper<Real>>(solver, dem, u, coupler_config(s, da.substeps));
+    r.stepper = stepper->description();
+    r.coupled = true;
+  };
 
   // Monitors.
   monitors::MonitorConfig mc;
@@ -103,7 +106,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     const double w0 = progress.wall();
     if (write_fluid) {
       auto fields = fluid_fields_si(solver, u);
-      const auto sf = stepper->solid_fraction();
+      const auto sf = stepper ? stepper->solid_fraction() : std::span<const double>{};
       std::vector<double> solid(s.grid.size(), 0.0);
       if (!sf.empty())
         for (std::size_t c = 0; c < sf.size(); ++c) solid[solver.grid_index_of(c)] = sf[c];
@@ -142,7 +145,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.inside = c.inside;
     r.removed = c.removed_total();
     r.accounting_exact = c.exact();
-    r.times = stepper->times();
+    if (stepper) r.times = stepper->times();
     if (o.profile) {
       const auto& p = dem.profile();
       r.neighbour_s = p.rebuild;
@@ -179,9 +182,9 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
       return r;
     }
     r.spinup_time = double(k) * u.dt();
-    stepper->freeze_fluid();
     ramp_end = -1;  // boundaries stay as converged
   }
+  make_stepper();
   sample(0, 0);
   write_output(0);
   for (long long t = 1; t <= steps; ++t) {

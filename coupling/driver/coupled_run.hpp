@@ -31,7 +31,7 @@ struct CoupledResult : RunResult {
   double dem_dt = 0;
   std::uint64_t injected = 0, inside = 0, removed = 0;
   bool accounting_exact = true;
-  StepTimes times;
+  StepTimes times;               // wall time of the coupled steps
   double output_s = 0, monitor_s = 0;
   double neighbour_s = 0;       // DEM list rebuilds (only with profile)
   double dem_profiled_s = 0;    // all of DemSystem::run by its phase clocks (only with profile)

@@ -8,6 +8,7 @@
 
 #include "coupling/app/case_loader.hpp"
 #include "coupling/driver/assembly.hpp"
+#include "coupling/fluid_run.hpp"
 
 using namespace proppant;
 
