@@ -104,7 +104,7 @@ Setup make_setup(const Scene& s) {
       st.dem_dt.dt = *s.dem.timestep;
       st.dem_dt.limited_by = "dem.timestep";
     }
-    st.dem_substeps = std::ceil(st.units.dt() / st.dem_dt.dt);
+    st.dem_substeps = s.coupling.dem_substeps > 0 ? s.coupling.dem_substeps : std::ceil(st.units.dt() / st.dem_dt.dt);
     st.particles_estimate = st.particle_rate / (cg * cg * cg) * s.run.end_time;
     st.dem_bytes = st.particles_estimate * 1024.0;
   }
@@ -130,6 +130,11 @@ Setup make_setup(const Scene& s) {
   if (st.u_max_lattice > lim.u_lattice_max)
     st.refusals.push_back("the largest lattice speed " + fmt("%.3g", st.u_max_lattice) + " (Mach " + fmt("%.3g", st.mach) +
                           ") exceeds " + fmt("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");
+  if (P.enabled && s.coupling.dem_substeps > 0 && st.units.dt() / s.coupling.dem_substeps > st.dem_dt.dt * (1 + 1e-9))
+    st.refusals.push_back("coupling.dem_substeps = " + std::to_string(s.coupling.dem_substeps) + " gives a DEM step of " +
+                          fmt("%.3g", st.units.dt() / s.coupling.dem_substeps) + " s, above the stable " +
+                          fmt("%.3g", st.dem_dt.dt) + " s (" + st.dem_dt.limited_by + "); use at least " +
+                          fmt("%.0f", std::ceil(st.units.dt() / st.dem_dt.dt)) + " or leave it out");
   return st;
 }
 
