@@ -345,8 +345,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       for (const auto& in : s.inlets) found |= in.name == P.inlet;
       if (!found) p->fail("inlet", "no inlet named '" + P.inlet + "' (see [[boundaries.inlet]])");
     }
-    if (P.enabled) check_particles_fit(*p, s, has_rate || has_load);
     p->finish({"diameter", "mesh", "inlet"});
+    if (P.enabled) check_particles_fit(*p, s, has_rate || has_load);
   }
 
   if (auto w = top.table("walls")) {

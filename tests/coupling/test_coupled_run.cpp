@@ -4,6 +4,7 @@
 // diagnosis (exit 3) and leaves every file readable.
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -33,7 +34,9 @@ std::vector<std::map<std::string, double>> read_csv(const fs::path& p) {
     std::string v;
     for (const auto& k : keys) {
       std::getline(ss, v, ',');
-      r[k] = std::stod(v);
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      r[k] = end != v.c_str() ? x : -1;  // a name column (the segment) reads as -1
     }
     rows.push_back(r);
   }
