@@ -16,7 +16,7 @@ namespace {
 const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
 }
 
-TEST_CASE("assembly: modes follow the scene; a fluid-only scene is FluidOnly") {
+TEST_CASE("assembly: modes follow the scene, a fluid-only scene is FluidOnly") {
   CHECK(driver::mode_of(app::load_scene(small)) == driver::Mode::TwoWay);
   CHECK(driver::mode_of(app::load_scene(small, {"coupling.mode=one_way"})) == driver::Mode::OneWay);
   CHECK(driver::mode_of(app::load_scene(small, {"particles.enabled=false"})) == driver::Mode::FluidOnly);

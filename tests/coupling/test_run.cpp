@@ -92,9 +92,3 @@ TEST_CASE("an unstable run stops with where, when and which parameter, and keeps
   CHECK(files >= 1);
   fs::remove_all(out);
 }
-
-TEST_CASE("a scene with particles is refused until the coupled driver exists, naming the key") {
-  auto r = run_cli("run " + small + " --out " + (fs::temp_directory_path() / "proppant_test_refused").string());
-  CHECK(r.code == 2);
-  CHECK(r.out.find("particles.enabled") != std::string::npos);
-}
