@@ -11,7 +11,8 @@ target_include_directories(proppant_verify_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proppant_verify_dem PUBLIC proppant_dem)
 
 file(GLOB PROPPANT_VERIFY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/lbm/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/lbm/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/dem/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/coupled/*.cpp)
 list(REMOVE_ITEM PROPPANT_VERIFY_SOURCES ${PROPPANT_VERIFY_DEM_SCENES})
 add_library(proppant_verify STATIC ${PROPPANT_VERIFY_SOURCES})
 target_link_libraries(proppant_verify PUBLIC proppant_verify_dem proppant_lbm proppant_coupling
