@@ -265,13 +265,20 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   FluidChoice fl;
   fl.mu = 0.01;
   const double dx = 1e-3, dt = (0.3 / 3) * dx * dx / (fl.mu / kRhoF);
-  auto b = make_box(10, dx, dt, fl, 8, {0, 0, -kG});
+  // No gravity: in a periodic box the weight would accelerate the whole suspension.
+  auto b = make_box(10, dx, dt, fl, 8, {0, 0, 0});
+  // 64 grains on a 2.5 mm lattice, every fourth 2 mm (larger than a cell), jittered within
+  // their sites without touching, random velocities.
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> ux(0, 10e-3), uv(-0.05, 0.05);
-  for (int i = 0; i < 60; ++i) {
-    const double d = i % 4 == 0 ? 2e-3 : 0.65e-3;  // grains larger than a cell among them
-    b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {uv(rng), uv(rng), uv(rng)}, d / 2);
-  }
+  std::uniform_real_distribution<double> ux(-0.2e-3, 0.2e-3), uv(-0.005, 0.005);
+  int count = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i, ++count) {
+        const double d = count % 4 == 0 ? 2e-3 : 0.65e-3;
+        b.dem->add_particle({(i + 0.5) * 2.5e-3 + ux(rng), (j + 0.5) * 2.5e-3 + ux(rng), (k + 0.5) * 2.5e-3 + ux(rng)},
+                            {uv(rng), uv(rng), uv(rng)}, d / 2);
+      }
   CouplerConfig cc;
   cc.drag = &drag::gidaspow_blend;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
@@ -301,8 +308,8 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
       worst_vol = std::max(worst_vol, std::abs(ex.volume_deposited / ex.volume_particles - 1));
     }
   });
-  const std::string set = "60 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
-  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-9, wall));
+  const std::string set = "64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
+  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-12, wall));
   out.push_back(rec("exchange_conservation", set, "max_rel_volume_error", worst_vol, 1e-12, 0));
   return out;
 }

@@ -51,7 +51,8 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
   // they are most of the domain: cell_state() costs about a collision per cell.
   std::size_t in_stencils = 0;
   for (const auto& s : stencils_) in_stencils += s.cell.size();
-  const bool all = 7 * in_stencils >= n;
+  // One-way reads once, for particles that will move anywhere: all cells.
+  const bool all = cfg_.mode == CouplingMode::OneWay || 7 * in_stencils >= n;
   if (!all) {
     needed_.assign(n, 0);
     const std::size_t nx = fc_.n[0], ny = fc_.n[1];
@@ -213,8 +214,10 @@ void FluidParticleCoupler<Real>::step() {
     refresh_solid_fraction();
     read_fluid_fields();
     first_ = false;
-  } else if (two_way) {
-    read_fluid_fields();
+  } else {
+    // Particles added or moved by hand since the last step: stencils at their positions.
+    if (stencils_.size() != dem_.particles().size()) update_stencils();
+    if (two_way) read_fluid_fields();
   }
   for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
   const int every = cfg_.relinearize_every > 0 ? std::min(cfg_.relinearize_every, substeps_) : substeps_;

@@ -67,38 +67,58 @@ TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without
   // d = 0.149 mm, rho_s = 2660: tau_p = rho_s d^2 / (18 mu) = 5.5e-6 s. The DEM step is
   // dt_LBM / 10 = 1.67e-5 s, three relaxation times.
   const double mu = 0.6, d = 0.149e-3;
-  Box b(8, mu, 10, {0, 0, -9.81}, {0.05, 0, 0});
-  const double tau_p = 2660 * d * d / (18 * mu);
-  REQUIRE(b.dem->dt() > 2.5 * tau_p);
-  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, d / 2);
-  CouplerConfig cc;
-  cc.drag = &drag::gidaspow;
-  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
-  CHECK(cp.substeps() == 10);
-  double prev = 0;
-  for (int s = 0; s < 20; ++s) {
-    cp.step();
-    const double v = b.dem->particles().vel[0].x;
-    const double u = cp.particle_fluid()[0].u_f[0];
-    CHECK(v >= prev - 1e-15);        // monotone
-    CHECK(v <= u * (1 + 1e-12));     // never past the fluid
-    prev = v;
+  for (auto mode : {CouplingMode::OneWay, CouplingMode::TwoWay}) {
+    CAPTURE(static_cast<int>(mode));
+    Box b(8, mu, 10, {0, 0, -9.81}, {0.05, 0, 0});
+    const double tau_p = 2660 * d * d / (18 * mu);
+    REQUIRE(b.dem->dt() > 2.5 * tau_p);
+    b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, d / 2);
+    CouplerConfig cc;
+    cc.drag = &drag::gidaspow;
+    cc.mode = mode;
+    FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+    CHECK(cp.substeps() == 10);
+    double prev = 0;
+    for (int s = 0; s < 20; ++s) {
+      cp.step();
+      const double v = b.dem->particles().vel[0].x;
+      const auto& p = cp.particle_fluid()[0];
+      const double u = p.u_f[0];  // the fluid velocity the DEM relaxed toward during this step
+      // Never past it: the terminal velocity is u + F_x / c, F_x the (tiny) pressure-gradient
+      // force along x.
+      const double Fx = -kPi * d * d * d / 6 * p.grad_p[0];
+      CHECK(v <= u + std::max(0.0, Fx / p.drag_coefficient) + 1e-12 * u);
+      // Monotone in a frozen fluid; two-way, the grain follows the fluid's own small slow-down
+      // where its reaction decelerates it.
+      if (mode == CouplingMode::OneWay) CHECK(v >= prev - 1e-14 * u);  // round-off once arrived
+      prev = v;
+    }
+    // After 200 DEM steps (600 tau_p) the grain moves with the fluid.
+    const auto& pf = cp.particle_fluid()[0];
+    CHECK(std::abs(b.dem->particles().vel[0].x - pf.u_f[0]) < 1e-6 * pf.u_f[0]);
+    // Vertically it sits at the balance of drag against weight, buoyancy and the pressure
+    // gradient at the fluid velocity interpolated there: v = u_f + F / c.
+    const double m = b.dem->particles().mass[0], V = kPi * d * d * d / 6;
+    const double F = -9.81 * m + 1000 * V * 9.81 - V * pf.grad_p[2];
+    CHECK(b.dem->particles().vel[0].z == doctest::Approx(pf.u_f[2] + F / pf.drag_coefficient).epsilon(1e-6));
+    // ... close to Stokes's (rho_s - rho_f) g d^2 / (18 mu) = 3.3e-5 m/s relative to the fluid.
+    const double vs = (2660 - 1000) * 9.81 * d * d / (18 * mu);
+    CHECK(pf.u_f[2] - b.dem->particles().vel[0].z == doctest::Approx(vs).epsilon(0.02));
   }
-  // After 200 DEM steps (600 tau_p) the slip is at the round-off of the fluid's own change.
-  const double u = cp.particle_fluid()[0].u_f[0];
-  CHECK(std::abs(b.dem->particles().vel[0].x - u) < 1e-6 * u);
-  // Vertically it settles at the Stokes velocity with Wen-Yu's eps^-2.65 (eps ~ 1 here):
-  // (rho_s - rho_f) g d^2 / (18 mu) = 3.3e-5 m/s, a few percent at most from hindrance.
-  const double vs = (2660 - 1000) * 9.81 * d * d / (18 * mu);
-  CHECK(-b.dem->particles().vel[0].z == doctest::Approx(vs).epsilon(0.02));
 }
 
 TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to round-off") {
-  Box b(10, 0.01, 8, {0, 0, -9.81});
+  // No gravity: in a periodic box the weight would accelerate the whole suspension.
+  Box b(10, 0.01, 8, {0, 0, 0});
+  // 27 grains on a 3.3 mm lattice (no contacts), random positions within their sites and
+  // random velocities.
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> ux(0.5e-3, 9.5e-3), uv(-0.05, 0.05);
-  for (int i = 0; i < 40; ++i)
-    b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {uv(rng), uv(rng), uv(rng)}, 0.325e-3);
+  std::uniform_real_distribution<double> ux(-0.8e-3, 0.8e-3), uv(-0.005, 0.005);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        b.dem->add_particle({(i + 0.5) * 3.33e-3 + ux(rng), (j + 0.5) * 3.33e-3 + ux(rng), (k + 0.5) * 3.33e-3 + ux(rng)},
+                            {uv(rng), uv(rng), uv(rng)}, 0.325e-3);
   CouplerConfig cc;
   cc.drag = &drag::di_felice;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
@@ -111,7 +131,10 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to r
       const double fluid_si = b.units.force_to_si(j1[a] - j0[a]) * b.units.dt();
       const double scale = std::abs(ex.to_particles[a]) + 1e-30;
       CHECK(std::abs(ex.to_fluid[a] + ex.to_particles[a]) <= 1e-12 * scale);
-      CHECK(std::abs(fluid_si + ex.to_particles[a]) <= 1e-9 * scale);
+      // The fluid's momentum is a sum over 1000 cells of populations near 1/18: its round-off
+      // is ~1e-16 of the sum of |rho u| per cell, far below the exchange.
+      const double roundoff = b.units.force_to_si(1e-14) * b.units.dt();  // 1e-14 lattice momentum
+      CHECK(std::abs(fluid_si + ex.to_particles[a]) <= 1e-12 * scale + roundoff);
     }
     CHECK(ex.volume_deposited == doctest::Approx(ex.volume_particles).epsilon(1e-13));
     CHECK(ex.missed == 0);
