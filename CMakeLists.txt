@@ -27,7 +27,7 @@ if(PROPPANT_TSAN_LIBOMP)
   find_library(PROPPANT_LIBOMP NAMES omp PATHS /usr/lib/llvm-14/lib NO_DEFAULT_PATH REQUIRED)
   set_property(TARGET OpenMP::OpenMP_CXX PROPERTY INTERFACE_LINK_LIBRARIES "${PROPPANT_LIBOMP}")
 endif()
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOLegacy FiltersCore FiltersGeneral)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 

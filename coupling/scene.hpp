@@ -99,6 +99,7 @@ struct Scene {
   std::string name, description, file;
   double voxel_size = 0;
   std::vector<geom::Box> boxes;     // empty if read from a voxel file
+  std::vector<geom::Patch> patches; // box faces of the inlets then the outlets (empty for a voxel file)
   lbm::LabelGrid grid;              // built or read; labels final
   std::vector<InletSpec> inlets;    // index k = inlet label 64 + k
   std::vector<OutletSpec> outlets;  // index k = outlet label 128 + k

@@ -229,6 +229,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (s.inlets.size() > std::size_t(lbm::kMaxPatches) || s.outlets.size() > std::size_t(lbm::kMaxPatches))
     top.fail("boundaries", "at most " + std::to_string(lbm::kMaxPatches) + " inlets and outlets each");
   read_geometry(*geometry, s, patches, inlet_r, outlet_r, case_dir);
+  if (with_box) s.patches = patches;
 
   if (auto f = top.table("fluid")) {
     s.fluid.density = f->real("density", 1000.0, 0, 1e5, "kg/m^3", true);

@@ -8,4 +8,6 @@ void add_run_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_verify_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_export_foam_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 }  // namespace proppant::app

@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   proppant::app::add_check_command(app);
   proppant::app::add_verify_command(app);
   proppant::app::add_bench_command(app);
+  proppant::app::add_export_foam_command(app);
+  proppant::app::add_compare_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
