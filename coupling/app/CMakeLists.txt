@@ -5,6 +5,7 @@ list(FILTER PROPPANT_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(proppant_app STATIC ${PROPPANT_APP_SOURCES})
 target_link_libraries(proppant_app PUBLIC proppant_coupling proppant_verify proppant_bench
   CLI11::CLI11 tomlplusplus::tomlplusplus)
+target_compile_definitions(proppant_app PRIVATE PROPPANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(proppant main.cpp)
 target_link_libraries(proppant PRIVATE proppant_app)
