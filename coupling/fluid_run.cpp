@@ -71,6 +71,9 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
                                                                : lbm::Collision::TRT;
   c.trt_magic = s.lattice.trt_magic;
   c.smagorinsky = s.lattice.smagorinsky;
+  c.bulk_relaxation = s.lattice.bulk_relaxation;
+  c.outlet = s.lattice.outlet == "extrapolation" ? lbm::OutletScheme::NonEquilibriumExtrapolation
+                                                 : lbm::OutletScheme::AntiBounceBack;
   if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
     c.power_law = true;
     c.power_law_params.k = u.consistency_to_lattice(s.fluid.consistency, s.fluid.flow_index);

@@ -36,6 +36,8 @@ struct LatticeSpec {
   std::string collision = "trt";  // "bgk", "trt", "regularized", "recursive_regularized"
   double trt_magic = 3.0 / 16.0;
   double smagorinsky = 0;           // C_s of the sub-grid closure (lbm/smagorinsky.hpp); 0 = off
+  double bulk_relaxation = 0;       // trace relaxation rate (lbm/collision.hpp bulk_correction); 0 = off
+  std::string outlet = "anti_bounce_back";  // or "extrapolation" (lbm/boundary.hpp)
   double u_lattice_max = 0.1;
   std::optional<double> dt;         // s; else from u_lattice_max / velocity_scale
   std::optional<double> velocity_scale;  // m/s, largest expected velocity

@@ -17,6 +17,7 @@ struct alignas(64) LaneBlock {
   Real rho[kLanes], ux[kLanes], uy[kLanes], uz[kLanes];
   Real fx[kLanes], fy[kLanes], fz[kLanes], ieps[kLanes];
   Real omega[kLanes], omega_minus[kLanes];
+  Real omega_bulk[kLanes];  // rate of the trace of Pi^neq (regularized operators; = omega unless set)
   Real pi[6][kLanes];  // Pi^neq = sum_q (f_q - feq_q) c_qa c_qb
 };
 
@@ -24,6 +25,25 @@ template <class Real, bool kForce>
 [[gnu::always_inline]] inline Real source(const LaneBlock<Real>& b, int q, int l) {
   if constexpr (!kForce) return Real(0);
   else return guo_source(q, b.ux[l], b.uy[l], b.uz[l], b.fx[l], b.fy[l], b.fz[l], b.ieps[l]);
+}
+
+// Separate relaxation of the trace of Pi^neq (bulk viscosity; docs/stability.md, "trace
+// relaxation"). The regularized operators relax all of Pi^neq at omega; relaxing its isotropic
+// part tr(Pi)/3 I at omega_bulk instead adds, per direction,
+//   (omega - omega_bulk) w_q 9/2 (|c_q|^2 - 1) tr(Pi)/3
+// and, with forcing, moves the isotropic part of the Guo source's second moment, 2 u.F / (3 eps) I,
+// from the factor (1 - omega/2) to (1 - omega_bulk/2). The shear stress (trace-free part) is
+// untouched, so an incompressible laminar flow (tr Pi^neq ~ rho div u ~ 0) is left alone, while
+// acoustic (compression) modes are damped at the rate omega_bulk: omega_bulk = 1 removes the
+// non-equilibrium trace every step. With omega_bulk = omega the term is exactly zero.
+template <class Real, bool kForce, int q>
+[[gnu::always_inline]] inline Real bulk_correction(const LaneBlock<Real>& b, int l, Real tr) {
+  constexpr int c2 = kC[q][0] * kC[q][0] + kC[q][1] * kC[q][1] + kC[q][2] * kC[q][2];
+  const Real dw = b.omega[l] - b.omega_bulk[l];
+  Real iso = tr * Real(1.0 / 3);
+  if constexpr (kForce)
+    iso += Real(1.0 / 3) * b.ieps[l] * (b.ux[l] * b.fx[l] + b.uy[l] * b.fy[l] + b.uz[l] * b.fz[l]);
+  return Real(kW[q] * 4.5 * (c2 - 1)) * dw * iso;
 }
 
 // BGK: f* = f - omega (f - feq) + (1 - omega/2) S.
@@ -98,7 +118,8 @@ struct Regularized {
         // BGK; dropping it would lose (1 - omega) F / 2 per step.
         if constexpr (kForce) f1 -= Real(kW[q] * 1.5) * (cx * b.fx[l] + cy * b.fy[l] + cz * b.fz[l]);
         const Real om = b.omega[l];
-        b.f[q][l] = b.feq[q][l] + (Real(1) - om) * f1 + (Real(1) - Real(0.5) * om) * source<Real, kForce>(b, q, l);
+        b.f[q][l] = b.feq[q][l] + (Real(1) - om) * f1 + (Real(1) - Real(0.5) * om) * source<Real, kForce>(b, q, l) +
+                    bulk_correction<Real, kForce, q>(b, l, tr);
       }
     });
   }

@@ -30,12 +30,15 @@ struct RecursiveRegularized {
       const Real ux = b.ux[l], uy = b.uy[l], uz = b.uz[l], r = b.rho[l], w1 = Real(1) - b.omega[l];
       const Real pxx = b.pi[0][l], pyy = b.pi[1][l], pzz = b.pi[2][l];
       const Real pxy = b.pi[3][l], pxz = b.pi[4][l], pyz = b.pi[5][l];
-      a3[0][l] = r * ux * ux * uy + w1 * (Real(2) * ux * pxy + uy * pxx);
-      a3[1][l] = r * ux * ux * uz + w1 * (Real(2) * ux * pxz + uz * pxx);
-      a3[2][l] = r * uy * uy * ux + w1 * (Real(2) * uy * pxy + ux * pyy);
-      a3[3][l] = r * uy * uy * uz + w1 * (Real(2) * uy * pyz + uz * pyy);
-      a3[4][l] = r * uz * uz * ux + w1 * (Real(2) * uz * pxz + ux * pzz);
-      a3[5][l] = r * uz * uz * uy + w1 * (Real(2) * uz * pyz + uy * pzz);
+      // With the trace relaxed at omega_bulk (bulk_correction, lbm/collision.hpp) the relaxed
+      // diagonal carries (omega - omega_bulk) tr(Pi)/3 more; it enters a1 through u_b Pi_aa.
+      const Real wb = (b.omega[l] - b.omega_bulk[l]) * (pxx + pyy + pzz) * Real(1.0 / 3);
+      a3[0][l] = r * ux * ux * uy + w1 * (Real(2) * ux * pxy + uy * pxx) + wb * uy;
+      a3[1][l] = r * ux * ux * uz + w1 * (Real(2) * ux * pxz + uz * pxx) + wb * uz;
+      a3[2][l] = r * uy * uy * ux + w1 * (Real(2) * uy * pxy + ux * pyy) + wb * ux;
+      a3[3][l] = r * uy * uy * uz + w1 * (Real(2) * uy * pyz + uz * pyy) + wb * uz;
+      a3[4][l] = r * uz * uz * ux + w1 * (Real(2) * uz * pxz + ux * pzz) + wb * ux;
+      a3[5][l] = r * uz * uz * uy + w1 * (Real(2) * uz * pyz + uy * pzz) + wb * uy;
     }
     static_for<0, kQ>([&](auto Q) {
       constexpr int q = Q;
@@ -59,7 +62,8 @@ struct RecursiveRegularized {
         });
         const Real om = b.omega[l];
         b.f[q][l] = b.feq[q][l] + Real(kW[q] * 13.5) * s3 + (Real(1) - om) * f1 +
-                    (Real(1) - Real(0.5) * om) * source<Real, kForce>(b, q, l);
+                    (Real(1) - Real(0.5) * om) * source<Real, kForce>(b, q, l) +
+                    bulk_correction<Real, kForce, q>(b, l, tr);
       }
     });
   }

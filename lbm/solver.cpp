@@ -77,6 +77,9 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   kd_.omega_minus = 1.0 / (0.5 + cfg.trt_magic / (tau_ - 0.5));
   kd_.pl = &pl_;
   kd_.smagorinsky_c2 = cfg.smagorinsky * cfg.smagorinsky;
+  if (!(cfg.bulk_relaxation >= 0 && cfg.bulk_relaxation < 2))
+    throw std::invalid_argument("lbm::Solver: bulk relaxation rate must lie in [0, 2)");
+  kd_.omega_bulk = cfg.bulk_relaxation;
   select_kernels();
   initialize_uniform();
 }

@@ -40,6 +40,9 @@ struct SolverConfig {
   bool power_law = false;             // n == 1 is run as Newtonian with tau = 1/2 + 3 k
   // Smagorinsky constant C_s (lbm/smagorinsky.hpp); 0 = no closure and no closure code.
   double smagorinsky = 0;
+  // Relaxation rate of the trace of Pi^neq (bulk viscosity) in the regularized operators,
+  // 0 = the shear rate omega (no separate bulk relaxation). lbm/collision.hpp bulk_correction.
+  double bulk_relaxation = 0;
   PowerLawParams power_law_params;
   Vec3 body_force{0, 0, 0};           // constant body-force density (verification)
   bool epsilon_field = false;         // allocate and use a per-cell fluid fraction

@@ -42,6 +42,7 @@ struct KernelData {
   double omega = 1, omega_minus = 1;  // Newtonian rates
   double magic = 3.0 / 16;            // TRT Lambda
   double smagorinsky_c2 = 0;          // C_s^2 (Viscosity::PowerLawSmagorinsky)
+  double omega_bulk = 0;              // trace relaxation rate of the regularized operators; 0 = omega
   const PowerLaw* pl = nullptr;
 };
 
@@ -279,11 +280,17 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
         // omega- = 1 / (1/2 + Lambda / (tau - 1/2)) with one division.
         b.omega_minus[l] = Real((tau[l] - 0.5) / (0.5 * (tau[l] - 0.5) + d.magic));
       }
+      if constexpr (Op::kNeedsPi) {
+        const Real ob = Real(d.omega_bulk);
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) b.omega_bulk[l] = ob > Real(0) ? ob : b.omega[l];
+      }
     } else {
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
         b.omega[l] = Real(d.omega);
         b.omega_minus[l] = Real(d.omega_minus);
+        b.omega_bulk[l] = Real(d.omega_bulk > 0 ? d.omega_bulk : d.omega);
       }
     }
     Op::template collide<Real, kForce>(b);

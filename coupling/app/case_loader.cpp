@@ -256,6 +256,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.lattice.collision = l->choice("collision", "trt", {"bgk", "trt", "regularized", "recursive_regularized"});
     s.lattice.trt_magic = l->real("trt_magic", 3.0 / 16.0, 0, 10, "", true);
     s.lattice.smagorinsky = l->real("smagorinsky", 0.0, 0, 1, "");
+    s.lattice.bulk_relaxation = l->real("bulk_relaxation", 0.0, 0, 1.9, "");
+    s.lattice.outlet = l->choice("outlet", "anti_bounce_back", {"anti_bounce_back", "extrapolation"});
     s.lattice.u_lattice_max = l->real("u_lattice_max", 0.1, 0, 0.5, "", true);
     s.lattice.dt = l->opt_real("dt", 0, 10, "s", true);
     s.lattice.velocity_scale = l->opt_real("velocity_scale", 0, 1e3, "m/s", true);
