@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lbm/slot_flow.hpp"
+#include "verify/lbm/slot_flow.hpp"
 #include "lbm/solver.hpp"
 
 using namespace proppant::lbm;
