@@ -77,11 +77,11 @@ run_one() {  # name, case file, velocity, cells across, extra export args...
   local last conv rx ry rz rp
   last=$(grep -E '^Time = ' "$d/log.simpleFoam" | tail -1 | awk '{print $3}')
   conv=$(grep -q 'SIMPLE solution converged' "$d/log.simpleFoam" && echo yes || echo no)
-  rx=$(grep 'Solving for Ux' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/')
-  ry=$(grep 'Solving for Uy' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/')
-  rz=$(grep 'Solving for Uz' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/')
-  rp=$(grep 'Solving for p' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/')
-  echo "$name,$case_file,$u,$n,$(grep -o 'in-plane-cell [0-9.e-]*' "$d/log.export" | cut -d' ' -f2),$(grep -o '[0-9]* cells' "$d/log.export" | head -1 | cut -d' ' -f1),$last,$conv,$rx,${ry:-0},${rz:-0},$rp,$tb,$ts,$tv,$load" >> "$csv"
+  rx=$(grep 'Solving for Ux' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/' || true)
+  ry=$(grep 'Solving for Uy' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/' || true)
+  rz=$(grep 'Solving for Uz' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/' || true)
+  rp=$(grep 'Solving for p' "$d/log.simpleFoam" | tail -1 | sed -E 's/.*Initial residual = ([^,]*),.*/\1/' || true)
+  echo "$name,$case_file,$u,$n,$(grep -o 'in-plane-cell [0-9.e-]*' "$d/log.export" | cut -d' ' -f2 || true),$(grep -o '[0-9]* cells' "$d/log.export" | head -1 | cut -d' ' -f1),$last,$conv,$rx,${ry:-0},${rz:-0},$rp,$tb,$ts,$tv,$load" >> "$csv"
   echo "run.sh: $name: $last iterations, converged $conv, residuals U ($rx ${ry:-0} ${rz:-0}) p $rp; wall blockMesh $tb s, simpleFoam $ts s"
   local mirrors; read -r -a mirrors <<< "$(grep -o -- '--mirror [xyz]=[-0-9.e]*' "$d/log.export" | tr '\n' ' ')"
   "$proppant" compare "$case_file" "$d/VTK" --set "boundaries.inlet.0.velocity=$u" --out "$d/compare" "${mirrors[@]}" "${COMPARE_ARGS[@]}" > "$d/log.compare" 2>&1 ||

@@ -135,7 +135,7 @@ void add_compare_command(CLI::App& app) {
       std::cout << io::format_report(rep, run_name, ref.description());
       const std::string out = !o->out.empty() ? o->out : case_mode ? "compare_" + scene->name : (fs::path(o->run) / "compare").string();
       io::write_report_csv(rep, out);
-      std::cout << "wrote " << out << "/summary.csv, " << out << "/lines.csv\n";
+      std::cout << "wrote " << out << "/summary.csv, " << out << "/lines.csv" << std::endl;
       if (!o->no_plot) {
         const std::string script = std::string(PROPPANT_SOURCE_DIR) + "/tools/plot_compare.py";
         const std::string command = "python3 '" + script + "' '" + out + "'";

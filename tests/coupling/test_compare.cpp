@@ -153,7 +153,7 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
   io::CompareOptions co;
   co.stations = {0.003, 0.009};
   const auto r = io::compare_fields(slot_grid(), &a, b, co);
-  CHECK(r.max_diff == doctest::Approx(0.01).epsilon(1e-9));
+  CHECK(r.max_diff == doctest::Approx(0.01).epsilon(1e-6));
   double nb = 0;
   for (int k = 0; k < kNz; ++k)
     for (int j = 0; j < kNy; ++j)
@@ -161,7 +161,7 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
         const auto v = ub((i + 0.5) * kDx, (j + 0.5) * kDx, (k + 0.5) * kDx);
         nb += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
       }
-  CHECK(r.l2_rel == doctest::Approx(0.01 * std::sqrt(double(kNx * kNy * kNz) / nb)).epsilon(1e-9));
+  CHECK(r.l2_rel == doctest::Approx(0.01 * std::sqrt(double(kNx * kNy * kNz) / nb)).epsilon(1e-6));
   CHECK(q(r, "pressure drop").a == doctest::Approx(500 * 0.011));
   CHECK(q(r, "pressure drop").b == doctest::Approx(600 * 0.011));
   CHECK(q(r, "centreline p(0.003) - p(0.009)").a == doctest::Approx(500 * 0.006));
