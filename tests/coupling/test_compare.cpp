@@ -216,3 +216,22 @@ TEST_CASE("proppant compare refuses a missing run directory with exit code 2") {
   CHECK(r.code == 2);
   CHECK(r.out.find("/nonexistent_run_dir") != std::string::npos);
 }
+
+TEST_CASE("proppant compare of a real run with itself prints zero differences and writes the CSVs") {
+  const fs::path out = scratch("cli_run");
+  const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
+  auto r = run_cli("run " + small + " --set particles.enabled=false --set run.end_time=0.02 --threads 1 --out " + out.string());
+  REQUIRE(r.code == 0);
+  r = run_cli("compare " + out.string() + " " + out.string() + " --case " + small + " --no-plot --out " + (out / "cmp").string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("relative L2 difference 0 %, max |du| 0 m/s") != std::string::npos);
+  CHECK(r.out.find("outflow share outlet") != std::string::npos);
+  CHECK(fs::is_regular_file(out / "cmp" / "summary.csv"));
+  CHECK(fs::is_regular_file(out / "cmp" / "lines.csv"));
+  // A kinematic reference without a density is refused, naming the options.
+  r = run_cli("compare " + out.string() + " " + out.string() + " --fv-pressure-kind kinematic --no-plot --out " + (out / "cmp2").string());
+  CHECK(r.code == 2);
+  CHECK(r.out.find("--density") != std::string::npos);
+  fs::remove_all(out);
+}
