@@ -138,7 +138,9 @@ void add_compare_command(CLI::App& app) {
       std::cout << "wrote " << out << "/summary.csv, " << out << "/lines.csv" << std::endl;
       if (!o->no_plot) {
         const std::string script = std::string(PROPPANT_SOURCE_DIR) + "/tools/plot_compare.py";
-        const std::string command = "python3 '" + script + "' '" + out + "'";
+        // The system interpreter, where Debian's python3-matplotlib lives (as tools/demo.sh).
+        const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+        const std::string command = python + " '" + script + "' '" + out + "'";
         if (std::system((command + " >/dev/null 2>&1").c_str()) == 0) std::cout << "wrote " << out << "/compare.png\n";
         else std::cerr << "warning: could not draw the plot (needs python3-matplotlib): " << command << "\n";
       }
