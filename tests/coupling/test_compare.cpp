@@ -10,6 +10,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cmath>
@@ -181,6 +183,23 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
   CHECK(prof.name == "aperture_s0.003");
   REQUIRE(prof.s.size() == std::size_t(kNy));
   for (std::size_t i = 0; i < prof.s.size(); ++i) CHECK(prof.u_b[i] - prof.u_a[i] == doctest::Approx(0.01));
+  // The same mesh as a legacy .vtk (foamToVTK -legacy) gives the same figures.
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> rd;
+    rd->SetFileName(fv.c_str());
+    rd->Update();
+    vtkNew<vtkUnstructuredGridWriter> lw;
+    const std::string legacy = (d / "fv" / "internal.vtk").string();
+    lw->SetFileName(legacy.c_str());
+    lw->SetInputData(rd->GetOutput());
+    lw->SetFileTypeToBinary();
+    REQUIRE(lw->Write() == 1);
+    const auto bl = io::FlowField::read(legacy, o);
+    const auto rl = io::compare_fields(slot_grid(), &a, bl, co);
+    CHECK(rl.max_diff == doctest::Approx(r.max_diff));
+    CHECK(rl.l2_rel == doctest::Approx(r.l2_rel));
+    CHECK(q(rl, "pressure drop").b == doctest::Approx(q(r, "pressure drop").b));
+  }
   fs::remove_all(d);
 }
 
