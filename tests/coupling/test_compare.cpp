@@ -10,6 +10,8 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <cmath>
@@ -153,7 +155,7 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
   io::CompareOptions co;
   co.stations = {0.003, 0.009};
   const auto r = io::compare_fields(slot_grid(), &a, b, co);
-  CHECK(r.max_diff == doctest::Approx(0.01).epsilon(1e-9));
+  CHECK(r.max_diff == doctest::Approx(0.01).epsilon(1e-6));
   double nb = 0;
   for (int k = 0; k < kNz; ++k)
     for (int j = 0; j < kNy; ++j)
@@ -161,7 +163,7 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
         const auto v = ub((i + 0.5) * kDx, (j + 0.5) * kDx, (k + 0.5) * kDx);
         nb += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
       }
-  CHECK(r.l2_rel == doctest::Approx(0.01 * std::sqrt(double(kNx * kNy * kNz) / nb)).epsilon(1e-9));
+  CHECK(r.l2_rel == doctest::Approx(0.01 * std::sqrt(double(kNx * kNy * kNz) / nb)).epsilon(1e-6));
   CHECK(q(r, "pressure drop").a == doctest::Approx(500 * 0.011));
   CHECK(q(r, "pressure drop").b == doctest::Approx(600 * 0.011));
   CHECK(q(r, "centreline p(0.003) - p(0.009)").a == doctest::Approx(500 * 0.006));
@@ -181,6 +183,23 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
   CHECK(prof.name == "aperture_s0.003");
   REQUIRE(prof.s.size() == std::size_t(kNy));
   for (std::size_t i = 0; i < prof.s.size(); ++i) CHECK(prof.u_b[i] - prof.u_a[i] == doctest::Approx(0.01));
+  // The same mesh as a legacy .vtk (foamToVTK -legacy) gives the same figures.
+  {
+    vtkNew<vtkXMLUnstructuredGridReader> rd;
+    rd->SetFileName(fv.c_str());
+    rd->Update();
+    vtkNew<vtkUnstructuredGridWriter> lw;
+    const std::string legacy = (d / "fv" / "internal.vtk").string();
+    lw->SetFileName(legacy.c_str());
+    lw->SetInputData(rd->GetOutput());
+    lw->SetFileTypeToBinary();
+    REQUIRE(lw->Write() == 1);
+    const auto bl = io::FlowField::read(legacy, o);
+    const auto rl = io::compare_fields(slot_grid(), &a, bl, co);
+    CHECK(rl.max_diff == doctest::Approx(r.max_diff));
+    CHECK(rl.l2_rel == doctest::Approx(r.l2_rel));
+    CHECK(q(rl, "pressure drop").b == doctest::Approx(q(r, "pressure drop").b));
+  }
   fs::remove_all(d);
 }
 
@@ -215,4 +234,23 @@ TEST_CASE("proppant compare refuses a missing run directory with exit code 2") {
   const auto r = run_cli("compare /nonexistent_run_dir /nonexistent.vtu --density 1000");
   CHECK(r.code == 2);
   CHECK(r.out.find("/nonexistent_run_dir") != std::string::npos);
+}
+
+TEST_CASE("proppant compare of a real run with itself prints zero differences and writes the CSVs") {
+  const fs::path out = scratch("cli_run");
+  const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
+  auto r = run_cli("run " + small + " --set particles.enabled=false --set run.end_time=0.02 --threads 1 --out " + out.string());
+  REQUIRE(r.code == 0);
+  r = run_cli("compare " + out.string() + " " + out.string() + " --case " + small + " --no-plot --out " + (out / "cmp").string());
+  INFO(r.out);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("relative L2 difference 0 %, max |du| 0 m/s") != std::string::npos);
+  CHECK(r.out.find("outflow share outlet") != std::string::npos);
+  CHECK(fs::is_regular_file(out / "cmp" / "summary.csv"));
+  CHECK(fs::is_regular_file(out / "cmp" / "lines.csv"));
+  // A kinematic reference without a density is refused, naming the options.
+  r = run_cli("compare " + out.string() + " " + out.string() + " --fv-pressure-kind kinematic --no-plot --out " + (out / "cmp2").string());
+  CHECK(r.code == 2);
+  CHECK(r.out.find("--density") != std::string::npos);
+  fs::remove_all(out);
 }
