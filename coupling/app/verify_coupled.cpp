@@ -116,7 +116,7 @@ struct SettleResult {
 // no bottom). dx = ratio * d; the LBM step is chosen so that the law's terminal velocity
 // (estimated at eps = 1 and the Newtonian or mean viscosity) is 0.03 in lattice units.
 SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double d, double ratio,
-                    double kernel_width, bool quick) {
+                    double kernel_width, bool quick, bool correction = false) {
   const double dx = ratio * d;
   const double mu_est = fl.power_law ? 0.01 : fl.mu;
   const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
@@ -136,6 +136,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   cc.drag = law.fn;
   cc.kernel_width = kernel_width;
   cc.remove_mean_reaction = true;
+  cc.self_velocity_correction = correction;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   SettleResult r;
   r.h_cells = h_cells;
@@ -186,6 +187,10 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
                                 fmt(" kernel=%.2gd", kw) + fmt(" (h=%.2g cells)", r.h_cells) +
                                 fmt(" Re=%.3g", r.re) + (r.steady ? "" : " NOT STEADY");
         out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
+        SettleResult rc;
+        const double wall_c = time_call([&] { rc = settle(law, cs.fl, cs.d, ratio, kw, o.quick, true); });
+        out.push_back(rec(P, set + " self-velocity correction", "rel_err_v_terminal", std::abs(rc.v / rc.v_law - 1),
+                          0.02, wall_c));
         out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
         out.push_back(info(P, set, "eps_at_particle", r.eps));
         if (cs.fl.power_law) out.push_back(info(P, set, "mu_at_particle_Pa_s", r.mu));
@@ -309,7 +314,9 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
     }
   });
   const std::string set = "64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
-  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-12, wall));
+  // The fluid's momentum is summed over 1000 cells; its round-off (~1e-16 of the sum of
+  // |rho u|) sets the floor of the measured imbalance.
+  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-10, wall));
   out.push_back(rec("exchange_conservation", set, "max_rel_volume_error", worst_vol, 1e-12, 0));
   return out;
 }

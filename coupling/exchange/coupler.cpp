@@ -158,6 +158,20 @@ void FluidParticleCoupler<Real>::linearize_drag() {
     in.mu = pf.mu;
     in.rho_f = rho_f;
     pf.drag_coefficient = cg3 * cfg_.drag(in);
+    if (cfg_.self_velocity_correction) {
+      // Steady Stokes velocity at the centre of a Gaussian force blob, seen through the same
+      // blob: u = F / (mu sigma_e) * (2/3) / (2 pi^2) * sqrt(pi/2), sigma_e = sqrt(2) sigma_b
+      // (deposit and interpolation), sigma_b = h dx sqrt(1/3 - 2/pi^2) the bell's standard
+      // deviation. Capped at k c = 1/2.
+      const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (kPi * kPi));
+      const double k = (2.0 / 3.0) / (2 * kPi * kPi) * std::sqrt(kPi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
+      for (int it = 0; it < 3; ++it) {
+        const double kc = std::min(k * pf.drag_coefficient, 0.5);
+        in.slip = std::sqrt(sx * sx + sy * sy + sz * sz) / (1 - kc);
+        const double c0 = cg3 * cfg_.drag(in);
+        pf.drag_coefficient = c0 / (1 - std::min(k * c0, 0.5));
+      }
+    }
     const double V = sphere_volume(pd.radius[i]);
     dem::Vec3 fp{0, 0, 0};
     if (cfg_.pressure_gradient) fp = {-V * pf.grad_p[0], -V * pf.grad_p[1], -V * pf.grad_p[2]};

@@ -68,6 +68,12 @@ struct CouplerConfig {
   // bottom (settling verification). The fluid then gets zero net momentum from the particles;
   // ExchangeTotals::to_fluid reports the reaction before the subtraction.
   bool remove_mean_reaction = false;
+  // Self-induced velocity correction (docs/coupling.md 5.5): the fluid velocity interpolated at
+  // a particle contains the disturbance of the particle's own reaction force; with the steady
+  // Stokes response of the kernel-regularized force, u_interp = u_undisturbed + k F_fluid,
+  // k = C / (mu sigma), the drag c (u_undisturbed - v) equals c / (1 - k c) (u_interp - v).
+  // Off by default: in the settling verification it over-corrects (docs/verification_coupled.md).
+  bool self_velocity_correction = false;
 };
 
 // Momentum exchanged during one step() (SI, N s), volumes, and particles the kernel missed.
