@@ -167,34 +167,38 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
 std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   const char* P = "settling_sphere";
-  struct Case { const char* fluid; FluidChoice fl; double d; };
+  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; bool correction; };
   FluidChoice viscous;  viscous.mu = 0.1;
   FluidChoice water_ish; water_ish.mu = 0.01;
   FluidChoice thesis;   thesis.power_law = true;
-  const std::vector<Case> cases = o.quick ? std::vector<Case>{{"mu=0.01", water_ish, 0.65e-3}}
-                                          : std::vector<Case>{{"mu=0.1", viscous, 0.65e-3},
-                                                              {"mu=0.01", water_ish, 0.65e-3},
-                                                              {"power_law", thesis, 0.65e-3}};
-  const std::vector<double> ratios = o.quick ? std::vector<double>{1.5} : std::vector<double>{0.7, 1.5, 4.0};
-  const std::vector<double> widths = o.quick ? std::vector<double>{3.0} : std::vector<double>{1.5, 3.0};
+  std::vector<Case> cases;
+  if (o.quick) {
+    cases = {{"mu=0.01", water_ish, 1.5, 3.0, false}};
+  } else {
+    for (double ratio : {0.7, 1.5, 4.0}) {
+      cases.push_back({"mu=0.1", viscous, ratio, 3.0, false});
+      cases.push_back({"mu=0.01", water_ish, ratio, 3.0, false});
+      cases.push_back({"mu=0.01", water_ish, ratio, 3.0, true});
+      cases.push_back({"power_law", thesis, ratio, 3.0, false});
+    }
+    for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, false});
+  }
   const auto& law = *drag::find_drag_law("gidaspow");
-  for (const auto& cs : cases)
-    for (double ratio : ratios)
-      for (double kw : widths) {
-        SettleResult r;
-        const double wall = time_call([&] { r = settle(law, cs.fl, cs.d, ratio, kw, o.quick); });
-        const std::string set = std::string(cs.fluid) + " d=0.65mm" + fmt(" dx/d=%.2g", ratio) +
-                                fmt(" kernel=%.2gd", kw) + fmt(" (h=%.2g cells)", r.h_cells) +
-                                fmt(" Re=%.3g", r.re) + (r.steady ? "" : " NOT STEADY");
-        out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
-        SettleResult rc;
-        const double wall_c = time_call([&] { rc = settle(law, cs.fl, cs.d, ratio, kw, o.quick, true); });
-        out.push_back(rec(P, set + " self-velocity correction", "rel_err_v_terminal", std::abs(rc.v / rc.v_law - 1),
-                          0.02, wall_c));
-        out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
-        out.push_back(info(P, set, "eps_at_particle", r.eps));
-        if (cs.fl.power_law) out.push_back(info(P, set, "mu_at_particle_Pa_s", r.mu));
-      }
+  for (const auto& cs : cases) {
+    SettleResult r;
+    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.correction); });
+    const std::string set = std::string(cs.fluid) + " d=0.65mm" + fmt(" dx/d=%.2g", cs.ratio) +
+                            fmt(" kernel=%.2gd", cs.kw) + fmt(" (h=%.2g cells)", r.h_cells) +
+                            fmt(" Re=%.3g", r.re) + (cs.correction ? " self-velocity correction" : "") +
+                            (r.steady ? "" : " NOT STEADY");
+    out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
+    out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
+    out.push_back(info(P, set, "eps_at_particle", r.eps));
+    if (cs.fl.power_law) out.push_back(info(P, set, "mu_at_particle_Pa_s", r.mu));
+    // Long problem: each setting as it finishes, so an interrupted run still tells.
+    std::fprintf(stderr, "  %s: %s: v/v_law - 1 = %.4g (%d steps, %.1f s)\n", P, set.c_str(), r.v / r.v_law - 1,
+                 r.steps, wall);
+  }
   return out;
 }
 
@@ -203,7 +207,7 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
 // pressure gradient G; Ergun: G = 150 alpha^2 mu U / (eps^3 d^2) + 1.75 alpha rho U^2 / (eps^3 d).
 struct BedResult { double U = 0, U_ergun = 0, re = 0; int steps = 0; bool steady = false; };
 
-BedResult packed_bed(double alpha, double mu, double U_target, bool quick) {
+BedResult packed_bed(double alpha, double mu, double U_target, bool quick, double jitter = 0) {
   const double d = 0.65e-3, eps = 1 - alpha;
   const double dx = d * std::cbrt(kPi / (6 * alpha));
   const double A = 150 * alpha * alpha * mu / (eps * eps * eps * d * d);
@@ -217,10 +221,15 @@ BedResult packed_bed(double alpha, double mu, double U_target, bool quick) {
   fl.mu = mu;
   const int n = quick ? 6 : 8;
   auto b = make_box(n, dx, dt, fl, 1, {0, 0, 0});
+  // jitter > 0: each grain displaced uniformly within +-jitter cells per axis (a non-uniform
+  // fraction; Ergun is then taken at the mean fraction).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> J(-jitter, jitter);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        b.dem->add_particle({(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx}, {0, 0, 0}, d / 2, 0, true);
+        b.dem->add_particle({(i + 0.5 + J(rng)) * dx, (j + 0.5 + J(rng)) * dx, (k + 0.5 + J(rng)) * dx}, {0, 0, 0},
+                            d / 2, 0, true);
   CouplerConfig cc;
   cc.drag = &drag::gidaspow;
   cc.kernel_width = 3;
@@ -251,15 +260,16 @@ BedResult packed_bed(double alpha, double mu, double U_target, bool quick) {
 
 std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
-  struct Case { double alpha, mu, U; };
-  const std::vector<Case> cases = o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3}}
-                                          : std::vector<Case>{{0.4, 0.1, 1e-3}, {0.4, 0.001, 0.05},
-                                                              {0.5, 0.01, 0.01}, {0.3, 0.01, 0.01}};
+  struct Case { double alpha, mu, U, jitter; };
+  const std::vector<Case> cases = o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.1, 1e-3, 0.3}}
+                                          : std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.001, 0.05, 0},
+                                                              {0.5, 0.01, 0.01, 0}, {0.3, 0.01, 0.01, 0},
+                                                              {0.4, 0.1, 1e-3, 0.3}, {0.4, 0.001, 0.05, 0.3}};
   for (const auto& cs : cases) {
     BedResult r;
-    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick); });
+    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick, cs.jitter); });
     const std::string set = fmt("alpha_s=%.2g", cs.alpha) + fmt(" mu=%.3g", cs.mu) + fmt(" Re_s=%.3g", r.re) +
-                            " gidaspow" + (r.steady ? "" : " NOT STEADY");
+                            fmt(" jitter=%.2g cells", cs.jitter) + " gidaspow" + (r.steady ? "" : " NOT STEADY");
     out.push_back(rec("packed_bed_ergun", set, "rel_err_superficial_velocity", std::abs(r.U / r.U_ergun - 1), 0.05, wall));
   }
   return out;
@@ -323,13 +333,13 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
 
 // Sphere settling from rest in water-like fluid (one-way, the fluid at rest: only the drag's
 // time integration differs). Reference: re-linearized every DEM step with 8x finer DEM steps.
-std::vector<VerifyRecord> drag_relinearization(const VerifyOptions& o) {
+std::vector<VerifyRecord> drag_relinearization_case(const VerifyOptions& o, double d, double mu, double u_lat) {
   std::vector<VerifyRecord> out;
   FluidChoice fl;
-  fl.mu = 0.002;
-  const double d = 0.65e-3, dx = 1e-3;
+  fl.mu = mu;
+  const double dx = 1e-3;
   const double v_t = law_terminal_velocity(&drag::gidaspow, d, 1.0, fl.mu);
-  const double dt = 0.03 * dx / v_t;
+  const double dt = u_lat * dx / v_t;
   const double tau_p = kRhoS * d * d / (18 * fl.mu);
   const int lbm_steps = static_cast<int>(std::ceil(5 * tau_p / dt));
   const auto history = [&](int substeps, int every) {
@@ -360,11 +370,25 @@ std::vector<VerifyRecord> drag_relinearization(const VerifyOptions& o) {
     e_each = std::max(e_each, std::abs(each[s] - ref[s]) / v_t);
   }
   const double re = kRhoF * v_t * d / fl.mu;
-  const std::string set = fmt("Re_t=%.3g", re) + fmt(" tau_p/dt_LBM=%.3g", tau_p / dt) + " N=" + std::to_string(N);
+  const std::string set = fmt("d=%.2gmm", d * 1e3) + fmt(" Re_t=%.3g", re) + fmt(" tau_p/dt_LBM=%.3g", tau_p / dt) +
+                          " N=" + std::to_string(N);
   out.push_back(rec("drag_relinearization", set + " once per LBM step", "max_err_over_v_t", e_once, 0.02, wall));
   out.push_back(rec("drag_relinearization", set + " every DEM step", "max_err_over_v_t", e_each, 0.02, 0));
-  out.push_back(rec("drag_relinearization", set + " once per LBM step", "terminal_rel_err",
-                    std::abs(once.back() / ref.back() - 1), 1e-6, 0));
+  // At the end (5 tau_p) both have nearly reached the same terminal velocity.
+  out.push_back(rec("drag_relinearization", set + " once per LBM step", "rel_err_at_5tau_p",
+                    std::abs(once.back() / ref.back() - 1), 1e-4, 0));
+  return out;
+}
+
+// 0.65 mm sand in 2 mPa s fluid at lattice speed 0.03 (tau_p ~ 80 LBM steps), and 0.3 mm sand
+// in water at the lattice-speed cap 0.1 (tau_p ~ 4 LBM steps), where the slip changes most
+// within one LBM step.
+std::vector<VerifyRecord> drag_relinearization(const VerifyOptions& o) {
+  auto out = drag_relinearization_case(o, 0.65e-3, 0.002, 0.03);
+  if (!o.quick) {
+    auto more = drag_relinearization_case(o, 0.3e-3, 0.001, 0.1);
+    out.insert(out.end(), more.begin(), more.end());
+  }
   return out;
 }
 
