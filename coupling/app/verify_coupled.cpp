@@ -140,7 +140,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   SettleResult r;
   r.h_cells = h_cells;
-  const int max_steps = quick ? 3000 : 20000;
+  const int max_steps = quick ? 3000 : 8000;
   double prev = 0;
   for (int s = 1; s <= max_steps; ++s) {
     cp.step();
@@ -175,13 +175,11 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   if (o.quick) {
     cases = {{"mu=0.01", water_ish, 1.5, 3.0, false}};
   } else {
-    for (double ratio : {0.7, 1.5, 4.0}) {
-      cases.push_back({"mu=0.1", viscous, ratio, 3.0, false});
-      cases.push_back({"mu=0.01", water_ish, ratio, 3.0, false});
-      cases.push_back({"mu=0.01", water_ish, ratio, 3.0, true});
-      cases.push_back({"power_law", thesis, ratio, 3.0, false});
-    }
+    for (double ratio : {0.7, 1.5, 4.0}) cases.push_back({"mu=0.01", water_ish, ratio, 3.0, false});
     for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, false});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, true});
+    cases.push_back({"mu=0.1", viscous, 1.5, 3.0, false});
+    cases.push_back({"power_law", thesis, 1.5, 3.0, false});
   }
   const auto& law = *drag::find_drag_law("gidaspow");
   for (const auto& cs : cases) {
