@@ -1,0 +1,32 @@
+// The quick sizes of the coupled verification problems (coupling/app/verify_coupled.cpp) that
+// meet their targets must pass. settling_sphere does not meet its 2 % target
+// (docs/verification_coupled.md) and is not asserted here.
+#include <doctest/doctest.h>
+
+#include "coupling/app/report.hpp"
+
+using namespace proppant::app;
+
+namespace {
+void run_quick(const std::string& name) {
+  std::vector<VerifyProblem> all;
+  add_coupled_verify_problems(all);
+  bool found = false;
+  for (const auto& p : all) {
+    if (p.name != name) continue;
+    found = true;
+    const auto recs = p.run(VerifyOptions{true, 1});
+    CHECK(!recs.empty());
+    for (const auto& r : recs) {
+      INFO(r.problem << " " << r.setting << " " << r.metric << " = " << r.value << " (tol " << r.tolerance << ")");
+      CHECK(r.passed);
+      CHECK(r.tolerance > 0);
+    }
+  }
+  CHECK(found);
+}
+}  // namespace
+
+TEST_CASE("verify quick: exchange_conservation") { run_quick("exchange_conservation"); }
+TEST_CASE("verify quick: packed_bed_ergun") { run_quick("packed_bed_ergun"); }
+TEST_CASE("verify quick: drag_relinearization") { run_quick("drag_relinearization"); }
