@@ -193,6 +193,25 @@ void FluidParticleCoupler<Real>::linearize_drag() {
 }
 
 template <class Real>
+void FluidParticleCoupler<Real>::drag_stiffness() {
+  drag_sum_.assign(fc_.n_fluid, 0.0);
+  for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
+    const Stencil& st = stencils_[i];
+    for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
+  }
+  const auto eps = fluid_.epsilon();
+  const double scale = units_.dt() / (units_.rho() * fc_.dx * fc_.dx * fc_.dx);
+  double worst = 0;
+  std::int64_t cell = -1;
+  for (std::size_t c = 0; c < fc_.n_fluid; ++c) {
+    const double s = drag_sum_[c] * scale / (eps.empty() ? 1.0 : eps[c]);
+    if (s > worst) { worst = s; cell = static_cast<std::int64_t>(c); }
+  }
+  last_.max_drag_stiffness = std::max(last_.max_drag_stiffness, worst);
+  if (worst >= last_.max_drag_stiffness) last_.drag_stiffness_cell = cell;
+}
+
+template <class Real>
 void FluidParticleCoupler<Real>::collect_reactions(double h) {
   auto& pd = dem_.particles();
   const std::size_t n = pd.size();
@@ -237,6 +256,7 @@ void FluidParticleCoupler<Real>::step() {
   const int every = cfg_.relinearize_every > 0 ? std::min(cfg_.relinearize_every, substeps_) : substeps_;
   for (int done = 0; done < substeps_;) {
     linearize_drag();
+    if (two_way) drag_stiffness();
     const int k = std::min(every, substeps_ - done);
     dem_.run(static_cast<std::uint64_t>(k));
     done += k;
@@ -267,6 +287,10 @@ void FluidParticleCoupler<Real>::step() {
   total_.volume_deposited = last_.volume_deposited;
   total_.missed = last_.missed;
   total_.max_solid_fraction = std::max(total_.max_solid_fraction, last_.max_solid_fraction);
+  if (last_.max_drag_stiffness >= total_.max_drag_stiffness) {
+    total_.max_drag_stiffness = last_.max_drag_stiffness;
+    total_.drag_stiffness_cell = last_.drag_stiffness_cell;
+  }
 }
 
 template class FluidParticleCoupler<double>;

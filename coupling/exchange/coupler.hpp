@@ -83,6 +83,11 @@ struct ExchangeTotals {
   double volume_particles = 0, volume_deposited = 0;  // m^3
   std::size_t missed = 0;                       // particles with no fluid cell in their support
   double max_solid_fraction = 0;                // largest alpha_s of a cell (unfloored)
+  // Stiffness of the explicit drag reaction on the fluid (docs/coupling.md 5.4): the largest
+  // over cells of dt_LBM sum_p c_p w_p(c) / (eps rho_f dx^3). Above 1 the fluid side of the
+  // drag overshoots, above 2 it is unstable; drag_stiffness_cell is that cell (-1: none).
+  double max_drag_stiffness = 0;
+  std::int64_t drag_stiffness_cell = -1;
 };
 
 template <class Real>
@@ -126,6 +131,7 @@ class FluidParticleCoupler {
   // Reactions of the segment just run (duration h): drag impulse, pressure-gradient force,
   // explicit drag of fixed particles; added into the solver's force field (two-way).
   void collect_reactions(double h);
+  void drag_stiffness();    // ExchangeTotals::max_drag_stiffness from the current c and stencils
 
   lbm::Solver<Real>& fluid_;
   dem::DemSystem& dem_;
@@ -146,6 +152,7 @@ class FluidParticleCoupler {
   std::vector<std::array<double, 3>> explicit_force_by_id_;
   std::vector<std::array<double, 3>> reaction_;        // scratch: per-particle momentum to the fluid
   std::array<std::vector<double>, 3> force_acc_;       // lattice force density of this step
+  std::vector<double> drag_sum_;                       // per cell: sum_p c_p w_p(c), kg/s
   ExchangeTotals last_, total_;
 };
 

@@ -174,3 +174,25 @@ TEST_CASE("coupler refuses an LBM step that is not a whole number of DEM steps")
   cc.dem_substeps = 3;
   CHECK_THROWS_AS(FluidParticleCoupler<double>(*b.fluid, *b.dem, b.units, cc), std::invalid_argument);
 }
+
+TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-side drag") {
+  // One grain at rest in fluid at rest, Stokes drag c = 3 pi mu d, kernel half-width 1.5
+  // cells: the largest cell weight w_max gives c w_max dt / (eps rho_f dx^3).
+  Box b(8, 0.01, 4, {0, 0, 0});
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.drag = &drag::stokes;
+  cc.kernel_width = 1.5 / 0.65;  // h = 1.5 cells
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  cp.step();
+  // Centre at a cell corner (4 mm on 1 mm cells): per axis the cell centres lie at 0.5 and 1.5
+  // cells on either side, weights bell(0.5) and bell(1.5) = 0, so the 8 cells around the
+  // corner share the top weight (bell(0.5) / (2 bell(0.5)))^3 = 1/8.
+  const double w1 = 0.5 * (1 + std::cos(kPi * 0.5 / 1.5)), w2 = 0.5 * (1 + std::cos(kPi * 1.5 / 1.5));
+  const double axis_sum = 2 * w1 + 2 * w2;  // cells at -1.5, -0.5, 0.5, 1.5 (w2 = 0)
+  const double w_max = std::pow(w1 / axis_sum, 3);
+  const double c = 3 * kPi * 0.01 * 0.65e-3;
+  const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
+  const double expect = c * w_max * b.units.dt() / (eps * 1000 * 1e-9);
+  CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(expect).epsilon(1e-10));
+}
