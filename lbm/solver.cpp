@@ -290,6 +290,23 @@ CellState Solver<Real>::cell_state(std::size_t cell) const {
 }
 
 template <class Real>
+CellState Solver<Real>::cell_moments(std::size_t cell) const {
+  double f[kQ];
+  load(cell, f);
+  if (smagorinsky_ || (power_law_ && double(log_gamma_[cell]) < -1e29)) return state_from(cell, f);
+  CellState s;
+  double j[3] = {0, 0, 0};
+  for (int q = 0; q < kQ; ++q) {
+    s.rho += f[q];
+    for (int c = 0; c < 3; ++c) j[c] += kC[q][c] * f[q];
+  }
+  const Vec3 F = cell_force(cell);
+  for (int c = 0; c < 3; ++c) s.u[c] = (j[c] + 0.5 * F[c]) / s.rho;
+  s.nu = power_law_ ? pl_.viscosity(std::exp(double(log_gamma_[cell]))) : (tau_ - 0.5) / 3.0;
+  return s;
+}
+
+template <class Real>
 GridFields Solver<Real>::grid_fields() const {
   GridFields gf;
   gf.n = grid_.n;

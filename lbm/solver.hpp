@@ -115,6 +115,11 @@ class Solver {
   std::int64_t time_step() const { return t_; }
 
   CellState cell_state(std::size_t cell) const;
+  // Density, velocity and kinematic viscosity of a cell, cheaper than cell_state() (no
+  // non-equilibrium moments): a power-law viscosity is that of the shear rate the last
+  // collision solved (its warm start); with the Smagorinsky closure, or before the first
+  // step, it falls back to cell_state(). tau and shear_rate are left 0. (coupling/exchange)
+  CellState cell_moments(std::size_t cell) const;
   GridFields grid_fields() const;
   Diagnosis check() const;
   double total_mass() const;

@@ -79,7 +79,7 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t c = 0; c < n; ++c) {
     if (!all && !needed_[c]) continue;
-    const lbm::CellState s = fluid_.cell_state(c);
+    const lbm::CellState s = fluid_.cell_moments(c);
     fields_.rho[c] = s.rho;
     for (int a = 0; a < 3; ++a) fields_.u[a][c] = s.u[a];
     fields_.nu[c] = s.nu;

@@ -196,3 +196,28 @@ TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-si
   const double expect = c * w_max * b.units.dt() / (eps * 1000 * 1e-9);
   CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(expect).epsilon(1e-10));
 }
+
+TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid") {
+  // The coupler reads rho, u and nu with the cheaper cell_moments(); for a power law its
+  // viscosity is the one of the shear rate the last collision solved.
+  for (bool pl : {false, true}) {
+    lbm::LabelGrid g({12, 8, 6}, 1.0, lbm::kFluid);
+    for (int k = 0; k < 6; ++k)
+      for (int i = 0; i < 12; ++i) g.at(i, 0, k) = g.at(i, 7, k) = lbm::kSolid;
+    g.periodic = {true, false, true};
+    lbm::SolverConfig sc;
+    sc.tau = 0.9;
+    sc.power_law = pl;
+    sc.power_law_params = {0.05, 0.7, 0.01, 0.5};
+    sc.body_force = {1e-5, 0, 0};
+    lbm::Solver<double> s(g, sc);
+    s.run(200);
+    for (std::size_t c = 0; c < s.num_fluid_cells(); c += 7) {
+      const auto a = s.cell_state(c), b = s.cell_moments(c);
+      CHECK(b.rho == doctest::Approx(a.rho).epsilon(1e-14));
+      CHECK(b.u[0] == doctest::Approx(a.u[0]).epsilon(1e-12));
+      // The kernel's warm start is its accepted solve (|dx| < 1e-3, error < 2.5e-10 in ln gamma).
+      CHECK(b.nu == doctest::Approx(a.nu).epsilon(pl ? 1e-6 : 1e-14));
+    }
+  }
+}
