@@ -69,6 +69,9 @@ bool build_stencil(const FluidCells& fc, const std::array<double, 3>& x, double 
     for (int a = 0; a < 3; ++a) axis_weights(xl[a], hh, fc.n[a], fc.periodic[a], ax[a]);
     double sum = 0;
     const std::size_t nx = fc.n[0], ny = fc.n[1];
+    const std::size_t most = static_cast<std::size_t>(ax[0].n) * ax[1].n * ax[2].n;
+    out.cell.reserve(most);
+    out.weight.reserve(most);
     for (int k = 0; k < ax[2].n; ++k)
       for (int j = 0; j < ax[1].n; ++j) {
         const double wjk = ax[1].w[j] * ax[2].w[k];
