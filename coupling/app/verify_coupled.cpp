@@ -116,7 +116,7 @@ struct SettleResult {
 // no bottom). dx = ratio * d; the LBM step is chosen so that the law's terminal velocity
 // (estimated at eps = 1 and the Newtonian or mean viscosity) is 0.03 in lattice units.
 SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double d, double ratio,
-                    double kernel_width, bool quick) {
+                    double kernel_width, bool quick, bool correction = false) {
   const double dx = ratio * d;
   const double mu_est = fl.power_law ? 0.01 : fl.mu;
   const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
@@ -136,6 +136,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   cc.drag = law.fn;
   cc.kernel_width = kernel_width;
   cc.remove_mean_reaction = true;
+  cc.self_velocity_correction = correction;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   SettleResult r;
   r.h_cells = h_cells;
@@ -186,6 +187,10 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
                                 fmt(" kernel=%.2gd", kw) + fmt(" (h=%.2g cells)", r.h_cells) +
                                 fmt(" Re=%.3g", r.re) + (r.steady ? "" : " NOT STEADY");
         out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
+        SettleResult rc;
+        const double wall_c = time_call([&] { rc = settle(law, cs.fl, cs.d, ratio, kw, o.quick, true); });
+        out.push_back(rec(P, set + " self-velocity correction", "rel_err_v_terminal", std::abs(rc.v / rc.v_law - 1),
+                          0.02, wall_c));
         out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
         out.push_back(info(P, set, "eps_at_particle", r.eps));
         if (cs.fl.power_law) out.push_back(info(P, set, "mu_at_particle_Pa_s", r.mu));
@@ -265,13 +270,20 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   FluidChoice fl;
   fl.mu = 0.01;
   const double dx = 1e-3, dt = (0.3 / 3) * dx * dx / (fl.mu / kRhoF);
-  auto b = make_box(10, dx, dt, fl, 8, {0, 0, -kG});
+  // No gravity: in a periodic box the weight would accelerate the whole suspension.
+  auto b = make_box(10, dx, dt, fl, 8, {0, 0, 0});
+  // 64 grains on a 2.5 mm lattice, every fourth 2 mm (larger than a cell), jittered within
+  // their sites without touching, random velocities.
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> ux(0, 10e-3), uv(-0.05, 0.05);
-  for (int i = 0; i < 60; ++i) {
-    const double d = i % 4 == 0 ? 2e-3 : 0.65e-3;  // grains larger than a cell among them
-    b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {uv(rng), uv(rng), uv(rng)}, d / 2);
-  }
+  std::uniform_real_distribution<double> ux(-0.2e-3, 0.2e-3), uv(-0.005, 0.005);
+  int count = 0;
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i, ++count) {
+        const double d = count % 4 == 0 ? 2e-3 : 0.65e-3;
+        b.dem->add_particle({(i + 0.5) * 2.5e-3 + ux(rng), (j + 0.5) * 2.5e-3 + ux(rng), (k + 0.5) * 2.5e-3 + ux(rng)},
+                            {uv(rng), uv(rng), uv(rng)}, d / 2);
+      }
   CouplerConfig cc;
   cc.drag = &drag::gidaspow_blend;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
@@ -301,8 +313,10 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
       worst_vol = std::max(worst_vol, std::abs(ex.volume_deposited / ex.volume_particles - 1));
     }
   });
-  const std::string set = "60 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
-  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-9, wall));
+  const std::string set = "64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
+  // The fluid's momentum is summed over 1000 cells; its round-off (~1e-16 of the sum of
+  // |rho u|) sets the floor of the measured imbalance.
+  out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-10, wall));
   out.push_back(rec("exchange_conservation", set, "max_rel_volume_error", worst_vol, 1e-12, 0));
   return out;
 }
