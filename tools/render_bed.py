@@ -109,7 +109,7 @@ def main():
     cam.SetPosition(c[0] - 0.9 * size, c[1] - 1.3 * size, c[2] + 0.9 * size)
     cam.SetViewUp(0, 0, 1)
     ren.ResetCamera()
-    cam.Zoom(1.25)
+    cam.Zoom(1.6)
     ren.ResetCameraClippingRange()
     win.Render()
     w2i = vtk.vtkWindowToImageFilter()
