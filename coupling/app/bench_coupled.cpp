@@ -17,6 +17,8 @@
 #include "coupling/app/setup.hpp"
 #include "coupling/driver/coupled_run.hpp"
 #include "coupling/fluid_run.hpp"
+#include "dem/scenes.hpp"
+#include "dem/timestep.hpp"
 
 namespace proppant::app {
 
@@ -92,8 +94,27 @@ std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
                v.c_str(), r.sim_time, r.wall_s, o.threads, (unsigned long long)r.inside,
                (unsigned long long)r.injected, r.stepper.c_str());
 
-  // Projection: the same costs per cell update and per particle-step applied to the full case.
-  if (!o.project.empty() && lbm_cost > 0 && dem_cost > 0) {
+  // Projection. The quickstart holds few grains, so its DEM cost per particle-step is mostly
+  // per-step overhead; the DEM rate of a dense case is measured here on the settling slot of
+  // `bench dem` (20000 thesis grains, 0.65 mm, in the 0.2 x 0.1 m x 8 mm slot) on the same
+  // threads. The coupling is dominated by per-cell work (the fluid fields read and the pressure
+  // gradient of every cell once the stencils cover a seventh of the domain), so it is projected
+  // per cell and LBM step; its per-grain part at 3e5 grains is not measured here.
+  if (!o.project.empty() && lbm_cost > 0) {
+    dem::SlotScene slot;
+    slot.particles = 20000;
+    const dem::MaterialTable table({dem::thesis_sand()}, dem::thesis_wall());
+    dem::DemConfig dcfg;
+    dcfg.dt = dem::auto_timestep(table, 0.325e-3, 0.0).dt_rayleigh;
+    dcfg.threads = o.threads;
+    auto sys = dem::make_slot_system(slot, table, dcfg);
+    sys.run(100);
+    const int dsteps = 400;
+    const double dwall = time_call([&] { sys.run(dsteps); });
+    const double dense_rate = double(slot.particles) * dsteps / dwall;
+    rec("dense-dem-20000", dense_rate, "particle-steps/s");
+    const double coupling_cell_cost = r.cell_updates > 0 ? coupling_s / r.cell_updates : 0;  // s per cell and LBM step
+
     std::snprintf(end, sizeof end, "run.end_time=%.9g", o.project_time);
     Scene p = load_scene(o.project, {end});
     const Setup ps = make_setup(p);
@@ -104,17 +125,19 @@ std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
     const double cg = p.particles.coarse_graining;
     const double mean_inside = ps.particle_rate / (cg * cg * cg) * o.project_time / 2;
     const double t_lbm = cells * lbm_steps * lbm_cost;
-    const double t_dem = mean_inside * dem_steps * dem_cost;
+    const double t_cpl = cells * lbm_steps * coupling_cell_cost;
+    const double t_dem = mean_inside * dem_steps / dense_rate;
     const std::string pv = p.name + "-projected-" + std::to_string(int(o.project_time)) + "s";
-    out.push_back({"coupled", pv + "-total", o.threads, (t_lbm + t_dem) / 3600, "h (projected)", 8.0, {}});
+    out.push_back({"coupled", pv + "-total", o.threads, (t_lbm + t_cpl + t_dem) / 3600, "h (projected; target 8)", {}, {}});
     out.push_back({"coupled", pv + "-lbm", o.threads, t_lbm / 3600, "h (projected)", {}, {}});
+    out.push_back({"coupled", pv + "-coupling-per-cell", o.threads, t_cpl / 3600, "h (projected)", {}, {}});
     out.push_back({"coupled", pv + "-dem", o.threads, t_dem / 3600, "h (projected)", {}, {}});
     std::fprintf(stderr,
-                 "projection %s to %.3g s: %.0f fluid cells x %.3g LBM steps at %.1f MLUPS; mean %.3g grains inside "
-                 "(rate %.4g /s x T / 2, no removal) x %.3g DEM steps (dt %.3g s) at %.3g particle-steps/s, both "
-                 "costs as measured above (the DEM cost at the bench's particle count, not at a dense 3e5-grain bed)\n",
-                 p.name.c_str(), o.project_time, cells, lbm_steps, 1e-6 / lbm_cost, mean_inside, dem_steps,
-                 ps.dem_dt.dt, 1 / dem_cost);
+                 "projection %s to %.3g s: %.0f fluid cells x %.4g LBM steps at %.3g MLUPS (LBM) and %.3g s per "
+                 "million cell-steps (coupling); mean %.4g grains inside (rate %.5g /s x T / 2, no removal) x %.4g "
+                 "DEM steps of %.3g s at the dense slot's %.4g particle-steps/s\n",
+                 p.name.c_str(), o.project_time, cells, lbm_steps, 1e-6 / lbm_cost, coupling_cell_cost * 1e6,
+                 mean_inside, ps.particle_rate, dem_steps, ps.dem_dt.dt, dense_rate);
   }
   return out;
 }
