@@ -20,7 +20,8 @@ def main():
     prof = defaultdict(lambda: defaultdict(list))  # segment -> time -> [(s, h)]
     with open(run + "/dune_profiles.csv") as f:
         for r in csv.DictReader(f):
-            prof[r["segment"]][float(r["time_s"])].append((float(r["s_m"]), float(r["h_m"])))
+            prof[r["segment"]][float(r["time_s"])].append(
+                (float(r["s_m"]), float(r["h_m"]), float(r.get("h_deposit_m", r["h_m"]))))
     with open(run + "/monitors.csv") as f:
         rows = list(csv.DictReader(f))
     if not prof or not rows:
@@ -34,17 +35,21 @@ def main():
         if times[-1] not in pick:
             pick.append(times[-1])
         for t in pick:
-            s, h = zip(*sorted(prof[seg][t]))
-            ax.plot([x * 100 for x in s], [y * 1000 for y in h], color=cmap(t / max(times[-1], 1e-12)),
-                    label="%.2f s" % t)
-        ax.set_title("dune profile h(s), segment '%s'" % seg)
+            s, h, hd = zip(*sorted(prof[seg][t]))
+            c = cmap(t / max(times[-1], 1e-12))
+            ax.plot([x * 100 for x in s], [y * 1000 for y in h], color=c, label="%.2f s" % t)
+            ax.plot([x * 100 for x in s], [y * 1000 for y in hd], ":", color=c)
+        ax.set_title("segment '%s': resting bed h(s) (solid), bed + rolling layer (dotted)" % seg)
         ax.set_xlabel("s along the segment (cm)")
         ax.set_ylabel("bed height (mm)")
         ax.legend(fontsize=7, ncol=5)
     t = [float(r["time_s"]) for r in rows]
     ax = axes[len(segs)]
     for seg in segs:
-        ax.plot(t, [float(r["dune_max_m_" + seg]) * 1000 for r in rows], label="max h, " + seg)
+        ax.plot(t, [float(r["dune_max_m_" + seg]) * 1000 for r in rows], label="max h (bed), " + seg)
+        if "deposit_max_m_" + seg in rows[0]:
+            ax.plot(t, [float(r["deposit_max_m_" + seg]) * 1000 for r in rows], ":",
+                    label="max h (bed + rolling), " + seg)
     ax.set_ylabel("dune maximum (mm)")
     ax.set_xlabel("time (s)")
     ax.legend(fontsize=8)

@@ -17,12 +17,14 @@ MonitorSet::MonitorSet(MonitorConfig cfg, const std::string& out_dir) : cfg_(std
   csv_ << "time_s,step,primary_volumes_injected,injected,inside";
   for (const auto& n : cfg_.removal_names) csv_ << ",removed_" << n;
   for (const auto& s : cfg_.segments) csv_ << ",mass_kg_" << s.name;
-  for (const auto& s : cfg_.segments) csv_ << ",dune_max_m_" << s.name << ",dune_max_at_m_" << s.name << ",equilibrium_" << s.name;
+  for (const auto& s : cfg_.segments)
+    csv_ << ",dune_max_m_" << s.name << ",dune_max_at_m_" << s.name << ",equilibrium_" << s.name
+         << ",deposit_max_m_" << s.name << ",deposit_max_at_m_" << s.name;
   csv_ << ",bed,rolling,suspended";
   for (const auto& n : cfg_.inlet_names) csv_ << ",inflow_m3s_" << n;
   for (const auto& n : cfg_.outlet_names) csv_ << ",outflow_m3s_" << n;
   csv_ << ",pressure_drop_Pa\n";
-  dunes_ << "time_s,segment,s_m,h_m\n";
+  dunes_ << "time_s,segment,s_m,h_m,h_deposit_m\n";
   csv_.flush();
   dunes_.flush();
 }
@@ -43,6 +45,7 @@ const MonitorSample& MonitorSet::sample(double t, long long step, dem::DemSystem
   }
   for (std::size_t k = 0; k < cfg_.segments.size(); ++k) {
     m.dunes.push_back(dune_profile(cfg_.segments[k], tops.top[k]));
+    m.deposits.push_back(dune_profile(cfg_.segments[k], tops.deposit[k]));
     eq_[k].add(t, m.dunes.back().h_max);
   }
 
@@ -51,7 +54,8 @@ const MonitorSample& MonitorSet::sample(double t, long long step, dem::DemSystem
   for (auto r : m.counts.removed) csv_ << "," << r;
   for (double x : m.mass) csv_ << "," << x;
   for (std::size_t k = 0; k < m.dunes.size(); ++k)
-    csv_ << "," << m.dunes[k].h_max << "," << m.dunes[k].s_max << "," << (eq_[k].time() ? 1 : 0);
+    csv_ << "," << m.dunes[k].h_max << "," << m.dunes[k].s_max << "," << (eq_[k].time() ? 1 : 0) << ","
+         << m.deposits[k].h_max << "," << m.deposits[k].s_max;
   csv_ << "," << m.zones.bed << "," << m.zones.rolling << "," << m.zones.suspended;
   for (double q : flow.inflow) csv_ << "," << q;
   for (double q : flow.outflow) csv_ << "," << q;
@@ -59,7 +63,8 @@ const MonitorSample& MonitorSet::sample(double t, long long step, dem::DemSystem
   csv_.flush();
   for (std::size_t k = 0; k < m.dunes.size(); ++k)
     for (std::size_t b = 0; b < m.dunes[k].s.size(); ++b)
-      dunes_ << t << "," << cfg_.segments[k].name << "," << m.dunes[k].s[b] << "," << m.dunes[k].h[b] << "\n";
+      dunes_ << t << "," << cfg_.segments[k].name << "," << m.dunes[k].s[b] << "," << m.dunes[k].h[b] << ","
+             << m.deposits[k].h[b] << "\n";
   dunes_.flush();
   last_ = std::move(m);
   return last_;

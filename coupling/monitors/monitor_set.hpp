@@ -5,7 +5,8 @@
 //                      injected / inside / removed per outlet, sand mass per segment, dune
 //                      maximum and its position per segment, zone counts, flow per patch,
 //                      pressure drop, and whether each segment's dune has reached equilibrium;
-//   dune_profiles.csv  long format: time, segment, s, h(s).
+//   dune_profiles.csv  long format: time, segment, s, h(s) of the resting bed and of the deposit
+//                      (bed + rolling layer).
 // Sampling also stores each grain's zone in the particle data (written to the .vtp).
 #include <fstream>
 #include <optional>
@@ -38,7 +39,8 @@ struct MonitorSample {
   double time = 0;
   ParticleCounts counts;
   std::vector<double> mass;          // kg per segment
-  std::vector<DuneProfile> dunes;    // per segment
+  std::vector<DuneProfile> dunes;    // per segment, resting bed
+  std::vector<DuneProfile> deposits; // per segment, bed + rolling layer
   ZoneCounts zones;
   FlowSample flow;
 };

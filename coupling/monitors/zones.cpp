@@ -49,6 +49,7 @@ ZoneCounts classify_zones(const std::vector<Segment>& segs, std::span<const dem:
       t = std::max(t, pos[i].z + radius[i] - s.lo[2]);
     }
   }
+  tops.deposit = tops.top;
   ZoneCounts z;
   for (std::size_t i = 0; i < n; ++i) {
     if (parked[i]) continue;
@@ -59,6 +60,8 @@ ZoneCounts classify_zones(const std::vector<Segment>& segs, std::span<const dem:
       if (bottom <= local_top(s, tops.top[seg[i]], pos[i]) + c.rolling_band * 2 * radius[i]) {
         zone[i] = kRolling;
         ++z.rolling;
+        double& t = tops.deposit[seg[i]][s.column(pos[i])];
+        t = std::max(t, pos[i].z + radius[i] - s.lo[2]);
         continue;
       }
     }

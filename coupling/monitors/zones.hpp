@@ -33,6 +33,8 @@ struct BedTops {
   // Per segment, per column (Segment::column): height of the bed top above the segment floor, m
   // (0 where there is no bed grain).
   std::vector<std::vector<double>> top;
+  // The same with the rolling layer included: the top of the deposit (bed + rolling grains).
+  std::vector<std::vector<double>> deposit;
 };
 
 // Classifies the grains whose `active` flag is set (parked grains are skipped and keep

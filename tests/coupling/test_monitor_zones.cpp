@@ -37,6 +37,8 @@ TEST_CASE("zones: a slow stack on the floor is bed, moving grains on it roll, hi
   CHECK(z.suspended == 2);  // the parked grain is not counted
   // The bed top in the stack's column is the top of the second grain.
   CHECK(tops.top[0][segs[0].column(x[0])] == doctest::Approx(4 * r));
+  // The deposit includes the rolling grain on top of the stack.
+  CHECK(tops.deposit[0][segs[0].column(x[0])] == doctest::Approx(6.2 * r));
 }
 
 TEST_CASE("zones: a grain outside every segment is suspended and changes no bed top") {
