@@ -174,3 +174,50 @@ TEST_CASE("coupler refuses an LBM step that is not a whole number of DEM steps")
   cc.dem_substeps = 3;
   CHECK_THROWS_AS(FluidParticleCoupler<double>(*b.fluid, *b.dem, b.units, cc), std::invalid_argument);
 }
+
+TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-side drag") {
+  // One grain at rest in fluid at rest, Stokes drag c = 3 pi mu d, kernel half-width 1.5
+  // cells: the largest cell weight w_max gives c w_max dt / (eps rho_f dx^3).
+  Box b(8, 0.01, 4, {0, 0, 0});
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.drag = &drag::stokes;
+  cc.kernel_width = 1.5 / 0.65;  // h = 1.5 cells
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  cp.step();
+  // Centre at a cell corner (4 mm on 1 mm cells): per axis the cell centres lie at 0.5 and 1.5
+  // cells on either side, weights bell(0.5) and bell(1.5) = 0, so the 8 cells around the
+  // corner share the top weight (bell(0.5) / (2 bell(0.5)))^3 = 1/8.
+  const double w1 = 0.5 * (1 + std::cos(kPi * 0.5 / 1.5)), w2 = 0.5 * (1 + std::cos(kPi * 1.5 / 1.5));
+  const double axis_sum = 2 * w1 + 2 * w2;  // cells at -1.5, -0.5, 0.5, 1.5 (w2 = 0)
+  const double w_max = std::pow(w1 / axis_sum, 3);
+  const double c = 3 * kPi * 0.01 * 0.65e-3;
+  const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
+  const double expect = c * w_max * b.units.dt() / (eps * 1000 * 1e-9);
+  CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(expect).epsilon(1e-10));
+}
+
+TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid") {
+  // The coupler reads rho, u and nu with the cheaper cell_moments(); for a power law its
+  // viscosity is the one of the shear rate the last collision solved.
+  for (bool pl : {false, true}) {
+    lbm::LabelGrid g({12, 8, 6}, 1.0, lbm::kFluid);
+    for (int k = 0; k < 6; ++k)
+      for (int i = 0; i < 12; ++i) g.at(i, 0, k) = g.at(i, 7, k) = lbm::kSolid;
+    g.periodic = {true, false, true};
+    lbm::SolverConfig sc;
+    sc.tau = 0.9;
+    sc.power_law = pl;
+    sc.power_law_params = {0.05, 0.7, 0.01, 0.5};
+    sc.body_force = {1e-5, 0, 0};
+    lbm::Solver<double> s(g, sc);
+    s.run(200);
+    for (std::size_t c = 0; c < s.num_fluid_cells(); c += 7) {
+      const auto a = s.cell_state(c), b = s.cell_moments(c);
+      CHECK(b.rho == doctest::Approx(a.rho).epsilon(1e-14));
+      CHECK(b.u[0] == doctest::Approx(a.u[0]).epsilon(1e-12));
+      // The kernel's warm start is its accepted solve (|dx| < 1e-3, error < 2.5e-10 in ln gamma).
+      CHECK(b.nu == doctest::Approx(a.nu).epsilon(pl ? 1e-6 : 1e-14));
+    }
+  }
+}
