@@ -35,6 +35,7 @@ LaneBlock<double> make_block(bool force, unsigned seed) {
     b.ieps[l] = 1.0;
     b.omega[l] = 1.0 / (0.51 + 0.1 * l);
     b.omega_minus[l] = 1.0 / (0.5 + (3.0 / 16) / (1.0 / b.omega[l] - 0.5));
+    b.omega_bulk[l] = b.omega[l];  // no separate trace relaxation unless a test sets it
     for (int q = 0; q < kQ; ++q) b.feq[q][l] = equilibrium<double>(q, rho, b.ux[l], b.uy[l], b.uz[l]);
     for (int m = 0; m < 6; ++m) {
       b.pi[m][l] = 0;
@@ -157,4 +158,43 @@ TEST_CASE("collision: recursive regularized equals regularized at rest") {
   RecursiveRegularized::collide<double, false>(b);
   for (int q = 0; q < kQ; ++q)
     for (int l = 0; l < kLanes; ++l) CHECK(b.f[q][l] == doctest::Approx(a.f[q][l]).epsilon(1e-14));
+}
+
+TEST_CASE("collision: trace relaxation relaxes only the trace of Pi^neq at omega_bulk, both regularized operators") {
+  // With forcing: mass, momentum (+F) and the trace-free part of the post-collision second
+  // moment are those of omega_bulk = omega; the trace of the post-collision non-equilibrium
+  // second moment is (1 - omega_bulk) tr Pi^neq plus the trace of the Guo source's part,
+  // (1 - omega_bulk / 2) 2 u.F.
+  auto check = [](auto op) {
+    using Op = decltype(op);
+    LaneBlock<double> a = make_block(true, 17);
+    LaneBlock<double> b = a;
+    for (int l = 0; l < kLanes; ++l) b.omega_bulk[l] = 1.0;
+    const LaneBlock<double> in = a;
+    Op::template collide<double, true>(a);
+    Op::template collide<double, true>(b);
+    double pa[6][kLanes], pb[6][kLanes], ma[kLanes], mb[kLanes];
+    moments(a, pa, ma);
+    moments(b, pb, mb);
+    for (int l = 0; l < kLanes; ++l) {
+      double ra = 0, rb = 0, ja[3] = {}, jb[3] = {};
+      for (int q = 0; q < kQ; ++q) {
+        ra += a.f[q][l]; rb += b.f[q][l];
+        for (int c = 0; c < 3; ++c) { ja[c] += kC[q][c] * a.f[q][l]; jb[c] += kC[q][c] * b.f[q][l]; }
+      }
+      CHECK(rb == doctest::Approx(ra).epsilon(1e-14));
+      for (int c = 0; c < 3; ++c) CHECK(jb[c] == doctest::Approx(ja[c]).epsilon(1e-13));
+      const double tra = pa[0][l] + pa[1][l] + pa[2][l], trb = pb[0][l] + pb[1][l] + pb[2][l];
+      for (int m = 0; m < 3; ++m) CHECK(pb[m][l] - trb / 3 == doctest::Approx(pa[m][l] - tra / 3).epsilon(1e-12));
+      for (int m = 3; m < 6; ++m) CHECK(pb[m][l] == doctest::Approx(pa[m][l]).epsilon(1e-12));
+      // Trace of the equilibrium second moment: 3 c_s^2 rho + rho u.u (eps = 1).
+      const double uu = in.ux[l] * in.ux[l] + in.uy[l] * in.uy[l] + in.uz[l] * in.uz[l];
+      const double uF = in.ux[l] * in.fx[l] + in.uy[l] * in.fy[l] + in.uz[l] * in.fz[l];
+      const double tr_eq = in.rho[l] + in.rho[l] * uu, tr_ne = in.pi[0][l] + in.pi[1][l] + in.pi[2][l];
+      CHECK(trb == doctest::Approx(tr_eq + 0.0 * tr_ne + 0.5 * 2 * uF).epsilon(1e-12));
+      CHECK(tra == doctest::Approx(tr_eq + (1 - in.omega[l]) * tr_ne + (1 - 0.5 * in.omega[l]) * 2 * uF).epsilon(1e-12));
+    }
+  };
+  check(Regularized{});
+  check(RecursiveRegularized{});
 }

@@ -90,7 +90,7 @@ PowerLawParams thesis_fluid_lattice() {
 
 }  // namespace
 
-TEST_CASE("stability: trace relaxation leaves the laminar power-law slot at 8 cells unchanged; the operator itself is 2.8 % (L2) off") {
+TEST_CASE("stability: trace relaxation leaves the laminar power-law slot at 8 cells unchanged, and the operator stays within 3 percent L2 of the exact profile") {
   // Periodic slot of 8 cells between walls, body force of the thesis slot's developed pressure
   // gradient (182.7 Pa/m at 0.33 m/s) in lattice units, started from the exact profile. The
   // trace relaxation must not move this trace-free flow at all. The recursive regularized
