@@ -17,7 +17,7 @@
 #include "coupling/app/setup.hpp"
 #include "coupling/driver/coupled_run.hpp"
 #include "coupling/fluid_run.hpp"
-#include "dem/scenes.hpp"
+#include "verify/dem/scenes.hpp"
 #include "dem/timestep.hpp"
 
 namespace proppant::app {

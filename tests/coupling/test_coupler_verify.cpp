@@ -3,7 +3,7 @@
 // (docs/verification_coupled.md) and is not asserted here.
 #include <doctest/doctest.h>
 
-#include "coupling/app/report.hpp"
+#include "verify/report.hpp"
 
 using namespace proppant::app;
 
