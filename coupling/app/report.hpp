@@ -52,6 +52,7 @@ std::vector<VerifyProblem> all_verify_problems();
 // Bench subcommands, each adds itself under `proppant bench` (bench_lbm.cpp, bench_dem.cpp).
 void add_lbm_bench(CLI::App& bench);
 void add_dem_bench(CLI::App& bench);
+void add_coupling_bench(CLI::App& bench);  // bench_coupling.cpp
 
 void print_verify(std::ostream& os, const std::vector<VerifyRecord>& records, bool json);
 void print_bench(std::ostream& os, const std::vector<BenchRecord>& records, bool json);

@@ -2,6 +2,7 @@
 #include "coupling/exchange/coupler.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -11,6 +12,9 @@ namespace proppant::coupling::exchange {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 }  // namespace
 
@@ -241,6 +245,8 @@ void FluidParticleCoupler<Real>::collect_reactions(double h) {
 
 template <class Real>
 void FluidParticleCoupler<Real>::step() {
+  const auto t_step = std::chrono::steady_clock::now();
+  double t_dem = 0, t_lbm = 0;
   last_ = ExchangeTotals{};
   const bool two_way = cfg_.mode == CouplingMode::TwoWay;
   if (first_) {
@@ -258,7 +264,9 @@ void FluidParticleCoupler<Real>::step() {
     linearize_drag();
     if (two_way) drag_stiffness();
     const int k = std::min(every, substeps_ - done);
+    const auto t0 = std::chrono::steady_clock::now();
     dem_.run(static_cast<std::uint64_t>(k));
+    t_dem += seconds_since(t0);
     done += k;
     update_stencils();  // positions after the segment: the reactions and the next linearization
     collect_reactions(k * dem_.dt());
@@ -277,7 +285,9 @@ void FluidParticleCoupler<Real>::step() {
       auto out = fluid_.force(a);
       for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     fluid_.step();
+    t_lbm += seconds_since(t0);
   }
   for (int a = 0; a < 3; ++a) {
     total_.to_particles[a] += last_.to_particles[a];
@@ -291,6 +301,10 @@ void FluidParticleCoupler<Real>::step() {
     total_.max_drag_stiffness = last_.max_drag_stiffness;
     total_.drag_stiffness_cell = last_.drag_stiffness_cell;
   }
+  times_.dem += t_dem;
+  times_.lbm += t_lbm;
+  times_.coupling += seconds_since(t_step) - t_dem - t_lbm;
+  ++times_.steps;
 }
 
 template class FluidParticleCoupler<double>;

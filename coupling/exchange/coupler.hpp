@@ -90,6 +90,13 @@ struct ExchangeTotals {
   std::int64_t drag_stiffness_cell = -1;
 };
 
+// Wall time spent in step() (s), summed over steps: the DEM sub-steps, the LBM step, and the
+// rest (the coupling: reading the fluid, stencils, deposition, interpolation, drag, spreading).
+struct CouplerTimes {
+  double dem = 0, lbm = 0, coupling = 0;
+  std::int64_t steps = 0;
+};
+
 template <class Real>
 class FluidParticleCoupler {
  public:
@@ -119,6 +126,8 @@ class FluidParticleCoupler {
   // Cell fields read from the solver at the start of the last step (lattice).
   const CellFields& cell_fields() const { return fields_; }
   const FluidCells& fluid_cells() const { return fc_; }
+  const CouplerTimes& times() const { return times_; }
+  void reset_times() { times_ = CouplerTimes{}; }
 
   // Recomputes stencils and the solid fraction from the current particle positions and writes
   // eps to the solver (called by the first step(); call after moving particles by hand).
@@ -154,6 +163,7 @@ class FluidParticleCoupler {
   std::array<std::vector<double>, 3> force_acc_;       // lattice force density of this step
   std::vector<double> drag_sum_;                       // per cell: sum_p c_p w_p(c), kg/s
   ExchangeTotals last_, total_;
+  CouplerTimes times_;
 };
 
 }  // namespace proppant::coupling::exchange
