@@ -44,6 +44,8 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
   fc_.dx = units.dx();
   alpha_s_.assign(g.n_fluid, 0.0);
   fields_.resize(g.n_fluid);
+  packed_.pack(fields_, {});
+  acc4_.assign(4 * g.n_fluid, 0.0);
   for (auto& f : force_acc_) f.assign(g.n_fluid, 0.0);
 }
 
@@ -51,34 +53,32 @@ template <class Real>
 void FluidParticleCoupler<Real>::read_fluid_fields() {
   const std::size_t n = fc_.n_fluid;
   const auto eps = fluid_.epsilon();
-  // Only the cells of the stencils and their face neighbours (for grad p) are read, unless
-  // they are most of the domain: cell_state() costs about a collision per cell.
-  std::size_t in_stencils = 0;
-  for (const auto& s : stencils_) in_stencils += s.cell.size();
-  // One-way reads once, for particles that will move anywhere: all cells.
-  const bool all = cfg_.mode == CouplingMode::OneWay || 7 * in_stencils >= n;
+  // Only the cells of the stencils (flag 1) and their face neighbours (flag 2, for grad p) are
+  // read: cell_moments() costs a pass over the populations per cell. One-way reads once, for
+  // particles that will move anywhere: all cells.
+  const bool all = cfg_.mode == CouplingMode::OneWay;
   if (!all) {
     needed_.assign(n, 0);
-    const std::size_t nx = fc_.n[0], ny = fc_.n[1];
     for (const auto& s : stencils_)
-      for (auto c : s.cell) {
-        if (needed_[c]) continue;
-        needed_[c] = 1;
-        const std::size_t g = fluid_.grid_index_of(c);
-        const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
-                                  static_cast<long long>(g / (nx * ny))};
-        for (int a = 0; a < 3; ++a)
-          for (int sgn = -1; sgn <= 1; sgn += 2) {
-            long long q[3] = {ijk[0], ijk[1], ijk[2]};
-            q[a] += sgn;
-            if (q[a] < 0 || q[a] >= fc_.n[a]) {
-              if (!fc_.periodic[a]) continue;
-              q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
-            }
-            const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
-            if (nb >= 0) needed_[nb] = 2 | needed_[nb];
+      for (auto c : s.cell) needed_[c] = 1;
+    const std::size_t nx = fc_.n[0], ny = fc_.n[1];
+    for (std::size_t c = 0; c < n; ++c) {
+      if (!(needed_[c] & 1)) continue;
+      const std::size_t g = fluid_.grid_index_of(c);
+      const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
+                                static_cast<long long>(g / (nx * ny))};
+      for (int a = 0; a < 3; ++a)
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+          long long q[3] = {ijk[0], ijk[1], ijk[2]};
+          q[a] += sgn;
+          if (q[a] < 0 || q[a] >= fc_.n[a]) {
+            if (!fc_.periodic[a]) continue;
+            q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
           }
-      }
+          const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
+          if (nb >= 0) needed_[nb] = 2 | needed_[nb];
+        }
+    }
   }
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t c = 0; c < n; ++c) {
@@ -89,7 +89,8 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
     fields_.nu[c] = s.nu;
     fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
   }
-  pressure_gradient(fc_, fields_);
+  pressure_gradient(fc_, fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
+  packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
 }
 
 template <class Real>
@@ -146,7 +147,7 @@ void FluidParticleCoupler<Real>::linearize_drag() {
       explicit_force_by_id_[pd.id[i]] = {0, 0, 0};
       continue;
     }
-    const FluidAtParticle f = interpolate(stencils_[i], fields_);
+    const FluidAtParticle f = interpolate(stencils_[i], packed_);
     for (int a = 0; a < 3; ++a) {
       pf.u_f[a] = units_.velocity_to_si(f.u_f[a]);
       pf.grad_p[a] = f.grad_p[a] * gp_scale + cfg_.imposed_pressure_gradient[a];
@@ -216,7 +217,7 @@ void FluidParticleCoupler<Real>::drag_stiffness() {
 }
 
 template <class Real>
-void FluidParticleCoupler<Real>::collect_reactions(double h) {
+void FluidParticleCoupler<Real>::collect_reactions(double h, bool spread_now) {
   auto& pd = dem_.particles();
   const std::size_t n = pd.size();
   auto& imp = dem_.drag_impulse();
@@ -233,7 +234,7 @@ void FluidParticleCoupler<Real>::collect_reactions(double h) {
     }
   }
   for (int a = 0; a < 3; ++a) last_.to_particles[a] += received[a];
-  if (cfg_.mode != CouplingMode::TwoWay) return;
+  if (cfg_.mode != CouplingMode::TwoWay || !spread_now) return;
   // Momentum (SI, N s) -> lattice force density held over one LBM step on a unit cell:
   // force_to_lattice(momentum / dt_LBM).
   const double scale = units_.force_to_lattice(1.0 / units_.dt());
@@ -269,9 +270,19 @@ void FluidParticleCoupler<Real>::step() {
     t_dem += seconds_since(t0);
     done += k;
     update_stencils();  // positions after the segment: the reactions and the next linearization
-    collect_reactions(k * dem_.dt());
+    collect_reactions(k * dem_.dt(), done < substeps_);
   }
-  const auto r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
+  // Deposition at the new positions and the last segment's reactions, in one pass.
+  DepositResult r;
+  if (two_way) {
+    const double scale = units_.force_to_lattice(1.0 / units_.dt());
+    const auto ds = deposit_and_spread(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, reaction_, scale, acc4_);
+    r = ds.deposit;
+    for (int a = 0; a < 3; ++a) last_.to_fluid[a] += ds.spread[a] / scale;
+    for (std::size_t c = 0; c < fc_.n_fluid; ++c) alpha_s_[c] = acc4_[4 * c];
+  } else {
+    r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
+  }
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
@@ -283,7 +294,7 @@ void FluidParticleCoupler<Real>::step() {
       double add = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
       if (cfg_.remove_mean_reaction && nf > 0) add -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
       auto out = fluid_.force(a);
-      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add;
+      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add;
     }
     const auto t0 = std::chrono::steady_clock::now();
     fluid_.step();

@@ -139,7 +139,9 @@ class FluidParticleCoupler {
   void linearize_drag();    // c, u_f and the pressure-gradient force at the current stencils
   // Reactions of the segment just run (duration h): drag impulse, pressure-gradient force,
   // explicit drag of fixed particles; added into the solver's force field (two-way).
-  void collect_reactions(double h);
+  // spread_now: spread them now (false for the last segment, whose reactions step() spreads in
+  // the same pass as the deposition).
+  void collect_reactions(double h, bool spread_now);
   void drag_stiffness();    // ExchangeTotals::max_drag_stiffness from the current c and stencils
 
   lbm::Solver<Real>& fluid_;
@@ -154,6 +156,8 @@ class FluidParticleCoupler {
   std::vector<unsigned char> skip_, needed_;
   std::vector<std::array<double, 3>> pos_;
   CellFields fields_;
+  PackedCellFields packed_;                            // fields_ interleaved per cell (the gathers)
+  std::vector<double> acc4_;                           // per cell: alpha_s, reaction force density (x, y, z)
   std::vector<ParticleFluid> at_particle_;
   // Fluid forces applied explicitly per particle id (N): the pressure-gradient force, and the
   // drag of fixed particles. The DEM permutes its arrays at rebuilds and appends new particles

@@ -64,4 +64,36 @@ std::array<double, 3> spread_vectors(std::span<const Stencil> stencils,
   return total;
 }
 
+DepositSpreadResult deposit_and_spread(std::span<const Stencil> stencils, std::span<const double> volume,
+                                       double cell_volume, std::span<const std::array<double, 3>> value,
+                                       double scale, std::span<double> acc) {
+  std::fill(acc.begin(), acc.end(), 0.0);
+  DepositSpreadResult out;
+  DepositResult& r = out.deposit;
+  const double inv = 1.0 / cell_volume;
+  for (std::size_t i = 0; i < stencils.size(); ++i) {
+    const Stencil& s = stencils[i];
+    r.volume_particles += volume[i];
+    if (s.empty()) {
+      ++r.missed;
+      r.volume_missed += volume[i];
+      continue;
+    }
+    double wsum = 0;
+    for (std::size_t k = 0; k < s.cell.size(); ++k) {
+      double* p = &acc[4 * static_cast<std::size_t>(s.cell[k])];
+      const double w = s.weight[k];
+      p[0] += volume[i] * w * inv;
+      wsum += w;
+      for (int a = 0; a < 3; ++a) {
+        const double v = value[i][a] * scale * w;
+        p[1 + a] += v;
+        out.spread[a] += v;
+      }
+    }
+    r.volume_deposited += volume[i] * wsum;
+  }
+  return out;
+}
+
 }  // namespace proppant::coupling::exchange

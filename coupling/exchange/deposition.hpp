@@ -44,4 +44,15 @@ std::array<double, 3> spread_vectors(std::span<const Stencil> stencils,
                                      std::span<const std::array<double, 3>> value, double scale,
                                      std::array<std::span<double>, 3> field);
 
+// deposit_solid_fraction and spread_vectors in one pass over the stencils, into one array
+// interleaved per cell (alpha_s, then the three field components: acc[4 c + 0..3]), which is
+// overwritten. Same sums in the same order as the two separate calls.
+struct DepositSpreadResult {
+  DepositResult deposit;
+  std::array<double, 3> spread{0, 0, 0};
+};
+DepositSpreadResult deposit_and_spread(std::span<const Stencil> stencils, std::span<const double> volume,
+                                       double cell_volume, std::span<const std::array<double, 3>> value,
+                                       double scale, std::span<double> acc);
+
 }  // namespace proppant::coupling::exchange

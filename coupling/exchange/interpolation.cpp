@@ -13,28 +13,30 @@ void CellFields::resize(std::size_t n) {
   }
 }
 
-void pressure_gradient(const FluidCells& fc, CellFields& f) {
-  const std::size_t nx = fc.n[0], ny = fc.n[1], nz = fc.n[2];
-  const std::size_t ng = nx * ny * nz;
+void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const unsigned char> only) {
+  const long long n[3] = {fc.n[0], fc.n[1], fc.n[2]};
+  const long long stride[3] = {1, n[0], n[0] * n[1]};
   constexpr double kCs2 = 1.0 / 3.0;
-  // Fluid cell of the voxel one step along axis a from (i, j, k), or -1.
-  const auto neighbour = [&](std::size_t i, std::size_t j, std::size_t k, int a, int s) -> std::int32_t {
-    long long c[3] = {static_cast<long long>(i), static_cast<long long>(j), static_cast<long long>(k)};
-    c[a] += s;
-    const long long n = fc.n[a];
-    if (c[a] < 0 || c[a] >= n) {
+  // Fluid cell of the voxel one step along axis a (sign s) from voxel g at coordinate q on
+  // that axis, or -1.
+  const auto neighbour = [&](long long g, long long q, int a, int s) -> std::int32_t {
+    const long long e = q + s;
+    if (e < 0 || e >= n[a]) {
       if (!fc.periodic[a]) return -1;
-      c[a] = (c[a] + n) % n;
+      return fc.cell_of_grid[static_cast<std::size_t>(g - s * (n[a] - 1) * stride[a])];
     }
-    return fc.cell_of_grid[static_cast<std::size_t>(c[0]) + nx * (static_cast<std::size_t>(c[1]) + ny * static_cast<std::size_t>(c[2]))];
+    return fc.cell_of_grid[static_cast<std::size_t>(g + s * stride[a])];
   };
-#pragma omp parallel for schedule(static) if (ng > 65536)
-  for (std::size_t g = 0; g < ng; ++g) {
-    const std::int32_t x = fc.cell_of_grid[g];
-    if (x < 0) continue;
-    const std::size_t i = g % nx, j = (g / nx) % ny, k = g / (nx * ny);
+#pragma omp parallel for schedule(static) if (n[0] * n[1] * n[2] > 65536)
+  for (long long k = 0; k < n[2]; ++k)
+  for (long long j = 0; j < n[1]; ++j)
+  for (long long i = 0; i < n[0]; ++i) {
+    const long long g = i + n[0] * (j + n[1] * k);
+    const std::int32_t x = fc.cell_of_grid[static_cast<std::size_t>(g)];
+    if (x < 0 || (!only.empty() && !(only[x] & 1))) continue;
+    const long long q[3] = {i, j, k};
     for (int a = 0; a < 3; ++a) {
-      const std::int32_t m = neighbour(i, j, k, a, -1), p = neighbour(i, j, k, a, +1);
+      const std::int32_t m = neighbour(g, q[a], a, -1), p = neighbour(g, q[a], a, +1);
       double d = 0;
       if (m >= 0 && p >= 0) d = 0.5 * (f.rho[p] - f.rho[m]);
       else if (p >= 0) d = f.rho[p] - f.rho[x];
@@ -58,6 +60,49 @@ FluidAtParticle interpolate(const Stencil& s, const CellFields& f) {
     eps += w * f.eps[c];
     nu += w * f.nu[c];
     rho += w * f.rho[c];
+  }
+  for (int a = 0; a < 3; ++a) {
+    r.u_f[a] = U[a] / eps;
+    r.grad_p[a] = gp[a];
+  }
+  r.eps = eps;
+  r.nu = nu;
+  r.rho = rho;
+  return r;
+}
+
+void PackedCellFields::pack(const CellFields& f, std::span<const unsigned char> needed) {
+  const std::size_t n = f.rho.size();
+  v.resize(kPacked * n);
+#pragma omp parallel for schedule(static) if (n > 65536)
+  for (std::size_t c = 0; c < n; ++c) {
+    if (!needed.empty() && !needed[c]) continue;
+    double* p = &v[kPacked * c];
+    for (int a = 0; a < 3; ++a) {
+      p[a] = f.u[a][c];
+      p[3 + a] = f.grad_p[a][c];
+    }
+    p[6] = f.eps[c];
+    p[7] = f.nu[c];
+    p[8] = f.rho[c];
+  }
+}
+
+FluidAtParticle interpolate(const Stencil& s, const PackedCellFields& f) {
+  FluidAtParticle r;
+  if (s.empty()) return r;
+  double U[3] = {0, 0, 0}, gp[3] = {0, 0, 0}, eps = 0, nu = 0, rho = 0;
+  const double* base = f.v.data();
+  for (std::size_t k = 0; k < s.cell.size(); ++k) {
+    const double* p = base + PackedCellFields::kPacked * static_cast<std::size_t>(s.cell[k]);
+    const double w = s.weight[k];
+    for (int a = 0; a < 3; ++a) {
+      U[a] += w * p[a];
+      gp[a] += w * p[3 + a];
+    }
+    eps += w * p[6];
+    nu += w * p[7];
+    rho += w * p[8];
   }
   for (int a = 0; a < 3; ++a) {
     r.u_f[a] = U[a] / eps;

@@ -26,8 +26,9 @@ struct CellFields {
   void resize(std::size_t n);
 };
 
-// grad_p from rho by central differences over the fluid cells (periodic axes wrap).
-void pressure_gradient(const FluidCells& fc, CellFields& f);
+// grad_p from rho by central differences over the fluid cells (periodic axes wrap); with
+// `only` non-empty, at the cells c with bit 1 of only[c] set (the others keep their values).
+void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const unsigned char> only = {});
 
 // Lattice values at a particle.
 struct FluidAtParticle {
@@ -39,5 +40,17 @@ struct FluidAtParticle {
 };
 
 FluidAtParticle interpolate(const Stencil& s, const CellFields& f);
+
+// The same fields interleaved per cell (u, grad p, eps, nu, rho: kPacked doubles), so that the
+// gather of one stencil cell touches one or two cache lines instead of nine arrays.
+struct PackedCellFields {
+  static constexpr std::size_t kPacked = 9;
+  std::vector<double> v;
+  // Packs the cells c with needed.empty() or needed[c] != 0.
+  void pack(const CellFields& f, std::span<const unsigned char> needed);
+};
+
+// Same sums, in the same order, as interpolate(s, CellFields).
+FluidAtParticle interpolate(const Stencil& s, const PackedCellFields& f);
 
 }  // namespace proppant::coupling::exchange
