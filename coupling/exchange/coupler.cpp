@@ -59,8 +59,14 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
   const bool all = cfg_.mode == CouplingMode::OneWay;
   if (!all) {
     needed_.assign(n, 0);
-    for (const auto& s : stencils_)
-      for (auto c : s.cell) needed_[c] = 1;
+    // A cell is in a stencil exactly when a positive weight deposited volume there: with the
+    // deposition of the current stencils at hand, the cells are marked per cell, not per pair.
+    if (alpha_matches_stencils_) {
+      for (std::size_t c = 0; c < n; ++c) needed_[c] = alpha_s_[c] > 0;
+    } else {
+      for (const auto& s : stencils_)
+        for (auto c : s.cell) needed_[c] = 1;
+    }
     const std::size_t nx = fc_.n[0], ny = fc_.n[1];
     for (std::size_t c = 0; c < n; ++c) {
       if (!(needed_[c] & 1)) continue;
@@ -109,12 +115,14 @@ void FluidParticleCoupler<Real>::update_stencils() {
     skip_[i] = pd.parked[i];
   }
   build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+  alpha_matches_stencils_ = false;
 }
 
 template <class Real>
 void FluidParticleCoupler<Real>::refresh_solid_fraction() {
   update_stencils();
   const auto r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
+  alpha_matches_stencils_ = true;
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
@@ -209,6 +217,7 @@ void FluidParticleCoupler<Real>::drag_stiffness() {
   double worst = 0;
   std::int64_t cell = -1;
   for (std::size_t c = 0; c < fc_.n_fluid; ++c) {
+    if (drag_sum_[c] == 0) continue;
     const double s = drag_sum_[c] * scale / (eps.empty() ? 1.0 : eps[c]);
     if (s > worst) { worst = s; cell = static_cast<std::int64_t>(c); }
   }
@@ -283,6 +292,7 @@ void FluidParticleCoupler<Real>::step() {
   } else {
     r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
   }
+  alpha_matches_stencils_ = true;
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;

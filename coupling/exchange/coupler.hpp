@@ -151,6 +151,7 @@ class FluidParticleCoupler {
   FluidCells fc_;
   int substeps_ = 1;
   bool first_ = true;
+  bool alpha_matches_stencils_ = false;  // alpha_s_ is the deposition of the current stencils_
   std::vector<Stencil> stencils_;
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;
