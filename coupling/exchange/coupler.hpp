@@ -90,6 +90,13 @@ struct ExchangeTotals {
   std::int64_t drag_stiffness_cell = -1;
 };
 
+// Wall time spent in step() (s), summed over steps: the DEM sub-steps, the LBM step, and the
+// rest (the coupling: reading the fluid, stencils, deposition, interpolation, drag, spreading).
+struct CouplerTimes {
+  double dem = 0, lbm = 0, coupling = 0;
+  std::int64_t steps = 0;
+};
+
 template <class Real>
 class FluidParticleCoupler {
  public:
@@ -119,6 +126,8 @@ class FluidParticleCoupler {
   // Cell fields read from the solver at the start of the last step (lattice).
   const CellFields& cell_fields() const { return fields_; }
   const FluidCells& fluid_cells() const { return fc_; }
+  const CouplerTimes& times() const { return times_; }
+  void reset_times() { times_ = CouplerTimes{}; }
 
   // Recomputes stencils and the solid fraction from the current particle positions and writes
   // eps to the solver (called by the first step(); call after moving particles by hand).
@@ -130,7 +139,9 @@ class FluidParticleCoupler {
   void linearize_drag();    // c, u_f and the pressure-gradient force at the current stencils
   // Reactions of the segment just run (duration h): drag impulse, pressure-gradient force,
   // explicit drag of fixed particles; added into the solver's force field (two-way).
-  void collect_reactions(double h);
+  // spread_now: spread them now (false for the last segment, whose reactions step() spreads in
+  // the same pass as the deposition).
+  void collect_reactions(double h, bool spread_now);
   void drag_stiffness();    // ExchangeTotals::max_drag_stiffness from the current c and stencils
 
   lbm::Solver<Real>& fluid_;
@@ -140,11 +151,14 @@ class FluidParticleCoupler {
   FluidCells fc_;
   int substeps_ = 1;
   bool first_ = true;
+  bool alpha_matches_stencils_ = false;  // alpha_s_ is the deposition of the current stencils_
   std::vector<Stencil> stencils_;
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;
   std::vector<std::array<double, 3>> pos_;
   CellFields fields_;
+  PackedCellFields packed_;                            // fields_ interleaved per cell (the gathers)
+  std::vector<double> acc4_;                           // per cell: alpha_s, reaction force density (x, y, z)
   std::vector<ParticleFluid> at_particle_;
   // Fluid forces applied explicitly per particle id (N): the pressure-gradient force, and the
   // drag of fixed particles. The DEM permutes its arrays at rebuilds and appends new particles
@@ -154,6 +168,7 @@ class FluidParticleCoupler {
   std::array<std::vector<double>, 3> force_acc_;       // lattice force density of this step
   std::vector<double> drag_sum_;                       // per cell: sum_p c_p w_p(c), kg/s
   ExchangeTotals last_, total_;
+  CouplerTimes times_;
 };
 
 }  // namespace proppant::coupling::exchange
