@@ -20,6 +20,12 @@ option(PROPPANT_TSAN "Build with ThreadSanitizer" OFF)
 # the GOMP_* ABI that g++ -fopenmp emits and reports its synchronisation to TSan through Archer.
 option(PROPPANT_TSAN_LIBOMP "Link LLVM's libomp instead of libgomp (for PROPPANT_TSAN, tools/tsan.sh)" OFF)
 option(PROPPANT_TESTS "Build the test suite" ON)
+# libFuzzer targets of the input readers only (tests/fuzz/, tools/fuzz.sh); needs clang.
+option(PROPPANT_FUZZ "Build only the libFuzzer targets (clang)" OFF)
+if(PROPPANT_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)

@@ -1,7 +1,8 @@
 # coupling/ composes lbm/ and dem/: units, geometry from case boxes/voxel files, drag, exchange,
 # driver, monitors, VTK output. coupling/app/ holds the case file and the command line.
 file(GLOB PROPPANT_COUPLING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint/*.cpp)
 list(FILTER PROPPANT_COUPLING_SOURCES EXCLUDE REGEX ".*/app/main\\.cpp$")
 add_library(proppant_coupling STATIC ${PROPPANT_COUPLING_SOURCES})
 target_include_directories(proppant_coupling PUBLIC ${PROJECT_SOURCE_DIR})

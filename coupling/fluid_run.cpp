@@ -147,7 +147,8 @@ std::vector<io::Field> si_fields(const lbm::Solver<Real>& solver, const Units& u
 }
 
 template <class Real>
-RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress) {
+RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress,
+                         const RunControl& ctl) {
   namespace fs = std::filesystem;
   lbm::Solver<Real> solver(s.grid, fluid_config(s, u));
   apply_boundaries(solver, s, u, 0.0);
@@ -168,14 +169,39 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
 
   io::PvdSeries pvd((fs::path(out_dir) / "fluid.pvd").string());
   const std::string mon_path = (fs::path(out_dir) / "monitors.csv").string();
-  std::ofstream mon(mon_path);
-  mon << "time_s,step";
-  for (const auto& in : s.inlets) mon << ",inflow_m3s_" << in.name << ",p_mean_Pa_" << in.name;
-  for (const auto& o : s.outlets) mon << ",outflow_m3s_" << o.name << ",p_mean_Pa_" << o.name;
-  mon << ",pressure_drop_Pa,mass_lattice\n";
+  RunResult r;
+  // Restart: solver arrays and counters from the checkpoint; the monitor table is cut back to
+  // its length at the checkpoint (rows a killed run wrote after it go) and appended to.
+  checkpoint::RunCounters cnt;
+  const std::string ckpt_path = checkpoint::checkpoint_path(out_dir);
+  if (ctl.restart) {
+    const auto rd = checkpoint::Reader::read(ckpt_path);
+    rd.require_compatible(checkpoint::make_header(s, u, 0, 0));
+    checkpoint::restore_solver(rd, solver);
+    cnt = checkpoint::restore_counters(rd);
+    if (cnt.boundary_time >= 0) apply_boundaries(solver, s, u, cnt.boundary_time);
+    std::error_code ec;
+    const auto have = fs::file_size(mon_path, ec);
+    if (ec || have < cnt.monitor_bytes)
+      throw checkpoint::CheckpointError(mon_path + ": the monitor table is shorter (" + std::to_string(ec ? 0 : have) +
+                                        " bytes) than at the checkpoint (" + std::to_string(cnt.monitor_bytes) +
+                                        " bytes): rows are missing, cannot append");
+    fs::resize_file(mon_path, cnt.monitor_bytes);
+    pvd.restore(cnt.pvd);
+    r.outputs = cnt.outputs;
+    r.restart_step = cnt.step;
+  }
+  std::ofstream mon(mon_path, ctl.restart ? std::ios::app : std::ios::trunc);
+  if (!mon) throw std::runtime_error("cannot write " + mon_path);
+  if (!ctl.restart) {
+    mon << "time_s,step";
+    for (const auto& in : s.inlets) mon << ",inflow_m3s_" << in.name << ",p_mean_Pa_" << in.name;
+    for (const auto& o : s.outlets) mon << ",outflow_m3s_" << o.name << ",p_mean_Pa_" << o.name;
+    mon << ",pressure_drop_Pa,mass_lattice\n";
+    mon.flush();
+  }
   const double flow_si = u.dx() * u.dx() * u.dx() / u.dt();  // lattice mass per step -> m^3/s (rho_lat ~ 1)
 
-  RunResult r;
   auto write_output = [&](long long t) {
     char name[64];
     std::snprintf(name, sizeof name, "fluid_%06d.vti", r.outputs);
@@ -206,14 +232,39 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
       mon << "," << solver.outlet_flux(int(k)) * flow_si << "," << p;
     }
     mon << "," << p_in - p_out << "," << solver.total_mass() << "\n";
-    mon.flush();
+    if (!mon.flush()) throw std::runtime_error("cannot write " + mon_path + " (disk full?)");
+  };
+  // Checkpoints: every run.checkpoint_interval simulated seconds and/or ctl.checkpoint_wall_s
+  // wall seconds, at the end, and on SIGINT/SIGTERM; only a state that passed check() is saved.
+  const bool checkpointing = s.run.checkpoint_interval > 0 || ctl.checkpoint_wall_s > 0;
+  const long long ckpt_every = s.run.checkpoint_interval > 0 ? std::max(1LL, std::llround(s.run.checkpoint_interval / u.dt())) : 0;
+  double last_ckpt_wall = progress.wall();
+  auto write_checkpoint = [&](long long t) {
+    checkpoint::Writer w;
+    checkpoint::save_solver(w, solver);
+    cnt.step = t;
+    cnt.outputs = r.outputs;
+    cnt.pvd = pvd.entries();
+    cnt.monitor_bytes = std::uint64_t(mon.tellp());
+    checkpoint::save_counters(w, cnt);
+    w.write(ckpt_path, checkpoint::make_header(s, u, t, double(t) * u.dt()));
+    r.checkpoint = ckpt_path;
+    r.checkpoint_time = double(t) * u.dt();
+    last_ckpt_wall = progress.wall();
   };
 
-  write_output(0);
-  for (long long t = 1; t <= steps; ++t) {
-    if (double(t - 1) * u.dt() <= ramp_end) apply_boundaries(solver, s, u, double(t - 1) * u.dt());
+  if (!ctl.restart) write_output(0);
+  for (long long t = cnt.step + 1; t <= steps; ++t) {
+    if (double(t - 1) * u.dt() <= ramp_end) {
+      cnt.boundary_time = double(t - 1) * u.dt();
+      apply_boundaries(solver, s, u, cnt.boundary_time);
+    }
     solver.step();
-    if (t % check_every == 0 || t == steps) {
+    const int sig = checkpoint::stop_signal();
+    const bool ckpt_due = sig || (ckpt_every && t % ckpt_every == 0) ||
+                          (ctl.checkpoint_wall_s > 0 && progress.wall() - last_ckpt_wall >= ctl.checkpoint_wall_s) ||
+                          (checkpointing && t == steps);
+    if (t % check_every == 0 || t == steps || ckpt_due) {
       const auto d = solver.check();
       if (!d.ok) {
         r.diverged = true;
@@ -228,8 +279,16 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
       }
     }
     if (t % mon_every == 0) write_monitor(t);
-    if (t % out_every == 0 || t == steps) write_output(t);
+    if (t % out_every == 0 || t == steps || sig) write_output(t);
+    if (ckpt_due) write_checkpoint(t);
     progress.update(double(t) * u.dt());
+    if (sig) {
+      r.stop_signal = sig;
+      r.steps = t;
+      r.sim_time = double(t) * u.dt();
+      r.wall_s = progress.wall();
+      return r;
+    }
   }
   r.steps = steps;
   r.sim_time = double(steps) * u.dt();
@@ -240,9 +299,10 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
 
 }  // namespace
 
-RunResult run_fluid(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress) {
-  if (s.lattice.precision == "single") return run_fluid_impl<float>(s, u, out_dir, progress);
-  return run_fluid_impl<double>(s, u, out_dir, progress);
+RunResult run_fluid(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress,
+                    const RunControl& ctl) {
+  if (s.lattice.precision == "single") return run_fluid_impl<float>(s, u, out_dir, progress, ctl);
+  return run_fluid_impl<double>(s, u, out_dir, progress, ctl);
 }
 
 }  // namespace proppant

@@ -4,6 +4,7 @@
 // pressure outlets, .vti output series, a monitor table and the divergence guard.
 #include <string>
 
+#include "coupling/checkpoint/fluid_state.hpp"
 #include "coupling/progress.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/units.hpp"
@@ -18,6 +19,10 @@ struct RunResult {
   long long steps = 0;
   double wall_s = 0;
   int outputs = 0;
+  int stop_signal = 0;     // SIGINT/SIGTERM stopped the run after a checkpoint (exit kExitInterrupted)
+  long long restart_step = 0;     // step the run continued from (0: fresh start)
+  double checkpoint_time = -1;    // simulated time of the last checkpoint written (-1: none)
+  std::string checkpoint;         // its path
 };
 
 lbm::SolverConfig fluid_config(const Scene& s, const Units& u);
@@ -33,7 +38,10 @@ void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u,
 double ramp_factor(double t, double ramp_time);
 
 // Runs to scene.run.end_time; writes out_dir/fluid_*.vti + fluid.pvd, out_dir/monitors.csv.
-// A divergence stops the run with a diagnosis; everything written so far stays valid.
-RunResult run_fluid(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress);
+// A divergence stops the run with a diagnosis; everything written so far stays valid. With
+// run.checkpoint_interval or ctl.checkpoint_wall_s it writes out_dir/checkpoint.ppck (and one at
+// the end and on SIGINT/SIGTERM); ctl.restart continues from it, appending to the same series.
+RunResult run_fluid(const Scene& s, const Units& u, const std::string& out_dir, Progress& progress,
+                    const RunControl& ctl = {});
 
 }  // namespace proppant

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,10 @@
 #include "coupling/vtk_io.hpp"
 
 namespace proppant::geom {
+
+namespace {
+std::size_t g_voxel_limit = 2'000'000'000;
+}  // namespace
 
 using lbm::Label;
 using lbm::LabelGrid;
@@ -39,6 +44,10 @@ std::string num(double v) {
 int snap(double x, double origin, double dx, const std::string& what, int index) {
   const double t = (x - origin) / dx;
   const double r = std::round(t);
+  if (!(std::abs(r) < 1e9))
+    throw GeometryError("box", index,
+                        what + " = " + num(x) + " m is " + num(std::abs(t)) + " voxels of " + num(dx) +
+                            " m from the origin (at most 1e9): use a larger voxel size or coordinates nearer 0");
   if (std::abs(t - r) > 1e-6 * std::max(1.0, std::abs(t)))
     throw GeometryError("box", index,
                         what + " = " + num(x) + " m is not a multiple of the voxel size " + num(dx) + " m");
@@ -46,6 +55,9 @@ int snap(double x, double origin, double dx, const std::string& what, int index)
 }
 
 }  // namespace
+
+std::size_t voxel_limit() { return g_voxel_limit; }
+void set_voxel_limit(std::size_t voxels) { g_voxel_limit = voxels; }
 
 LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patch>& patches,
                            double dx) {
@@ -74,15 +86,22 @@ LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patc
     }
   std::array<int, 3> lo_i{}, n{};
   for (int a = 0; a < 3; ++a) {
-    lo_i[a] = std::round(lo[a] / dx);
-    n[a] = static_cast<int>(std::round((hi[a] - lo[a]) / dx)) + 2;
+    lo_i[a] = static_cast<int>(std::round(lo[a] / dx));
+    const double na = std::round((hi[a] - lo[a]) / dx) + 2;
+    if (!(na <= 2e9))
+      throw GeometryError("geometry", 0, "the fluid boxes span " + num(na) + " voxels along " + std::string(1, 'x' + a) +
+                                             ": use a larger voxel size");
+    n[a] = static_cast<int>(na);
     for (auto& r : range) {
       r[a] -= lo_i[a] - 1;
       r[3 + a] -= lo_i[a] - 1;
     }
   }
   const double cells = static_cast<double>(n[0]) * n[1] * n[2];
-  if (cells > 2e9) throw GeometryError("geometry", 0, "the grid would have " + std::to_string(cells) + " voxels (limit 2e9): use a larger voxel size");
+  if (cells > double(g_voxel_limit))
+    throw GeometryError("geometry", 0, "the grid would have " + num(cells) + " voxels (" + num(cells / 1e9) +
+                                           " GB of labels alone, about 370 bytes per fluid voxel for the LBM), the limit is " +
+                                           num(double(g_voxel_limit)) + ": use a larger voxel size");
   LabelGrid g(n, dx, lbm::kSolid);
   g.origin = {(lo_i[0] - 1) * dx, (lo_i[1] - 1) * dx, (lo_i[2] - 1) * dx};
   for (const auto& r : range)
@@ -168,7 +187,31 @@ void check_labels(const LabelGrid& g, const std::string& path) {
 
 }  // namespace
 
+// The extent in a .vti header, read before VTK allocates arrays of that size.
+static void check_vti_extent(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::string head(4096, '\0');
+  f.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(f.gcount()));
+  const auto at = head.find("WholeExtent=\"");
+  if (at == std::string::npos) return;  // VTK will refuse the file
+  long long e[6] = {0, 0, 0, 0, 0, 0};
+  const char* p = head.c_str() + at + 13;
+  for (auto& v : e) {
+    char* end = nullptr;
+    v = std::strtoll(p, &end, 10);
+    if (end == p) return;
+    p = end;
+  }
+  double cells = 1;
+  for (int a = 0; a < 3; ++a) cells *= std::max(1.0, double(e[2 * a + 1]) - double(e[2 * a]) + 1);
+  if (cells > double(g_voxel_limit))
+    throw GeometryError("file", 0, path + ": WholeExtent describes " + num(cells) + " points, more than the limit of " +
+                                       num(double(g_voxel_limit)) + " voxels");
+}
+
 LabelGrid read_label_vti(const std::string& path, const std::string& array_name) {
+  check_vti_extent(path);
   io::ImageRead img;
   try {
     img = io::read_vti(path);
@@ -205,6 +248,9 @@ LabelGrid read_label_raw(const std::string& path, std::array<int, 3> n, double d
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) throw GeometryError("file", 0, path + ": cannot read (" + ec.message() + ")");
   const std::size_t expect = static_cast<std::size_t>(n[0]) * n[1] * n[2];
+  if (expect > g_voxel_limit)
+    throw GeometryError("file", 0, path + ": dims give " + std::to_string(expect) + " voxels, more than the limit of " +
+                                       std::to_string(g_voxel_limit));
   if (bytes != expect)
     throw GeometryError("file", 0, path + ": raw voxel file has " + std::to_string(bytes) + " bytes but dims " +
                                        std::to_string(n[0]) + " x " + std::to_string(n[1]) + " x " +

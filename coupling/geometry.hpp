@@ -40,6 +40,11 @@ struct GeometryError : std::runtime_error {
 bool parse_face(const std::string& face, int& axis, int& side);
 std::string face_name(int axis, int side);
 
+// Largest grid build_label_grid and the voxel readers accept (default 2e9 voxels, the 32-bit
+// cell addresses of lbm/fluid_graph.hpp); a test or fuzz harness may lower it to bound memory.
+std::size_t voxel_limit();
+void set_voxel_limit(std::size_t voxels);
+
 // Inlet k / outlet k are numbered in the order their patches appear in `patches`.
 lbm::LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patch>& patches,
                                 double dx);

@@ -88,6 +88,7 @@ struct RunSpec {
   double monitor_interval = 0;  // s; 0 = every output
   long long seed = 1;
   int threads = 0;
+  double checkpoint_interval = 0;  // s of simulated time between checkpoints; 0 = none (docs/robustness.md)
 };
 
 struct OutputSpec {

@@ -14,6 +14,8 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -138,6 +140,12 @@ ImageRead read_vti(const std::string& path) {
   img->GetDimensions(dims);
   img->GetSpacing(sp);
   img->GetOrigin(org);
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(sp[a]) || !(sp[a] > 0) || !std::isfinite(org[a]))
+      throw std::runtime_error(path + ": spacing and origin must be finite and the spacing positive");
+  if (std::abs(sp[1] - sp[0]) > 1e-9 * sp[0] || std::abs(sp[2] - sp[0]) > 1e-9 * sp[0])
+    throw std::runtime_error(path + ": voxels must be cubes (spacing " + std::to_string(sp[0]) + " " +
+                             std::to_string(sp[1]) + " " + std::to_string(sp[2]) + ")");
   ImageRead out;
   out.dx = sp[0];
   out.origin = {org[0], org[1], org[2]};
@@ -172,9 +180,14 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = temp_name(path);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
     f << text;
-    if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
+    if (!f.flush()) {
+      const std::string why = std::strerror(errno);
+      f.close();
+      fs::remove(tmp);
+      throw std::runtime_error("cannot write " + tmp + ": " + why);
+    }
   }
   finish_atomic(tmp, path);
 }
@@ -188,6 +201,15 @@ void PvdSeries::add(double time, const std::string& file) {
   std::string rel = fs::absolute(file).lexically_relative(base).string();
   if (rel.empty()) rel = file;
   entries_.emplace_back(time, rel);
+  write();
+}
+
+void PvdSeries::restore(std::vector<std::pair<double, std::string>> entries) {
+  entries_ = std::move(entries);
+  write();
+}
+
+void PvdSeries::write() const {
   std::ostringstream s;
   s.precision(12);
   s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";

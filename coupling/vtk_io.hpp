@@ -47,8 +47,13 @@ class PvdSeries {
   explicit PvdSeries(std::string pvd_path);
   void add(double time, const std::string& file);
   const std::string& path() const { return path_; }
+  // For checkpoints: the entries so far (file relative to the .pvd), and a series restored from
+  // them (rewrites the .pvd so it lists exactly these).
+  const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void restore(std::vector<std::pair<double, std::string>> entries);
 
  private:
+  void write() const;
   std::string path_;
   std::vector<std::pair<double, std::string>> entries_;
 };

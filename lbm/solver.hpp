@@ -125,6 +125,17 @@ class Solver {
   double bytes_per_cell() const;
   double bytes_per_update() const;
   const PowerLaw* power_law() const { return power_law_ ? &pl_ : nullptr; }
+
+  // Every array step() reads or writes besides the fixed graph, for checkpoints
+  // (coupling/checkpoint/fluid_state.hpp); restoring them and the step count (the AA pattern's
+  // parity) continues a run bit for bit.
+  struct StateArrays {
+    std::span<Real> populations, warm_start;
+    std::span<double> epsilon, force, flux, outlet_rho;
+    std::span<Vec3> link_u;
+  };
+  StateArrays state_arrays() { return {f_, log_gamma_, eps_, force_, flux_, outlet_rho_, link_u_}; }
+  void set_time_step(std::int64_t t) { t_ = t; }
   double newtonian_tau() const { return tau_; }
 
  private:

@@ -337,11 +337,12 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 
   auto run = top.table("run");
   if (!run) top.fail("", "missing required table [run] (at least run.end_time)");
-  s.run.end_time = run->real("end_time", std::nullopt, 0, 1e6, "s", true);
+  s.run.end_time = run->real("end_time", std::nullopt, 0, 1e12, "s", true);
   s.run.output_interval = run->real("output_interval", 0.0, 0, inf, "s");
   s.run.monitor_interval = run->real("monitor_interval", 0.0, 0, inf, "s");
   s.run.seed = run->integer("seed", 1, 0, std::numeric_limits<int>::max());
   s.run.threads = int(run->integer("threads", 0, 0, 1024));
+  s.run.checkpoint_interval = run->real("checkpoint_interval", 0.0, 0, inf, "s");
   run->finish();
 
   s.output.dir = "runs/" + s.name;

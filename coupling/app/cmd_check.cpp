@@ -22,6 +22,10 @@ void add_check_command(CLI::App& app) {
     Scene s = load_scene(o->file, o->sets);
     Setup st = make_setup(s);
     print_setup(std::cout, s, st);
+    if (!st.impossible.empty()) {
+      std::cerr << "error: " << o->file << ": " << st.impossible.front() << "\n";
+      throw ExitRequest{2};
+    }
     if (!st.refusals.empty() && !o->force) {
       std::cerr << "error: " << o->file << ": setup outside the stable range (see REFUSED above; --force to override)\n";
       throw ExitRequest{2};

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <csignal>
 #include <omp.h>
 
 #include "coupling/app/case_loader.hpp"
@@ -17,22 +18,44 @@ namespace proppant::app {
 
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a scene: VTK output, monitor tables");
-  struct Opts { std::string file, out; std::vector<std::string> sets; int threads = 0; bool force = false; };
+  struct Opts {
+    std::string file, out, restart;
+    std::vector<std::string> sets;
+    int threads = 0;
+    bool force = false;
+    double checkpoint_minutes = 0;
+  };
   auto o = std::make_shared<Opts>();
   cmd->add_option("case", o->file, "Case file (TOML)")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set run.end_time=0.05 (repeatable)")->allow_extra_args(false);
   cmd->add_option("--threads", o->threads, "OpenMP threads (default: run.threads, else all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--out", o->out, "Output directory (default: output.dir, else runs/<case name>)");
   cmd->add_flag("--force", o->force, "Run a setup outside the known stable range");
+  cmd->add_option("--restart", o->restart, "Continue the run whose output directory DIR holds checkpoint.ppck, appending to its series")
+      ->type_name("DIR");
+  cmd->add_option("--checkpoint-every", o->checkpoint_minutes, "Also write a checkpoint every M wall-clock minutes")
+      ->type_name("M")->check(CLI::PositiveNumber);
   cmd->footer("Examples:\n  proppant run cases/quickstart.toml\n"
               "  proppant run cases/case2_t.toml --set run.end_time=0.05 --set particles.enabled=false --out runs/smoke");
   cmd->callback([o] {
     Scene s = load_scene(o->file, o->sets);
     if (!o->out.empty()) s.output.dir = o->out;
+    if (!o->restart.empty()) {
+      if (!o->out.empty() && o->out != o->restart)
+        throw InputError("--restart " + o->restart + " continues in its own directory; drop --out " + o->out);
+      s.output.dir = o->restart;
+      if (!std::filesystem::is_regular_file(checkpoint::checkpoint_path(o->restart)))
+        throw InputError("--restart " + o->restart + ": no checkpoint there (" + checkpoint::checkpoint_path(o->restart) +
+                         "; a run writes one with run.checkpoint_interval or --checkpoint-every)");
+    }
     const int threads = o->threads ? o->threads : s.run.threads;
     if (threads > 0) omp_set_num_threads(threads);
     Setup st = make_setup(s);
     print_setup(std::cout, s, st);
+    if (!st.impossible.empty()) {
+      std::cerr << "error: " << o->file << ": " << st.impossible.front() << "\n";
+      throw ExitRequest{2};
+    }
     if (!st.refusals.empty() && !o->force) {
       std::cerr << "error: " << o->file << ": setup outside the stable range (see REFUSED above; --force to run anyway)\n";
       throw ExitRequest{2};
@@ -44,17 +67,50 @@ void add_run_command(CLI::App& app) {
     std::error_code ec;
     fs::create_directories(s.output.dir, ec);
     if (ec) throw InputError(s.output.dir + ": cannot create the output directory (" + ec.message() + ")");
-    if (s.output.geometry) geom::write_label_vti((fs::path(s.output.dir) / "geometry.vti").string(), s.grid);
+    if (s.output.geometry && o->restart.empty()) geom::write_label_vti((fs::path(s.output.dir) / "geometry.vti").string(), s.grid);
     std::cout << "output          " << s.output.dir << "/ (geometry.vti, fluid.pvd, monitors.csv); "
               << omp_get_max_threads() << " thread(s)\n";
     Progress progress(s.run.end_time);
-    RunResult r = run_fluid(s, st.units, s.output.dir, progress);
+    RunControl ctl;
+    ctl.checkpoint_wall_s = o->checkpoint_minutes * 60;
+    ctl.restart = !o->restart.empty();
+    checkpoint::install_stop_handlers();
+    // Disk full, unwritable directory: every file is written under a temporary name and renamed,
+    // so what is there is complete; say which checkpoint is the last good one.
+    auto report_write_failure = [&](const std::exception& e) {
+      std::cerr << "\nerror: " << e.what() << "\n";
+      if (std::filesystem::is_regular_file(checkpoint::checkpoint_path(s.output.dir)))
+        std::cerr << "       the last complete checkpoint is " << checkpoint::checkpoint_path(s.output.dir)
+                  << "; free space and resume with: proppant run " << o->file << " --restart " << s.output.dir << "\n";
+      throw ExitRequest{5};
+    };
+    RunResult r;
+    try {
+      r = run_fluid(s, st.units, s.output.dir, progress, ctl);
+    } catch (const checkpoint::WriteError& e) {
+      report_write_failure(e);
+    } catch (const checkpoint::CheckpointError& e) {
+      throw InputError(e.what());
+    } catch (const std::exception& e) {
+      report_write_failure(e);
+    }
+    if (r.restart_step) std::cout << "restarted       from step " << r.restart_step << " (" << checkpoint::checkpoint_path(s.output.dir) << ")\n";
+    if (r.stop_signal) {
+      std::cerr << "\nstopped by " << (r.stop_signal == SIGINT ? "SIGINT" : r.stop_signal == SIGTERM ? "SIGTERM" : "a signal")
+                << " after step " << r.steps << " (t = " << r.sim_time << " s); checkpoint and outputs written to "
+                << s.output.dir << "\n       resume with: proppant run " << o->file << " --restart " << s.output.dir;
+      for (const auto& set : o->sets) std::cerr << " --set " << set;
+      std::cerr << "\n";
+      throw ExitRequest{checkpoint::kExitInterrupted};
+    }
     if (r.diverged) {
       std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
                 << "       output written so far is valid (" << r.outputs << " fluid files in " << s.output.dir << ")\n";
+      if (r.checkpoint_time >= 0 || ctl.restart)
+        std::cerr << "       the last good state is the checkpoint " << checkpoint::checkpoint_path(s.output.dir) << "\n";
       throw ExitRequest{3};
     }
-    const double mlups = double(st.fluid_cells) * double(r.steps) / r.wall_s / 1e6;
+    const double mlups = double(st.fluid_cells) * double(r.steps - r.restart_step) / r.wall_s / 1e6;
     std::printf("done            %lld steps, %.4g s simulated in %.1f s wall (%.1f MLUPS); %d fluid outputs\n",
                 r.steps, r.sim_time, r.wall_s, mlups, r.outputs);
   });

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <unistd.h>
 #include <ostream>
 
 #include "coupling/dem_materials.hpp"
@@ -67,7 +69,8 @@ Setup make_setup(const Scene& s) {
   // Two population sets of 19 plus 8 numbers per fluid cell (issue 3's memory rule), doubles.
   const double word = s.lattice.precision == "single" ? 4 : 8;
   st.lbm_bytes = double(st.fluid_cells) * (2 * 19 + 8) * word + double(st.grid_cells);
-  st.lbm_steps = std::llround(std::ceil(s.run.end_time / U.dt()));
+  const double steps_d = std::ceil(s.run.end_time / U.dt());
+  st.lbm_steps = steps_d < 9e18 ? std::llround(steps_d) : std::numeric_limits<long long>::max();
 
   st.wall_shear_rate = slot_wall_shear_rate(std::max(v_in, 1e-12), st.aperture, n);
   st.mu_groups = F.power_law ? power_law_viscosity(F.consistency, n, st.wall_shear_rate, F.mu_min, F.mu_max)
@@ -120,6 +123,28 @@ Setup make_setup(const Scene& s) {
     drop(st.groups_mu_min);
   }
 
+  // Cost. Update rates on 2 cores from docs/verification_lbm.md (BGK ~150 MLUPS, the others ~70).
+  st.lbm_updates_per_s = (s.lattice.collision == "bgk" ? 150e6 : 70e6);
+  st.wall_estimate_s = steps_d * double(st.fluid_cells) / st.lbm_updates_per_s;
+  st.machine_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  const double need = st.lbm_bytes + st.dem_bytes;
+  if (need > 0.8 * st.machine_bytes)
+    st.impossible.push_back("the run needs about " + fmt("%.3g", need / 1073741824.0) + " GiB (LBM " +
+                            fmt("%.3g", st.lbm_bytes / 1073741824.0) + " GiB, DEM " + fmt("%.3g", st.dem_bytes / 1073741824.0) +
+                            " GiB at 1 KiB per particle), this machine has " + fmt("%.3g", st.machine_bytes / 1073741824.0) +
+                            " GiB: use a larger voxel_size, fewer particles (rate, end_time) or coarse_graining");
+  if (!(steps_d < 9e18))
+    st.impossible.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) +
+                            " LBM steps of " + fmt("%.3g", U.dt()) + " s, more than a 64-bit step counter holds");
+  else if (st.wall_estimate_s > 3.15e7)
+    st.refusals.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) + " LBM steps, about " +
+                          fmt("%.3g", st.wall_estimate_s / 3.15e7) + " years of wall time at " +
+                          fmt("%.3g", st.lbm_updates_per_s / 1e6) + " MLUPS: shorten run.end_time");
+  if (P.enabled && !P.sizes.empty() && st.max_diameter * P.coarse_graining >= st.aperture)
+    st.refusals.push_back("the largest particle (" + fmt("%.4g", st.max_diameter * P.coarse_graining * 1e3) +
+                          " mm" + (P.coarse_graining > 1 ? " as a coarse-grained parcel" : "") +
+                          ") does not fit the aperture e = " + fmt("%.4g", st.aperture * 1e3) +
+                          " mm: no particle can enter the fracture; use smaller particles or a wider fracture");
   const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky);
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
     st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
@@ -183,9 +208,13 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
   for (std::size_t i = 0; i < st.groups.size(); ++i)
     line("  %-12s %12.5g  [%12.5g]  %s", st.groups[i].name.c_str(), st.groups[i].value, st.groups_mu_min[i].value,
          st.groups[i].definition.c_str());
+  line("cost            ~%.3g h wall at ~%.0f MLUPS (%lld steps x %zu cells); memory %.3g GiB of %.3g GiB", st.wall_estimate_s / 3600,
+       st.lbm_updates_per_s / 1e6, st.lbm_steps, st.fluid_cells, (st.lbm_bytes + st.dem_bytes) / 1073741824.0,
+       st.machine_bytes / 1073741824.0);
   for (const auto& n : s.notes) line("note            %s", n.c_str());
   if (st.refusals.empty()) line("stability       within the stable range of the %s operator", s.lattice.collision.c_str());
   for (const auto& r : st.refusals) line("REFUSED         %s", r.c_str());
+  for (const auto& r : st.impossible) line("REFUSED         %s (--force does not override this)", r.c_str());
 }
 
 }  // namespace proppant::app

@@ -43,6 +43,11 @@ struct Setup {
   std::vector<Group> groups_mu_min;   // at mu_min (the thesis's convention)
   long long lbm_steps = 0;
   std::vector<std::string> refusals;  // why the setup is outside the stable range
+  // What it would cost (docs/robustness.md): wall time at a typical update rate, memory against
+  // this machine's. `impossible` refusals (more memory than the machine has, more steps than a
+  // 64-bit counter) hold even with --force.
+  double lbm_updates_per_s = 0, wall_estimate_s = 0, machine_bytes = 0;
+  std::vector<std::string> impossible;
 };
 
 Setup make_setup(const Scene& s);

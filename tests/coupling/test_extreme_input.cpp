@@ -1,0 +1,67 @@
+// Extreme but valid input (docs/robustness.md): each is refused by `proppant check` with what it
+// would cost, or runs; never a crash, an internal error or an out-of-memory kill.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "run_cli.hpp"
+
+namespace {
+
+const std::string kSmall = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
+
+bool clean(const CliResult& r) {
+  return (r.code == 0 || r.code == 2 || r.code == 3) && r.out.find("internal error") == std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("a geometry of one fluid voxel is checked and runs") {
+  const auto dir = std::filesystem::temp_directory_path() / ("proppant_extreme_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "one_voxel.toml").string();
+  std::ofstream(path) << "[geometry]\nvoxel_size = 1e-3\n[[geometry.box]]\nname = \"v\"\nmin = [0.0, 0.0, 0.0]\n"
+                         "max = [1e-3, 1e-3, 1e-3]\n[[boundaries.inlet]]\nbox = \"v\"\nface = \"x-\"\nvelocity = 0.01\n"
+                         "[[boundaries.outlet]]\nbox = \"v\"\nface = \"x+\"\n[fluid]\nrheology = \"newtonian\"\n"
+                         "viscosity = 0.05\n[lattice]\ndt = 1e-3\n[run]\nend_time = 0.05\n";
+  auto c = run_cli("check " + path);
+  CHECK_MESSAGE(clean(c), c.out);
+  CHECK(c.out.find("1 fluid cells") != std::string::npos);
+  auto r = run_cli("run " + path + " --out " + (dir / "out").string());
+  CHECK_MESSAGE(r.code == 0, r.out);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a fracture thinner than a particle is refused: no particle fits") {
+  auto r = run_cli("check " + kSmall + " --set particles.diameter=5e-3");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("does not fit the aperture e = 4 mm") != std::string::npos);
+}
+
+TEST_CASE("a billion requested particles is refused with the memory it would take, even with --force") {
+  for (const std::string force : {"", " --force"}) {
+    auto r = run_cli("check " + kSmall + " --set particles.rate=1e9 --set run.end_time=1" + force);
+    CHECK(r.code == 2);
+    CHECK(r.out.find("the run needs about") != std::string::npos);
+    CHECK(r.out.find("GiB") != std::string::npos);
+    CHECK(r.out.find("--force does not override this") != std::string::npos);
+  }
+}
+
+TEST_CASE("an end time of 1e9 s is refused with its step count and wall time") {
+  auto r = run_cli("check " + kSmall + " --set run.end_time=1e9");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("years of wall time") != std::string::npos);
+  CHECK(r.out.find("cost            ") != std::string::npos);
+}
+
+TEST_CASE("a voxel size that would make a grid larger than the limit is refused before allocating") {
+  auto r = run_cli("check " + kSmall + " --set geometry.voxel_size=1e-6");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("voxels") != std::string::npos);
+  CHECK(r.out.find("use a larger voxel size") != std::string::npos);
+  auto far = run_cli("check " + kSmall + " --set geometry.voxel_size=1e-9");
+  CHECK(clean(far));
+  CHECK(far.code == 2);
+}

@@ -1,0 +1,24 @@
+# libFuzzer targets (docs/robustness.md): built only with -DPROPPANT_FUZZ=ON and clang
+# (tools/fuzz.sh). Each target compiles just the readers it attacks, instrumented for coverage
+# and AddressSanitizer + UndefinedBehaviorSanitizer; the solvers are not needed.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "PROPPANT_FUZZ needs clang (libFuzzer): CXX=clang++ cmake -DPROPPANT_FUZZ=ON ...")
+endif()
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(tomlplusplus REQUIRED)
+set(src ${PROJECT_SOURCE_DIR})
+add_library(proppant_fuzz_readers STATIC
+  ${src}/coupling/app/case_loader.cpp ${src}/coupling/app/toml_reader.cpp
+  ${src}/coupling/geometry.cpp ${src}/coupling/vtk_io.cpp ${src}/dem/size_distribution.cpp
+  ${src}/coupling/checkpoint/checkpoint_file.cpp)
+target_include_directories(proppant_fuzz_readers PUBLIC ${src})
+target_compile_options(proppant_fuzz_readers PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1)
+target_link_options(proppant_fuzz_readers PUBLIC -fsanitize=address,undefined)
+target_link_libraries(proppant_fuzz_readers PUBLIC tomlplusplus::tomlplusplus
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+foreach(t case_loader vti raw checkpoint)
+  add_executable(fuzz_${t} fuzz_${t}.cpp fuzz_entry.cpp)
+  target_link_libraries(fuzz_${t} PRIVATE proppant_fuzz_readers)
+  target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endforeach()

@@ -1,0 +1,7 @@
+// libFuzzer target: see fuzz_entry.hpp for what the bytes mean; tools/fuzz.sh runs it.
+#include "fuzz_entry.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  proppant::fuzz::raw(data, size);
+  return 0;
+}
