@@ -59,6 +59,7 @@ class Random {
   double uniform() { return static_cast<double>(eng_() >> 11) * 0x1.0p-53; }
 
  private:
+  friend struct StateAccess;  // dem/checkpoint.cpp
   std::mt19937_64 eng_;
 };
 
@@ -82,6 +83,7 @@ class Inserter {
   double owed() const { return owed_; }  // particles due but not yet placed
 
  private:
+  friend struct StateAccess;  // dem/checkpoint.cpp
   InsertionPatch patch_;
   Random rng_;
   double period_ = 0, next_ = 0, last_ = 0, owed_ = 0;

@@ -96,6 +96,7 @@ class DemSystem {
   void refresh();
 
  private:
+  friend struct StateAccess;  // dem/checkpoint.cpp: saves and restores every member below
   // Per-chunk results of the phases, read by the other threads after a barrier.
   struct alignas(64) RangeSlot {
     double max_d2 = 0;                    // largest squared displacement since the rebuild
