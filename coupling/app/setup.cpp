@@ -136,9 +136,9 @@ Setup make_setup(const Scene& s) {
   if (!(steps_d < 9e18))
     st.impossible.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) +
                             " LBM steps of " + fmt("%.3g", U.dt()) + " s, more than a 64-bit step counter holds");
-  else if (st.wall_estimate_s > 3.15e7)
+  else if (st.wall_estimate_s > 30 * 86400.0)  // a month of the fluid alone: more likely a unit slip than a plan
     st.refusals.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) + " LBM steps, about " +
-                          fmt("%.3g", st.wall_estimate_s / 3.15e7) + " years of wall time at " +
+                          fmt("%.3g", st.wall_estimate_s / 86400) + " days of wall time for the fluid alone at " +
                           fmt("%.3g", st.lbm_updates_per_s / 1e6) + " MLUPS: shorten run.end_time");
   if (P.enabled && !P.sizes.empty() && st.max_diameter * P.coarse_graining >= st.aperture)
     st.refusals.push_back("the largest particle (" + fmt("%.4g", st.max_diameter * P.coarse_graining * 1e3) +

@@ -50,10 +50,20 @@ TEST_CASE("a billion requested particles is refused with the memory it would tak
 }
 
 TEST_CASE("an end time of 1e9 s is refused with its step count and wall time") {
-  auto r = run_cli("check " + kSmall + " --set run.end_time=1e9");
+  // Fluid alone: 1.4e12 steps of 800 cells, about 190 days.
+  auto r = run_cli("check " + kSmall + " --set run.end_time=1e9 --set particles.enabled=false");
   CHECK(r.code == 2);
-  CHECK(r.out.find("years of wall time") != std::string::npos);
-  CHECK(r.out.find("cost            ") != std::string::npos);
+  CHECK(r.out.find("1.42e+12 LBM steps") != std::string::npos);
+  CHECK(r.out.find("days of wall time") != std::string::npos);
+  CHECK(r.out.find("cost            ~4.5") != std::string::npos);
+  // With the particles: their memory (rate x end_time parcels) is beyond any machine.
+  r = run_cli("check " + kSmall + " --set run.end_time=1e9 --force");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("GiB at 1 KiB per particle") != std::string::npos);
+  // Beyond a 64-bit step counter.
+  r = run_cli("check " + kSmall + " --set run.end_time=1e12 --set lattice.dt=1e-9 --set particles.enabled=false --force");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("more than a 64-bit step counter holds") != std::string::npos);
 }
 
 TEST_CASE("a voxel size that would make a grid larger than the limit is refused before allocating") {
