@@ -110,3 +110,28 @@ TEST_CASE("a full disk (file-size limit) stops the run with a clear error and th
   CHECK(proppant::checkpoint::Reader::read(dir + "/checkpoint.ppck").header().step == 30);
   CHECK_FALSE(fs::exists(dir + "/checkpoint.ppck.tmp"));
 }
+
+TEST_CASE("a run killed outright (SIGKILL, as a power cut) resumes from its last wall-clock checkpoint") {
+  const std::string dir = out_dir("kill");
+  const pid_t pid = start_cli("run " + kCase + " --out " + dir + " --checkpoint-every 0.005" +
+                              " --set run.end_time=1000 --set run.output_interval=1000 --set run.checkpoint_interval=0",
+                              dir + ".log");
+  for (int i = 0; i < 600 && !fs::exists(dir + "/checkpoint.ppck"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  ::kill(pid, SIGKILL);
+  CHECK(wait_cli(pid) == -SIGKILL);
+  const long long n = proppant::checkpoint::Reader::read(dir + "/checkpoint.ppck").header().step;
+  CHECK(n > 0);
+  char end[32];
+  std::snprintf(end, sizeof end, "%.17g", double(n + 10) * 1e-3);
+  const std::string sets = std::string(" --set run.end_time=") + end + " --set run.output_interval=1000 --set run.checkpoint_interval=0";
+  auto r = run_cli("run " + kCase + " --restart " + dir + sets);
+  REQUIRE_MESSAGE(r.code == 0, r.out);
+  const std::string straight = out_dir("kill_straight");
+  REQUIRE(run_cli("run " + kCase + " --out " + straight + sets).code == 0);
+  // Rows the killed run wrote after its checkpoint were dropped: the table equals the straight one.
+  CHECK(slurp(dir + "/monitors.csv") == slurp(straight + "/monitors.csv"));
+  const auto a = proppant::io::read_vti(dir + "/fluid_000001.vti"), b = proppant::io::read_vti(straight + "/fluid_000001.vti");
+  REQUIRE(a.cell_fields.size() == b.cell_fields.size());
+  for (std::size_t k = 0; k < a.cell_fields.size(); ++k) CHECK(a.cell_fields[k].values == b.cell_fields[k].values);
+}
