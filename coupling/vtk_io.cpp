@@ -9,6 +9,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkCellArray.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
@@ -85,6 +87,56 @@ void write_with(Writer* w, const std::string& path) {
   finish_atomic(tmp, path);
 }
 
+// VTK 9.1's XML reader dereferences a null pointer when an inline ASCII DataArray holds fewer
+// values than its piece's extent needs (found by tests/fuzz/fuzz_vti: a label file cut short
+// crashed `proppant check`). The values are counted here first, with VTK's own XML parser.
+void check_ascii_arrays(const std::string& path) {
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse()) throw std::runtime_error(path + ": not well-formed XML");
+  vtkXMLDataElement* root = parser->GetRootElement();
+  vtkXMLDataElement* img = root ? root->FindNestedElementWithName("ImageData") : nullptr;
+  if (!img) return;  // VTK refuses it with its own message
+  // The parser keeps no inline array text, only where each element starts.
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
+    vtkXMLDataElement* piece = img->GetNestedElement(pc);
+    if (!piece->GetName() || std::strcmp(piece->GetName(), "Piece") != 0) continue;
+    int e[6];
+    if (piece->GetVectorAttribute("Extent", 6, e) != 6) continue;
+    double points = 1, cells = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double d = double(e[2 * a + 1]) - double(e[2 * a]) + 1;
+      points *= d;
+      cells *= std::max(d - 1, 1.0);
+    }
+    for (int k = 0; k < piece->GetNumberOfNestedElements(); ++k) {
+      vtkXMLDataElement* group = piece->GetNestedElement(k);
+      const char* gname = group->GetName();
+      if (!gname || (std::strcmp(gname, "CellData") != 0 && std::strcmp(gname, "PointData") != 0)) continue;
+      const double tuples = std::strcmp(gname, "CellData") == 0 ? cells : points;
+      for (int m = 0; m < group->GetNumberOfNestedElements(); ++m) {
+        vtkXMLDataElement* arr = group->GetNestedElement(m);
+        const char* format = arr->GetAttribute("format");
+        if (!format || std::strcmp(format, "ascii") != 0) continue;
+        int comps = 1;
+        arr->GetScalarAttribute("NumberOfComponents", comps);
+        std::size_t values = 0;
+        const auto at = static_cast<std::size_t>(std::max<vtkTypeInt64>(arr->GetXMLByteIndex(), 0));
+        const std::size_t open = std::min(text.find('>', std::min(at, text.size())), text.size());
+        const std::size_t close = std::min(text.find('<', open), text.size());
+        std::istringstream data(text.substr(std::min(open + 1, close), close - std::min(open + 1, close)));
+        for (std::string tok; data >> tok;) ++values;
+        const char* name = arr->GetAttribute("Name");
+        if (double(values) < tuples * std::max(comps, 1))
+          throw std::runtime_error(path + ": " + gname + " array '" + (name ? name : "") + "' has " + std::to_string(values) +
+                                   " values, the piece's extent needs " + std::to_string(static_cast<long long>(tuples * std::max(comps, 1))));
+      }
+    }
+  }
+}
+
 void require_readable(const std::string& path) {
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
 }
@@ -131,6 +183,7 @@ ImageRead read_vti(const std::string& path) {
   require_readable(path);
   vtkNew<vtkXMLImageDataReader> r;
   if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML image data (.vti) file");
+  check_ascii_arrays(path);
   r->SetFileName(path.c_str());
   r->Update();
   vtkImageData* img = r->GetOutput();
