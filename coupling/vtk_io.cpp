@@ -16,13 +16,18 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <cerrno>
 
 namespace fs = std::filesystem;
 
@@ -103,8 +108,10 @@ void check_ascii_arrays(const std::string& path) {
   for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
     vtkXMLDataElement* piece = img->GetNestedElement(pc);
     if (!piece->GetName() || std::strcmp(piece->GetName(), "Piece") != 0) continue;
-    int e[6];
+    int e[6], w[6];
     if (piece->GetVectorAttribute("Extent", 6, e) != 6) continue;
+    if (img->GetVectorAttribute("WholeExtent", 6, w) == 6 && !std::equal(e, e + 6, w))
+      throw std::runtime_error(path + ": the piece's Extent differs from the WholeExtent (only single-piece files are read)");
     double points = 1, cells = 1;
     for (int a = 0; a < 3; ++a) {
       const double d = double(e[2 * a + 1]) - double(e[2 * a]) + 1;
@@ -127,7 +134,14 @@ void check_ascii_arrays(const std::string& path) {
         const std::size_t open = std::min(text.find('>', std::min(at, text.size())), text.size());
         const std::size_t close = std::min(text.find('<', open), text.size());
         std::istringstream data(text.substr(std::min(open + 1, close), close - std::min(open + 1, close)));
-        for (std::string tok; data >> tok;) ++values;
+        for (std::string tok; data >> tok;) {
+          char* end = nullptr;
+          std::strtod(tok.c_str(), &end);
+          if (end != tok.c_str() + tok.size())
+            throw std::runtime_error(path + ": " + gname + " array '" + (arr->GetAttribute("Name") ? arr->GetAttribute("Name") : "") +
+                                     "': value " + std::to_string(values + 1) + " is '" + tok.substr(0, 20) + "', not a number");
+          ++values;
+        }
         const char* name = arr->GetAttribute("Name");
         if (double(values) < tuples * std::max(comps, 1))
           throw std::runtime_error(path + ": " + gname + " array '" + (name ? name : "") + "' has " + std::to_string(values) +
@@ -135,6 +149,33 @@ void check_ascii_arrays(const std::string& path) {
       }
     }
   }
+}
+
+// The same reader also crashes formatting its error message when an array cannot be read for other
+// reasons (a DataArray without a format attribute: a null attribute string is streamed; found by
+// the fuzzer after the check above). The file is therefore read once in a child process first: if
+// VTK crashes or fails there, the parent reports a malformed file instead of crashing. Runs at
+// load time, before any solver thread exists.
+void probe_in_child(const std::string& path) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return;  // cannot fork: read directly
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2);
+    // VTK's messages stay on: formatting some of them is where it crashes.
+    vtkNew<vtkXMLImageDataReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    ::_exit(r->GetErrorCode() == 0 && r->GetOutput() ? 0 : 3);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  // Exit 3: VTK reported an error (reading it again here can crash, as above); a signal: it crashed.
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(path + ": malformed .vti: VTK's reader " +
+                             std::string(WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "could not read it" : "crashed on it") +
+                             "; check that every DataArray has type, Name and format attributes and as many values as the extent needs");
 }
 
 void require_readable(const std::string& path) {
@@ -184,6 +225,7 @@ ImageRead read_vti(const std::string& path) {
   vtkNew<vtkXMLImageDataReader> r;
   if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML image data (.vti) file");
   check_ascii_arrays(path);
+  probe_in_child(path);
   r->SetFileName(path.c_str());
   r->Update();
   vtkImageData* img = r->GetOutput();
