@@ -3,7 +3,7 @@
 file(GLOB PROPPANT_COUPLING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/drag/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/exchange/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/driver/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/monitors/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint/*.cpp)
 add_library(proppant_coupling STATIC ${PROPPANT_COUPLING_SOURCES})
 target_include_directories(proppant_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proppant_coupling PUBLIC proppant_lbm proppant_dem

@@ -9,16 +9,25 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkCellArray.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <cerrno>
 
 namespace fs = std::filesystem;
 
@@ -83,6 +92,92 @@ void write_with(Writer* w, const std::string& path) {
   finish_atomic(tmp, path);
 }
 
+// VTK 9.1's XML reader dereferences a null pointer when an inline ASCII DataArray holds fewer
+// values than its piece's extent needs (found by tests/fuzz/fuzz_vti: a label file cut short
+// crashed `proppant check`). The values are counted here first, with VTK's own XML parser.
+void check_ascii_arrays(const std::string& path) {
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(path.c_str());
+  if (!parser->Parse()) throw std::runtime_error(path + ": not well-formed XML");
+  vtkXMLDataElement* root = parser->GetRootElement();
+  vtkXMLDataElement* img = root ? root->FindNestedElementWithName("ImageData") : nullptr;
+  if (!img) return;  // VTK refuses it with its own message
+  // The parser keeps no inline array text, only where each element starts.
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
+    vtkXMLDataElement* piece = img->GetNestedElement(pc);
+    if (!piece->GetName() || std::strcmp(piece->GetName(), "Piece") != 0) continue;
+    int e[6], w[6];
+    if (piece->GetVectorAttribute("Extent", 6, e) != 6) continue;
+    if (img->GetVectorAttribute("WholeExtent", 6, w) == 6 && !std::equal(e, e + 6, w))
+      throw std::runtime_error(path + ": the piece's Extent differs from the WholeExtent (only single-piece files are read)");
+    double points = 1, cells = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double d = double(e[2 * a + 1]) - double(e[2 * a]) + 1;
+      points *= d;
+      cells *= std::max(d - 1, 1.0);
+    }
+    for (int k = 0; k < piece->GetNumberOfNestedElements(); ++k) {
+      vtkXMLDataElement* group = piece->GetNestedElement(k);
+      const char* gname = group->GetName();
+      if (!gname || (std::strcmp(gname, "CellData") != 0 && std::strcmp(gname, "PointData") != 0)) continue;
+      const double tuples = std::strcmp(gname, "CellData") == 0 ? cells : points;
+      for (int m = 0; m < group->GetNumberOfNestedElements(); ++m) {
+        vtkXMLDataElement* arr = group->GetNestedElement(m);
+        const char* format = arr->GetAttribute("format");
+        if (!format || std::strcmp(format, "ascii") != 0) continue;
+        int comps = 1;
+        arr->GetScalarAttribute("NumberOfComponents", comps);
+        std::size_t values = 0;
+        const auto at = static_cast<std::size_t>(std::max<vtkTypeInt64>(arr->GetXMLByteIndex(), 0));
+        const std::size_t open = std::min(text.find('>', std::min(at, text.size())), text.size());
+        const std::size_t close = std::min(text.find('<', open), text.size());
+        std::istringstream data(text.substr(std::min(open + 1, close), close - std::min(open + 1, close)));
+        for (std::string tok; data >> tok;) {
+          char* end = nullptr;
+          std::strtod(tok.c_str(), &end);
+          if (end != tok.c_str() + tok.size())
+            throw std::runtime_error(path + ": " + gname + " array '" + (arr->GetAttribute("Name") ? arr->GetAttribute("Name") : "") +
+                                     "': value " + std::to_string(values + 1) + " is '" + tok.substr(0, 20) + "', not a number");
+          ++values;
+        }
+        const char* name = arr->GetAttribute("Name");
+        if (double(values) < tuples * std::max(comps, 1))
+          throw std::runtime_error(path + ": " + gname + " array '" + (name ? name : "") + "' has " + std::to_string(values) +
+                                   " values, the piece's extent needs " + std::to_string(static_cast<long long>(tuples * std::max(comps, 1))));
+      }
+    }
+  }
+}
+
+// The same reader also crashes formatting its error message when an array cannot be read for other
+// reasons (a DataArray without a format attribute: a null attribute string is streamed; found by
+// the fuzzer after the check above). The file is therefore read once in a child process first: if
+// VTK crashes or fails there, the parent reports a malformed file instead of crashing. Runs at
+// load time, before any solver thread exists.
+void probe_in_child(const std::string& path) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return;  // cannot fork: read directly
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) ::dup2(null, 2);
+    // VTK's messages stay on: formatting some of them is where it crashes.
+    vtkNew<vtkXMLImageDataReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    ::_exit(r->GetErrorCode() == 0 && r->GetOutput() ? 0 : 3);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  // Exit 3: VTK reported an error (reading it again here can crash, as above); a signal: it crashed.
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(path + ": malformed .vti: VTK's reader " +
+                             std::string(WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "could not read it" : "crashed on it") +
+                             "; check that every DataArray has type, Name and format attributes and as many values as the extent needs");
+}
+
 void require_readable(const std::string& path) {
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
 }
@@ -129,6 +224,8 @@ ImageRead read_vti(const std::string& path) {
   require_readable(path);
   vtkNew<vtkXMLImageDataReader> r;
   if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML image data (.vti) file");
+  check_ascii_arrays(path);
+  probe_in_child(path);
   r->SetFileName(path.c_str());
   r->Update();
   vtkImageData* img = r->GetOutput();
@@ -138,6 +235,12 @@ ImageRead read_vti(const std::string& path) {
   img->GetDimensions(dims);
   img->GetSpacing(sp);
   img->GetOrigin(org);
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(sp[a]) || !(sp[a] > 0) || !std::isfinite(org[a]))
+      throw std::runtime_error(path + ": spacing and origin must be finite and the spacing positive");
+  if (std::abs(sp[1] - sp[0]) > 1e-9 * sp[0] || std::abs(sp[2] - sp[0]) > 1e-9 * sp[0])
+    throw std::runtime_error(path + ": voxels must be cubes (spacing " + std::to_string(sp[0]) + " " +
+                             std::to_string(sp[1]) + " " + std::to_string(sp[2]) + ")");
   ImageRead out;
   out.dx = sp[0];
   out.origin = {org[0], org[1], org[2]};
@@ -172,9 +275,14 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   const std::string tmp = temp_name(path);
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
     f << text;
-    if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
+    if (!f.flush()) {
+      const std::string why = std::strerror(errno);
+      f.close();
+      fs::remove(tmp);
+      throw std::runtime_error("cannot write " + tmp + ": " + why);
+    }
   }
   finish_atomic(tmp, path);
 }
@@ -188,6 +296,22 @@ void PvdSeries::add(double time, const std::string& file, int part) {
   std::string rel = fs::absolute(file).lexically_relative(base).string();
   if (rel.empty()) rel = file;
   entries_.push_back({time, part, rel});
+  write();
+}
+
+std::vector<std::pair<double, std::string>> PvdSeries::entries() const {
+  std::vector<std::pair<double, std::string>> out;
+  for (const auto& e : entries_) out.emplace_back(e.time, e.file);
+  return out;
+}
+
+void PvdSeries::restore(const std::vector<std::pair<double, std::string>>& entries) {
+  entries_.clear();
+  for (const auto& [t, f] : entries) entries_.push_back({t, 0, f});
+  write();
+}
+
+void PvdSeries::write() const {
   std::ostringstream s;
   s.precision(12);
   s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";

@@ -49,8 +49,14 @@ class PvdSeries {
   // part 0 and the particle .vtp as part 1; ParaView opens them as one multiblock series).
   void add(double time, const std::string& file, int part = 0);
   const std::string& path() const { return path_; }
+  // For checkpoints of fluid-only runs (one part per time step): the entries so far (file
+  // relative to the .pvd), and a series restored from them as part 0 (rewrites the .pvd so it
+  // lists exactly these).
+  std::vector<std::pair<double, std::string>> entries() const;
+  void restore(const std::vector<std::pair<double, std::string>>& entries);
 
  private:
+  void write() const;
   std::string path_;
   struct Entry { double time; int part; std::string file; };
   std::vector<Entry> entries_;
