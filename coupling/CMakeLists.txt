@@ -8,5 +8,7 @@ add_library(proppant_coupling STATIC ${PROPPANT_COUPLING_SOURCES})
 target_include_directories(proppant_coupling PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proppant_coupling PUBLIC proppant_lbm proppant_dem
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOLegacy VTK::FiltersCore VTK::FiltersGeneral)
+# The checkpoint header records the program version (a checkpoint of another version is refused).
+target_compile_definitions(proppant_coupling PUBLIC PROPPANT_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(app)

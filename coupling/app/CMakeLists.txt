@@ -9,5 +9,4 @@ target_compile_definitions(proppant_app PRIVATE PROPPANT_SOURCE_DIR="${PROJECT_S
 
 add_executable(proppant main.cpp)
 target_link_libraries(proppant PRIVATE proppant_app)
-target_compile_definitions(proppant PRIVATE PROPPANT_VERSION="${PROJECT_VERSION}")
 set_target_properties(proppant PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -36,7 +36,9 @@ TEST_CASE("a geometry of one fluid voxel is checked and runs") {
 TEST_CASE("a fracture thinner than a particle is refused: no particle fits") {
   auto r = run_cli("check " + kSmall + " --set particles.diameter=5e-3");
   CHECK(r.code == 2);
-  CHECK(r.out.find("does not fit the aperture e = 4 mm") != std::string::npos);
+  // The loader refuses it at the key that set it (coupling/app/case_loader.cpp: grains that fit).
+  CHECK(r.out.find("particles.diameter") != std::string::npos);
+  CHECK(r.out.find("does not fit the 4 mm aperture") != std::string::npos);
 }
 
 TEST_CASE("a billion requested particles is refused with the memory it would take, even with --force") {
