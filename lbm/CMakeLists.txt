@@ -9,10 +9,12 @@ target_link_libraries(proppant_lbm PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 # reads errno.
 file(GLOB PROPPANT_LBM_KERNELS ${CMAKE_CURRENT_SOURCE_DIR}/kernel_*.cpp)
 set(PROPPANT_KERNEL_OPTIONS -fno-math-errno)
-# In the sanitizer tree, UBSan's null-pointer checks on every load make up more than a third of
-# the kernels' compile time (288 instances); AddressSanitizer already reports any access through
-# a null or wild pointer in them, so only that one UBSan check is left out here.
+# In the sanitizer tree, two UBSan checks on every load and address computation make up about
+# half of the instrumented kernels' compile time (288 instances): null (a null access) and
+# pointer-overflow (address arithmetic wrapping). In these kernels either can only come from a bad
+# pointer or index, and AddressSanitizer reports the access itself, so only these two are left out
+# here; every other UBSan check and all of ASan stay on.
 if(PROPPANT_SANITIZE)
-  list(APPEND PROPPANT_KERNEL_OPTIONS -fno-sanitize=null)
+  list(APPEND PROPPANT_KERNEL_OPTIONS -fno-sanitize=null,pointer-overflow)
 endif()
 set_source_files_properties(${PROPPANT_LBM_KERNELS} PROPERTIES COMPILE_OPTIONS "${PROPPANT_KERNEL_OPTIONS}")
