@@ -14,6 +14,7 @@
 #include "verify/report.hpp"
 #include "coupling/geometry.hpp"
 #include "verify/lbm/slot_flow.hpp"
+#include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
 
 namespace proppant::app {
@@ -206,10 +207,8 @@ struct StabilityOpts {
 void run_stability(const StabilityOpts& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   std::vector<std::pair<std::string, lbm::Collision>> ops;
-  for (auto [name, c] : {std::pair{"bgk", lbm::Collision::BGK}, std::pair{"trt", lbm::Collision::TRT},
-                         std::pair{"regularized", lbm::Collision::Regularized},
-                         std::pair{"recursive_regularized", lbm::Collision::RecursiveRegularized}})
-    if (o.collision == "all" || o.collision == name) ops.emplace_back(name, c);
+  for (const auto& row : lbm::kCollisionTable)
+    if (o.collision == "all" || o.collision == row.name) ops.emplace_back(std::string(row.name), row.op);
   std::vector<BenchRecord> out;
   for (const auto& [name, c] : ops) {
     ThesisT t = thesis_t(o.velocity, c, o.u_lat, o.voxel);
@@ -328,8 +327,11 @@ void add_lbm_bench(CLI::App& bench) {
   st->add_option("--velocity", so->velocity, "Inlet velocity, m/s")->check(CLI::PositiveNumber);
   st->add_option("--time", so->time, "Physical time to simulate, s")->check(CLI::PositiveNumber);
   st->add_option("--u-lattice", so->u_lat, "Lattice inlet velocity (sets dt)")->check(CLI::Range(0.001, 0.3));
+  std::vector<std::string> collisions;
+  for (const auto& row : lbm::kCollisionTable) collisions.emplace_back(row.name);
+  collisions.emplace_back("all");
   st->add_option("--collision", so->collision, "bgk, trt, regularized, recursive_regularized or all")
-      ->check(CLI::IsMember({"bgk", "trt", "regularized", "recursive_regularized", "all"}));
+      ->check(CLI::IsMember(collisions));
   st->add_option("--outlet", so->outlet, "Pressure outlet: extrapolation (non-equilibrium, default) or abb (anti-bounce-back)")
       ->check(CLI::IsMember({"extrapolation", "abb"}));
   st->add_option("--ramp", so->ramp, "Ramp the inlet from rest over this many physical seconds")->check(CLI::NonNegativeNumber);

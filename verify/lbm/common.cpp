@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lbm/collision_table.hpp"
+
 namespace proppant::app::lbm_problems {
 
 const char* op_name(Collision c) {
-  return c == Collision::BGK ? "bgk" : c == Collision::TRT ? "trt" : c == Collision::Regularized ? "regularized" : "recursive_regularized";
+  return lbm::collision_name(c).data();  // the table's names are string literals
 }
 
 VerifyRecord rec(std::string problem, std::string setting, std::string metric, double v, double tol,
