@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <omp.h>
+#include <numbers>
 
 #include "verify/report.hpp"
 #include "coupling/geometry.hpp"
@@ -110,7 +111,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
   cfg.power_law = v.power_law;
   cfg.power_law_params = {0.01, 0.727, 1e-4, 1.0};
   auto s = std::make_unique<lbm::Solver<Real>>(g, cfg);
-  const double w = 2 * M_PI / edge, U = 0.05;
+  const double w = 2 * std::numbers::pi / edge, U = 0.05;
   s->initialize([&](int i, int j, int k, double& rho, lbm::Vec3& u) {
     rho = 1.0;
     u = {U * std::sin(w * i) * std::cos(w * j) * std::cos(w * k),
@@ -268,7 +269,7 @@ void run_stability(const StabilityOpts& o) {
       const std::int64_t n = std::min<std::int64_t>(o.check_every, steps - done);
       if (done < ramp_steps) {
         for (std::int64_t i = 0; i < n; ++i, ++done) {
-          set_inlet(0.5 - 0.5 * std::cos(M_PI * std::min(1.0, double(done + 1) / ramp_steps)));
+          set_inlet(0.5 - 0.5 * std::cos(std::numbers::pi * std::min(1.0, double(done + 1) / ramp_steps)));
           s.step();
         }
       } else {

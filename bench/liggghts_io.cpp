@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <numbers>
 
 #include "verify/dem/verification_pour.hpp"
 
@@ -20,7 +21,7 @@ void write_liggghts_data(const DemSystem& system, const SlotScene& s, const std:
     << " zlo zhi\n\nAtoms\n\n";
   for (std::size_t i = 0; i < pd.size(); ++i)
     f << pd.id[i] + 1 << " " << (pd.inv_mass[i] == 0 ? 3 : 1) << " " << 2 * pd.radius[i] << " "
-      << pd.mass[i] / (4.0 / 3.0 * 3.14159265358979323846 * std::pow(pd.radius[i], 3)) << " "
+      << pd.mass[i] / (4.0 / 3.0 * std::numbers::pi * std::pow(pd.radius[i], 3)) << " "
       << pd.pos[i].x << " " << pd.pos[i].y << " " << pd.pos[i].z << "\n";
   f << "\nVelocities\n\n";
   for (std::size_t i = 0; i < pd.size(); ++i)

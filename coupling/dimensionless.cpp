@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace proppant {
 
 std::vector<Group> dimensionless_groups(const FlowScales& s) {
-  const double pi = 3.14159265358979323846;
+  const double pi = std::numbers::pi;
   const double m = s.rho_s * pi * s.d * s.d * s.d / 6.0;
   return {
       {"Re_f", "rho_f v 2e / mu (fracture Reynolds)", s.rho_f * s.v * 2 * s.e / s.mu},

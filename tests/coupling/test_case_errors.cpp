@@ -10,6 +10,7 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include <numbers>
 
 #include "coupling/app/errors.hpp"
 #include "run_cli.hpp"
@@ -150,7 +151,7 @@ TEST_CASE("switching the rheology from the command line keeps the other model's 
 TEST_CASE("thesis loading 0.4 lb/gal at 0.33 m/s through 0.1 m x 8 mm gives the thesis's rate for d ~ 0.65 mm") {
   auto s = load_scene(std::string(PROPPANT_CASES_DIR) + "/case1_planar.toml");
   auto st = proppant::app::make_setup(s);
-  const double pi = 3.14159265358979323846;
+  const double pi = std::numbers::pi;
   const double mass = 2660 * pi / 6 * std::pow(0.65e-3, 3);
   CHECK(st.inlet_flow_rate == doctest::Approx(0.33 * 0.1 * 0.008));
   CHECK(st.particle_rate == doctest::Approx(0.4 * 119.83 * 0.33 * 0.1 * 0.008 / mass));

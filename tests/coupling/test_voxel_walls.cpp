@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "coupling/voxel_walls.hpp"
 #include "dem/system.hpp"
@@ -92,7 +93,7 @@ TEST_CASE("rounding the pillar's convex edge is smooth: one contact, constant di
     Vec3 x;
     if (s < 20) x = {9e-3 - s * 0.1e-3, 5.0e-3 - gap, 2.5e-3};
     else if (s <= 110) {
-      const double a = (s - 20) * M_PI / 180;
+      const double a = (s - 20) * std::numbers::pi / 180;
       x = {7e-3 - gap * std::sin(a), 5e-3 - gap * std::cos(a), 2.5e-3};
     } else x = {7e-3 - gap, 5e-3 + (s - 110) * 0.1e-3, 2.5e-3};
     const Probe p = probe(sys, x);

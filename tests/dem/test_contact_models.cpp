@@ -1,4 +1,5 @@
 #include <doctest/doctest.h>
+#include <numbers>
 
 #include "dem/contact_cohesion.hpp"
 #include "dem/contact_kernel.hpp"
@@ -55,7 +56,7 @@ TEST_CASE("EDEM rolling friction opposes the relative spin and never reverses it
 }
 
 TEST_CASE("SJKR cohesion attracts in proportion to the contact area, and only when enabled") {
-  CHECK(CohesionSjkr::force(1e4, 1e-4, 1e-6) == doctest::Approx(1e4 * M_PI * 1e-10));
+  CHECK(CohesionSjkr::force(1e4, 1e-4, 1e-6) == doctest::Approx(1e4 * std::numbers::pi * 1e-10));
   PairProperties pp = pair_properties(thesis_sand(), thesis_sand(), DampingModel::spec_beta);
   pp.cohesion = 1e6;
   Vec3 xi1{}, xi2{};

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "dem/material.hpp"
 #include "dem/timestep.hpp"
@@ -36,7 +37,7 @@ TEST_CASE("spec damping ratio: Hertz restitution from the dimensionless contact"
 }
 
 TEST_CASE("Hertz contact time and Rayleigh time of the thesis sand") {
-  const double r = 0.325e-3, m = 2660 * 4.0 / 3.0 * M_PI * r * r * r;
+  const double r = 0.325e-3, m = 2660 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const double es = 2.5e7 / 1.875;
   const double tc = hertz_contact_time(0.5 * m, 0.5 * r, es, 0.5);
   const double approx = 2.87 * std::pow(0.25 * m * m / (0.5 * r * es * es * 0.5), 0.2);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "lbm/d3q19.hpp"
 #include "lbm/solver.hpp"
@@ -220,7 +221,7 @@ TEST_CASE("solver: power-law viscosity follows the local shear rate") {
   cfg.power_law = true;
   cfg.power_law_params = {0.02, 0.6, 1e-3, 0.5};
   Solver<double> s(g, cfg);
-  s.initialize([](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {0.01 * std::sin(2 * M_PI * j / 32), 0, 0}; });
+  s.initialize([](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {0.01 * std::sin(2 * std::numbers::pi * j / 32), 0, 0}; });
   s.run(20);
   int checked = 0;
   for (int j = 0; j < 32; ++j) {

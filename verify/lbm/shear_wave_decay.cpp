@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace proppant::app::lbm_problems {
 
@@ -15,7 +16,7 @@ double shear_wave_nu(int N, double tau, Collision c) {
   cfg.collision = c;
   cfg.tau = tau;
   lbm::Solver<double> s(g, cfg);
-  const double kw = 2 * M_PI / N, U = 1e-3;
+  const double kw = 2 * std::numbers::pi / N, U = 1e-3;
   s.initialize([&](int, int j, int, double& rho, lbm::Vec3& u) { rho = 1; u = {U * std::sin(kw * (j + 0.0)), 0, 0}; });
   auto amp = [&] {
     double a = 0;
