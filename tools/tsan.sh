@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # ThreadSanitizer run of the DEM tests with an OpenMP runtime TSan understands:
-#   tools/tsan.sh            # dem/ + tests/dem only (minutes)
+#   tools/tsan.sh            # dem/, the DEM scenes of verify/dem/ and tests/dem only (minutes)
 #   FULL=1 tools/tsan.sh     # the CMake test_dem target and `ctest -R 'dem:'` (also builds lbm/
 #                            # and coupling/ with TSan: over half an hour on 2 busy cores)
 # GCC's libgomp is not instrumented, so TSan cannot see its fork/join and barriers and reports
@@ -33,8 +33,9 @@ if [ "${FULL:-0}" = 1 ]; then
   ldd "$bin" | grep -q libgomp && { echo "tsan.sh: $bin links libgomp" >&2; exit 1; }
   (cd "$build" && ctest -R 'dem:' -V --timeout 3600 > "$log" 2>&1) || true
 else
-  # The same tests and flags as the CMake target, without lbm/ and coupling/ (tests/dem uses dem/ only).
-  cmake --build "$build" -j2 --target proppant_dem
+  # The same tests and flags as the CMake target, without lbm/ and coupling/ (tests/dem links
+  # dem/ and the DEM scenes only).
+  cmake --build "$build" -j2 --target proppant_verify_dem
   bin="$build/tests/test_dem_only"
   mkdir -p "$build/tests/dem_only"
   objs=()
@@ -49,7 +50,7 @@ else
     objs+=("$obj")
   done
   wait
-  c++ -fsanitize=thread "${objs[@]}" "$build/dem/libproppant_dem.a" "$llvm/libomp.so" \
+  c++ -fsanitize=thread "${objs[@]}" "$build/verify/libproppant_verify_dem.a" "$build/dem/libproppant_dem.a" "$llvm/libomp.so" \
     -Wl,-rpath,"$llvm" -o "$bin"
   ldd "$bin" | grep -q libgomp && { echo "tsan.sh: $bin links libgomp" >&2; exit 1; }
   # One process per test case, as ctest runs them.
