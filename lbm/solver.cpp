@@ -385,13 +385,18 @@ double Solver<Real>::total_mass() const {
 }
 
 template <class Real>
+double Solver<Real>::bytes_per_cell_estimate(bool power_law, bool epsilon_field, bool force_field) {
+  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes;
+  if (power_law) b += sizeof(Real);
+  if (epsilon_field) b += sizeof(double);
+  if (force_field) b += 3 * sizeof(double);
+  return b;
+}
+
+template <class Real>
 double Solver<Real>::bytes_per_cell() const {
   const double mixed = static_cast<double>(g_.mixed_addr.size()) * sizeof(std::uint32_t) / g_.n_pad;
-  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes + mixed;
-  if (!log_gamma_.empty()) b += sizeof(Real);
-  if (!eps_.empty()) b += sizeof(double);
-  if (!force_.empty()) b += 3 * sizeof(double);
-  return b;
+  return bytes_per_cell_estimate(!log_gamma_.empty(), !eps_.empty(), !force_.empty()) + mixed;
 }
 
 // Average over an even and an odd step: both read and write 19 populations; the odd step also

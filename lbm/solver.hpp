@@ -123,6 +123,9 @@ class Solver {
   double inlet_flux(int patch) const { return flux_[patch]; }
   // Bytes held per fluid cell (populations, addresses, fields), and moved per cell update.
   double bytes_per_cell() const;
+  // The same before a solver exists (for `proppant check`): everything but the per-cell
+  // addresses of the mixed blocks, which depend on the geometry and add a few bytes per cell.
+  static double bytes_per_cell_estimate(bool power_law, bool epsilon_field, bool force_field);
   double bytes_per_update() const;
   const PowerLaw* power_law() const { return power_law_ ? &pl_ : nullptr; }
   double newtonian_tau() const { return tau_; }

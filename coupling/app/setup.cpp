@@ -7,6 +7,7 @@
 
 #include "coupling/dem_materials.hpp"
 #include "dem/insertion.hpp"
+#include "lbm/solver.hpp"
 
 namespace proppant::app {
 
@@ -64,9 +65,13 @@ Setup make_setup(const Scene& s) {
   st.tau_max = 3 * st.nu_max_lat + 0.5;
   st.fluid_cells = s.grid.count(lbm::kFluid);
   st.grid_cells = s.grid.size();
-  // Two population sets of 19 plus 8 numbers per fluid cell (issue 3's memory rule), doubles.
-  const double word = s.lattice.precision == "single" ? 4 : 8;
-  st.lbm_bytes = double(st.fluid_cells) * (2 * 19 + 8) * word + double(st.grid_cells);
+  // The solver's own figure for its layout (one population array, addresses, fields; the
+  // fluid-fraction and force fields come with particles), plus the label grid (1 byte a voxel).
+  const bool single = s.lattice.precision == "single", fields = s.particles.enabled;
+  const double per_cell =
+      single ? lbm::Solver<float>::bytes_per_cell_estimate(F.power_law, fields, fields)
+             : lbm::Solver<double>::bytes_per_cell_estimate(F.power_law, fields, fields);
+  st.lbm_bytes = double(st.fluid_cells) * per_cell + double(st.grid_cells);
   st.lbm_steps = std::llround(std::ceil(s.run.end_time / U.dt()));
 
   st.wall_shear_rate = slot_wall_shear_rate(std::max(v_in, 1e-12), st.aperture, n);
