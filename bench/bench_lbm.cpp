@@ -93,7 +93,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
     ThesisT t = thesis_t(0.33, v.c, kTLatticeSpeed, 1e-3);
     if (!v.power_law) { t.cfg.power_law = false; t.cfg.tau = 0.6; }
     // The thesis fluid (tau - 1/2 ~ 1e-3) started impulsively at lattice speed 0.1 diverged at
-    // the inlet edge within 50-90 steps, with TRT also under the closure (session 5), so those
+    // the inlet edge within 50-90 steps, with TRT also under the closure (docs/verification_lbm.md), so those
     // timed steps were NaN arithmetic. The power-law scenes run with the Smagorinsky closure at
     // C = 0.1 (the setup that survives the 20 s runs, docs/stability.md) at lattice speed 0.05:
     // no variant diverged within a default bench run.
@@ -136,7 +136,7 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     const double per_step = seconds_since(t0) / 2;
     std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
     // The T's TRT scene diverges between 74 and 134 steps from its start even with the closure
-    // (session 5): its repetitions are kept short enough to time only the valid flow.
+    // (docs/verification_lbm.md): its repetitions are kept short enough to time only the valid flow.
     if (geo == "t1mm") steps = std::min<std::int64_t>(steps, kTMaxStepsPerRepeat);
     double best = 0;
     std::string all;
