@@ -10,10 +10,12 @@
 #include <iostream>
 #include <memory>
 #include <omp.h>
+#include <numbers>
 
 #include "verify/report.hpp"
 #include "coupling/geometry.hpp"
 #include "verify/lbm/slot_flow.hpp"
+#include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
 
 namespace proppant::app {
@@ -91,7 +93,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
     ThesisT t = thesis_t(0.33, v.c, kTLatticeSpeed, 1e-3);
     if (!v.power_law) { t.cfg.power_law = false; t.cfg.tau = 0.6; }
     // The thesis fluid (tau - 1/2 ~ 1e-3) started impulsively at lattice speed 0.1 diverged at
-    // the inlet edge within 50-90 steps, with TRT also under the closure (session 5), so those
+    // the inlet edge within 50-90 steps, with TRT also under the closure (docs/verification_lbm.md), so those
     // timed steps were NaN arithmetic. The power-law scenes run with the Smagorinsky closure at
     // C = 0.1 (the setup that survives the 20 s runs, docs/stability.md) at lattice speed 0.05:
     // no variant diverged within a default bench run.
@@ -109,7 +111,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
   cfg.power_law = v.power_law;
   cfg.power_law_params = {0.01, 0.727, 1e-4, 1.0};
   auto s = std::make_unique<lbm::Solver<Real>>(g, cfg);
-  const double w = 2 * M_PI / edge, U = 0.05;
+  const double w = 2 * std::numbers::pi / edge, U = 0.05;
   s->initialize([&](int i, int j, int k, double& rho, lbm::Vec3& u) {
     rho = 1.0;
     u = {U * std::sin(w * i) * std::cos(w * j) * std::cos(w * k),
@@ -134,7 +136,7 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     const double per_step = seconds_since(t0) / 2;
     std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
     // The T's TRT scene diverges between 74 and 134 steps from its start even with the closure
-    // (session 5): its repetitions are kept short enough to time only the valid flow.
+    // (docs/verification_lbm.md): its repetitions are kept short enough to time only the valid flow.
     if (geo == "t1mm") steps = std::min<std::int64_t>(steps, kTMaxStepsPerRepeat);
     double best = 0;
     std::string all;
@@ -206,10 +208,8 @@ struct StabilityOpts {
 void run_stability(const StabilityOpts& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   std::vector<std::pair<std::string, lbm::Collision>> ops;
-  for (auto [name, c] : {std::pair{"bgk", lbm::Collision::BGK}, std::pair{"trt", lbm::Collision::TRT},
-                         std::pair{"regularized", lbm::Collision::Regularized},
-                         std::pair{"recursive_regularized", lbm::Collision::RecursiveRegularized}})
-    if (o.collision == "all" || o.collision == name) ops.emplace_back(name, c);
+  for (const auto& row : lbm::kCollisionTable)
+    if (o.collision == "all" || o.collision == row.name) ops.emplace_back(std::string(row.name), row.op);
   std::vector<BenchRecord> out;
   for (const auto& [name, c] : ops) {
     ThesisT t = thesis_t(o.velocity, c, o.u_lat, o.voxel);
@@ -269,7 +269,7 @@ void run_stability(const StabilityOpts& o) {
       const std::int64_t n = std::min<std::int64_t>(o.check_every, steps - done);
       if (done < ramp_steps) {
         for (std::int64_t i = 0; i < n; ++i, ++done) {
-          set_inlet(0.5 - 0.5 * std::cos(M_PI * std::min(1.0, double(done + 1) / ramp_steps)));
+          set_inlet(0.5 - 0.5 * std::cos(std::numbers::pi * std::min(1.0, double(done + 1) / ramp_steps)));
           s.step();
         }
       } else {
@@ -328,8 +328,11 @@ void add_lbm_bench(CLI::App& bench) {
   st->add_option("--velocity", so->velocity, "Inlet velocity, m/s")->check(CLI::PositiveNumber);
   st->add_option("--time", so->time, "Physical time to simulate, s")->check(CLI::PositiveNumber);
   st->add_option("--u-lattice", so->u_lat, "Lattice inlet velocity (sets dt)")->check(CLI::Range(0.001, 0.3));
+  std::vector<std::string> collisions;
+  for (const auto& row : lbm::kCollisionTable) collisions.emplace_back(row.name);
+  collisions.emplace_back("all");
   st->add_option("--collision", so->collision, "bgk, trt, regularized, recursive_regularized or all")
-      ->check(CLI::IsMember({"bgk", "trt", "regularized", "recursive_regularized", "all"}));
+      ->check(CLI::IsMember(collisions));
   st->add_option("--outlet", so->outlet, "Pressure outlet: extrapolation (non-equilibrium, default) or abb (anti-bounce-back)")
       ->check(CLI::IsMember({"extrapolation", "abb"}));
   st->add_option("--ramp", so->ramp, "Ramp the inlet from rest over this many physical seconds")->check(CLI::NonNegativeNumber);

@@ -2,7 +2,7 @@
 #   proppant_verify_dem  the DEM scenes of the thesis slot, the impact and incline engines and
 #                        their measurements (links proppant_dem only; the DEM tests and the
 #                        benchmarks build systems from them)
-#   proppant_verify      the problems, one file each (verify/lbm/, verify/dem/), the registry
+#   proppant_verify      the problems, one file each (verify/lbm/, verify/dem/, verify/coupled/), the registry
 #                        and the record printer
 set(PROPPANT_VERIFY_DEM_SCENES scenes.cpp verification.cpp verification_bed.cpp verification_pour.cpp)
 list(TRANSFORM PROPPANT_VERIFY_DEM_SCENES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/dem/)

@@ -9,6 +9,7 @@
 
 #include "coupling/dem_materials.hpp"
 #include "dem/insertion.hpp"
+#include "lbm/solver.hpp"
 
 namespace proppant::app {
 
@@ -66,9 +67,13 @@ Setup make_setup(const Scene& s) {
   st.tau_max = 3 * st.nu_max_lat + 0.5;
   st.fluid_cells = s.grid.count(lbm::kFluid);
   st.grid_cells = s.grid.size();
-  // Two population sets of 19 plus 8 numbers per fluid cell (issue 3's memory rule), doubles.
-  const double word = s.lattice.precision == "single" ? 4 : 8;
-  st.lbm_bytes = double(st.fluid_cells) * (2 * 19 + 8) * word + double(st.grid_cells);
+  // The solver's own figure for its layout (one population array, addresses, fields; the
+  // fluid-fraction and force fields come with particles), plus the label grid (1 byte a voxel).
+  const bool single = s.lattice.precision == "single", fields = s.particles.enabled;
+  const double per_cell =
+      single ? lbm::Solver<float>::bytes_per_cell_estimate(F.power_law, fields, fields)
+             : lbm::Solver<double>::bytes_per_cell_estimate(F.power_law, fields, fields);
+  st.lbm_bytes = double(st.fluid_cells) * per_cell + double(st.grid_cells);
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   st.lbm_steps = steps_d < 9e18 ? std::llround(steps_d) : std::numeric_limits<long long>::max();
 
