@@ -32,25 +32,6 @@ struct CouplingBenchOptions {
   bool json = false;
 };
 
-// CPU seconds of the whole machine (/proc/stat) and of this process: their difference over the
-// timed run is what other processes took meanwhile.
-struct CpuClock {
-  double machine = 0, self = 0;
-  static CpuClock now() {
-    CpuClock c;
-    std::ifstream stat("/proc/stat");
-    std::string cpu;
-    double user = 0, nice = 0, sys = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
-    if (stat >> cpu >> user >> nice >> sys >> idle >> iowait >> irq >> softirq >> steal)
-      c.machine = (user + nice + sys + irq + softirq + steal) / static_cast<double>(sysconf(_SC_CLK_TCK));
-    rusage ru{};
-    getrusage(RUSAGE_SELF, &ru);
-    c.self = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
-             1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-    return c;
-  }
-};
-
 std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
   std::vector<BenchRecord> out;
   constexpr int kNx = 128, kNy = 16, kNz = 62;
