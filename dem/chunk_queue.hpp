@@ -6,7 +6,7 @@
 // shared counter), but when no thread falls behind every chunk stays with the same thread, so
 // the particle data it wrote in one phase is still in its own cache in the next, instead of
 // being fetched from the other core's (a shared counter gave chunk c to either thread at
-// random; docs/journal/dem-throughput.md, session 4). Which thread computes a chunk never changes the results.
+// random; docs/journal/dem-throughput.md). Which thread computes a chunk never changes the results.
 #include <atomic>
 #include <memory>
 

@@ -27,7 +27,7 @@ namespace {
 // this order, so they become slabs across the longest axis with the smallest interfaces (in
 // the 0.2 m x 8 mm slot, x-fastest made them long interleaved strips: ~4 % of the touching
 // pairs crossed a 2-way split, each a reaction queued for the other thread;
-// docs/journal/dem-throughput.md, session 4).
+// docs/journal/dem-throughput.md).
 constexpr int kTile = 4;
 std::uint32_t tile_morton(int x, int y, int z) {
   std::uint32_t m = 0;

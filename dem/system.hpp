@@ -156,7 +156,7 @@ class DemSystem {
   // Per thread: contact batches (pairs, walls) and reactions before the sort, each thread's on
   // cache lines of its own: a vector's header (its end pointer) is written at every push_back,
   // and unpadded neighbours made the two threads pass those lines back and forth thousands
-  // of times per step (docs/journal/dem-throughput.md, session 4).
+  // of times per step (docs/journal/dem-throughput.md).
   struct alignas(64) ThreadScratch {
     ContactBatch pairs, walls;
     std::vector<Spill> spill;

@@ -2,7 +2,7 @@
 // YieldBarrier: the barrier of DemSystem's step loop (two per step). A waiting thread polls a
 // phase counter: a short pure spin, then sched_yield between polls, as MPI's
 // mpi_yield_when_idle does, and after kYieldFor of that it sleeps in the kernel (futex) until
-// the last arrival wakes it. Why each stage (measurements in docs/journal/dem-throughput.md, session 4):
+// the last arrival wakes it. Why each stage (measurements in docs/journal/dem-throughput.md):
 // - a thread asleep in a futex is woken through the hypervisor on this project's 2-vCPU
 //   machines, ~85 us per wake against a step of about a millisecond, so the usual case (the
 //   partner a few microseconds behind) must not sleep: libgomp's passive barrier sleeps at once;

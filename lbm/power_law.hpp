@@ -129,8 +129,8 @@ struct PowerLaw {
   // branch) two Halley steps. Only the first evaluates exponentials: the second gets
   // e^(x - dx1) = e^x e^(-dx1) (and e^(n(x - dx1)) alike) from exp_small, which is exact to
   // round-off when |dx1| <= warm_first_tol, a condition of acceptance; the final gamma =
-  // e^(x - dx2) likewise. Two fewer exponentials per cell: +5-10 % for the power-law kernels
-  // (session 5, same-process A/B). Returns tau, or 0 when a step was not small enough (or not
+  // e^(x - dx2) likewise: two fewer exponentials per cell (docs/verification_lbm.md gives the
+  // measured gain). Returns tau, or 0 when a step was not small enough (or not
   // finite).
   // Two steps: with one, 70 % of the cells of the decaying Taylor-Green box (bench lbm) were
   // rejected (their ln gamma moves by more than 1e-3 per step under its acoustic waves).

@@ -114,9 +114,8 @@ template <class Real>
 }
 
 // Prefetch distance of the plain passes: 128 bytes (two blocks of doubles) ahead in each of
-// the 19 population streams. The hardware prefetchers alone left the kernel waiting on memory
-// (session 5: BGK even step 16 -> 11 ns per cell on one thread, 2-thread rate 93 -> 174 MLUPS,
-// same-process A/B; 256 bytes ahead was no better).
+// the 19 population streams: the hardware prefetchers alone left the kernel waiting on memory
+// (figures in docs/verification_lbm.md; a longer distance gained nothing).
 template <class Real>
 inline constexpr std::size_t kPrefetchAhead = 128 / sizeof(Real);
 // The mixed pass prefetches this many mixed blocks ahead.
@@ -317,9 +316,9 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
 // One step over the cells [begin, end) (multiples of kLanes). The odd step streams the plain
 // blocks first, in order, and the mixed blocks after them. Cells are independent within a
 // step (each reads and writes only its own 19 slots), so the order does not change the
-// result. Interleaved, the mixed blocks (2 of 16 per row of the 128^3 box) cost the BGK odd
-// step 2-5 ns per cell more (session 5, CPU-time microbenchmark; the cause is not pinned down:
-// neither the gathers nor the per-block branch, both of which were measured separately).
+// result. Interleaved, the mixed blocks (2 of 16 per row of the 128^3 box) made the BGK odd
+// step measurably slower (docs/verification_lbm.md); the cause is not pinned down: neither the
+// gathers nor the per-block branch, each measured on its own.
 template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, bool kOdd>
 void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
   const std::size_t b0 = begin / kLanes, b1 = end / kLanes;

@@ -25,7 +25,7 @@ std::string fmt(const char* f, double v) {
 StabilityLimits stability_limits(const std::string& collision, double smagorinsky) {
   // Recursive regularized with the Smagorinsky closure at C >= 0.1 ran the thesis T itself (8
   // cells across 8 mm, power law, developed inlet ramped over 0.2 s) for 20 s at 0.33 m/s
-  // (tau_min - 1/2 = 9.1e-4) and 0.44 m/s (6.8e-4); docs/stability.md, session 3.
+  // (tau_min - 1/2 = 9.1e-4) and 0.44 m/s (6.8e-4); docs/stability.md.
   if (collision == "recursive_regularized" && smagorinsky >= 0.1) return {6.8e-4, 0.3};
   // Smallest tau - 1/2 at which each operator has been seen to run a scene of this kind without
   // diverging (docs/stability.md): regularized ran the half-scale thesis T (cases/quickstart.toml,
