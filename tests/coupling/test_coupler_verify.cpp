@@ -1,4 +1,4 @@
-// The quick sizes of the coupled verification problems (coupling/app/verify_coupled.cpp) that
+// The quick sizes of the coupled verification problems (verify/coupled/problems.cpp) that
 // meet their targets must pass. settling_sphere does not meet its 2 % target
 // (docs/verification_coupled.md) and is not asserted here.
 #include <doctest/doctest.h>

@@ -1,5 +1,5 @@
-// The bed and heap measurements (dem/verification_bed.hpp) on synthetic packings with known
-// answers, and the slow pour (dem/verification_pour.hpp): heap-top rule, patch placement,
+// The bed and heap measurements (verify/dem/verification_bed.hpp) on synthetic packings with known
+// answers, and the slow pour (verify/dem/verification_pour.hpp): heap-top rule, patch placement,
 // exact particle count, and the LIGGGHTS stages.
 #include <doctest/doctest.h>
 

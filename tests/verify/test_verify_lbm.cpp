@@ -1,4 +1,4 @@
-// The quick sizes of the LBM verification problems (coupling/app/verify_lbm.cpp) must pass.
+// The quick sizes of the LBM verification problems (verify/lbm/) must pass.
 #include <doctest/doctest.h>
 
 #include "verify/report.hpp"

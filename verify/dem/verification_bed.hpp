@@ -11,7 +11,7 @@
 // Heap (column release): a narrow column of particles above the slot centre (x in 0.1 +- 5 mm)
 // is released and collapses onto the floor (flat, or roughened by fixed particles).
 // Pour: particles poured slowly from a small patch kept a few diameters above the growing heap
-// (dem/verification_pour.hpp) with thesis sand, mu_r = 0, or a higher-friction sand (mu_s = 0.5,
+// (verify/dem/verification_pour.hpp) with thesis sand, mu_r = 0, or a higher-friction sand (mu_s = 0.5,
 // mu_r = 0.1 for particles and walls: NOT the thesis material, it shows the model can heap).
 // Heap measure: the surface height (top of the highest particle above the floor) in 2 mm bins;
 // each flank is fitted by least squares over the bins between 20% and 80% of the peak height;
