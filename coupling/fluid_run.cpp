@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "coupling/driver/patches.hpp"
 #include "coupling/vtk_io.hpp"
 #include "lbm/d3q19.hpp"
 
@@ -13,32 +14,10 @@ namespace proppant {
 
 namespace {
 
-constexpr int kFace[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-
-// Voxels of one patch label and, for each, the direction into the fluid.
-struct PatchGeometry {
-  std::vector<std::array<int, 3>> voxels;
-  std::array<int, 3> normal{0, 0, 0};  // inward (patch -> fluid)
-  std::vector<std::size_t> fluid_neighbours;  // grid indices of the fluid cells next to the patch
-};
-
-PatchGeometry patch_geometry(const lbm::LabelGrid& g, lbm::Label label) {
-  PatchGeometry p;
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        if (g.at(i, j, k) != label) continue;
-        for (const auto& d : kFace) {
-          const int a = i + d[0], b = j + d[1], c = k + d[2];
-          if (!g.inside(a, b, c) || g.at(a, b, c) != lbm::kFluid) continue;
-          if (p.normal == std::array<int, 3>{0, 0, 0}) p.normal = {d[0], d[1], d[2]};
-          p.voxels.push_back({i, j, k});
-          p.fluid_neighbours.push_back(g.index(a, b, c));
-          break;
-        }
-      }
-  return p;
-}
+// Voxels of one patch label facing fluid, the inward normal and the fluid cells behind them:
+// the one patch scan of coupling/driver/patches.hpp.
+using PatchGeometry = driver::Patch;
+PatchGeometry patch_geometry(const lbm::LabelGrid& g, lbm::Label label) { return driver::find_patch(g, label); }
 
 // Mass the velocity bounce-back injects through one inlet voxel per unit normal velocity: the
 // momentum term 6 w_q c_q.u over the voxel's links into fluid. A voxel with all five links gives

@@ -31,6 +31,7 @@
 #include <regex>
 #include <sstream>
 
+#include "coupling/driver/patches.hpp"
 #include "coupling/vtk_io.hpp"
 
 namespace proppant::io {
@@ -279,33 +280,23 @@ FlowField::Samples FlowField::probe(const std::vector<double>& xyz) const {
 
 namespace {
 
-constexpr int kFace[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-
-// Fluid cells next to a patch label and the unit direction fluid -> patch.
+// Fluid cells next to a patch label and the unit direction fluid -> patch, from the one patch
+// scan (coupling/driver/patches.hpp).
 struct PatchCells {
   std::vector<std::size_t> cells;
   std::vector<std::array<int, 3>> ijk;
   std::array<int, 3> outward{0, 0, 0};
-  std::array<int, 3> lo{1 << 30, 1 << 30, 1 << 30}, hi{-1, -1, -1};  // patch voxel bounds
+  std::array<int, 3> lo{0, 0, 0}, hi{-1, -1, -1};  // patch voxel bounds
 };
 
 PatchCells patch_cells_of(const lbm::LabelGrid& g, lbm::Label label) {
+  const driver::Patch p = driver::find_patch(g, label);
   PatchCells pc;
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        if (g.at(i, j, k) != label) continue;
-        for (const auto& d : kFace) {
-          const int a = i + d[0], b = j + d[1], c = k + d[2];
-          if (!g.inside(a, b, c) || g.at(a, b, c) != lbm::kFluid) continue;
-          if (pc.outward == std::array<int, 3>{0, 0, 0}) pc.outward = {-d[0], -d[1], -d[2]};
-          pc.cells.push_back(g.index(a, b, c));
-          pc.ijk.push_back({a, b, c});
-          const int v[3] = {i, j, k};
-          for (int x = 0; x < 3; ++x) pc.lo[x] = std::min(pc.lo[x], v[x]), pc.hi[x] = std::max(pc.hi[x], v[x]);
-          break;
-        }
-      }
+  pc.cells = p.fluid_neighbours;
+  for (const auto& v : p.voxels) pc.ijk.push_back({v[0] + p.normal[0], v[1] + p.normal[1], v[2] + p.normal[2]});
+  pc.outward = {-p.normal[0], -p.normal[1], -p.normal[2]};
+  pc.lo = p.lo;
+  pc.hi = p.hi;
   return pc;
 }
 
