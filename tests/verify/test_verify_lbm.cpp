@@ -1,7 +1,7 @@
 // The quick sizes of the LBM verification problems (verify/lbm/) must pass.
 #include <doctest/doctest.h>
 
-#include "verify/report.hpp"
+#include "tests/verify_quick.hpp"
 
 using namespace proppant::app;
 
@@ -9,19 +9,7 @@ namespace {
 void run_quick(const std::string& name) {
   std::vector<VerifyProblem> all;
   add_lbm_verify_problems(all);
-  bool found = false;
-  for (const auto& p : all) {
-    if (p.name != name) continue;
-    found = true;
-    const auto recs = p.run(VerifyOptions{true, 0});
-    CHECK(!recs.empty());
-    for (const auto& r : recs) {
-      INFO(r.problem << " " << r.setting << " " << r.metric << " = " << r.value << " (tol " << r.tolerance << ")");
-      CHECK(r.passed);
-      CHECK(r.tolerance > 0);
-    }
-  }
-  CHECK(found);
+  testing::run_quick(all, name, 0);
 }
 }  // namespace
 
