@@ -88,9 +88,11 @@ struct Variant {
 };
 
 template <class Real>
-std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge, const Variant& v) {
+std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge, const Variant& v,
+                                               lbm::CellOrder order) {
   if (geo == "t1mm") {
     ThesisT t = thesis_t(0.33, v.c, kTLatticeSpeed, 1e-3);
+    t.cfg.cell_order = order;
     if (!v.power_law) { t.cfg.power_law = false; t.cfg.tau = 0.6; }
     // The thesis fluid (tau - 1/2 ~ 1e-3) started impulsively at lattice speed 0.1 diverged at
     // the inlet edge within 50-90 steps, with TRT also under the closure (docs/verification_lbm.md), so those
@@ -106,6 +108,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
   g.periodic = {true, true, true};
   lbm::SolverConfig cfg;
   cfg.collision = v.c;
+  cfg.cell_order = order;
   cfg.tau = 0.6;
   // Power law whose Taylor-Green shear rates (~1e-3) sit on the unclamped branch.
   cfg.power_law = v.power_law;
@@ -122,11 +125,12 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
 
 template <class Real>
 void bench_variant(const std::string& geo, int edge, const Variant& v, const std::vector<int>& threads,
-                   double bw_of(int), int repeats, double min_time, std::vector<BenchRecord>& out) {
+                   double bw_of(int), int repeats, double min_time, lbm::CellOrder order,
+                   std::vector<BenchRecord>& out) {
   for (int th : threads) {
     // A fresh start per thread count: the T's TRT scene (closure on) diverged after ~220 steps,
     // more than one thread count's timing takes.
-    auto s = make_solver<Real>(geo, edge, v);
+    auto s = make_solver<Real>(geo, edge, v, order);
     omp_set_num_threads(th);
     // Warm-up: the power-law Newton solve starts cold (scalar iterations) and settles on its
     // warm start within ~10 steps; the timed steps measure the steady kernel.
@@ -153,7 +157,7 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     const double roof = bw_of(th) * 1e9 / s->bytes_per_update() / 1e6;
     std::cerr << "  " << v.name << closure << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
               << s->bytes_per_update() << " B/update, " << s->num_fluid_cells() << " cells, "
-              << steps << " steps each)\n";
+              << s->mixed_block_fraction() * 100 << " % mixed blocks, " << steps << " steps each)\n";
     // A run that diverged timed NaN arithmetic, not the kernel on a flow: the record says so.
     out.push_back({"lbm", v.name + closure + "-" + geo + (d.ok ? "" : "-diverged"), th, best, "MLUPS", roof, best / roof});
   }
@@ -163,7 +167,7 @@ struct BenchOpts {
   int threads = 0, edge = 128, repeats = 3;
   double min_time = 0.6;
   bool json = false;
-  std::string geometry = "both";
+  std::string geometry = "both", cell_order = "longest_run";
 };
 
 double g_bw[3] = {0, 0, 0};
@@ -188,11 +192,25 @@ void run_bench(const BenchOpts& o) {
   std::vector<std::string> geos;
   if (o.geometry == "box" || o.geometry == "both") geos.push_back("box" + std::to_string(o.edge));
   if (o.geometry == "t" || o.geometry == "both") geos.push_back("t1mm");
+  const auto order = o.cell_order == "scan" ? lbm::CellOrder::Scan : lbm::CellOrder::LongestRun;
   for (const auto& geo : geos)
     for (const auto& v : variants) {
-      if (v.single) bench_variant<float>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, out);
-      else bench_variant<double>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, out);
+      if (v.single) bench_variant<float>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, order, out);
+      else bench_variant<double>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, order, out);
     }
+  // The T's rate over the box's, per variant and thread count, from this run (issue target >= 0.8).
+  const std::size_t n = out.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto& r = out[a];
+    if (r.bench != "lbm" || !r.variant.ends_with("-t1mm")) continue;
+    const std::string base = r.variant.substr(0, r.variant.find("-smag0.1-t1mm") != std::string::npos
+                                                     ? r.variant.find("-smag0.1-t1mm") : r.variant.size() - 5);
+    for (std::size_t b = 0; b < n; ++b)
+      if (out[b].bench == "lbm" && out[b].threads == r.threads &&
+          out[b].variant == base + "-box" + std::to_string(o.edge))
+        out.push_back({"lbm", base + "-t1mm/box", r.threads, r.value / out[b].value, "ratio (target >= 0.8)",
+                       std::nullopt, std::nullopt});
+  }
   print_bench(std::cout, out, o.json);
 }
 
@@ -321,6 +339,8 @@ void add_lbm_bench(CLI::App& bench) {
   cmd->add_option("--repeat", o->repeats, "Timed repetitions per variant (best is reported)")->check(CLI::Range(1, 50));
   cmd->add_option("--min-time", o->min_time, "Seconds per timed repetition")->check(CLI::PositiveNumber);
   cmd->add_option("--geometry", o->geometry, "box, t or both")->check(CLI::IsMember({"box", "t", "both"}));
+  cmd->add_option("--cell-order", o->cell_order, "Fluid cell numbering: longest_run (the product's) or scan (x fastest, for A/B)")
+      ->check(CLI::IsMember({"longest_run", "scan"}));
   cmd->callback([o] { run_bench(*o); });
 
   auto* st = bench.add_subcommand("lbm-stability", "Thesis T-fracture flow for a physical time, per collision operator");

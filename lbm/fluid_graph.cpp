@@ -20,6 +20,36 @@ long long neighbour(const LabelGrid& g, int i, int j, int k, const std::array<in
   return static_cast<long long>(g.index(p[0], p[1], p[2]));
 }
 
+// Per fluid voxel (indexed by its x-fastest rank) the axis of its longest run of fluid voxels
+// (x on ties): the class CellOrder::LongestRun numbers it in.
+std::vector<std::uint8_t> longest_run_axis(const LabelGrid& g, const std::vector<std::int64_t>& rank,
+                                           std::size_t n_fluid) {
+  std::vector<std::uint32_t> best(n_fluid, 0);
+  std::vector<std::uint8_t> axis(n_fluid, 0);
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    int p[3];
+    for (p[c] = 0; p[c] < g.n[c]; ++p[c])
+      for (p[b] = 0; p[b] < g.n[b]; ++p[b]) {
+        // Runs along axis a of this line; a periodic line that is fluid throughout counts whole.
+        int start = 0;
+        for (p[a] = 0; p[a] <= g.n[a]; ++p[a]) {
+          const bool fluid = p[a] < g.n[a] && g.label[g.index(p[0], p[1], p[2])] == kFluid;
+          if (fluid) continue;
+          const std::uint32_t len = static_cast<std::uint32_t>(p[a] - start);
+          const int end = p[a];
+          for (p[a] = start; p[a] < end; ++p[a]) {
+            const std::size_t r = static_cast<std::size_t>(rank[g.index(p[0], p[1], p[2])]);
+            if (len > best[r]) { best[r] = len; axis[r] = static_cast<std::uint8_t>(a); }
+          }
+          p[a] = end;
+          start = end + 1;
+        }
+      }
+  }
+  return axis;
+}
+
 }  // namespace
 
 std::size_t padded_stride(std::size_t n_fluid) {
@@ -32,7 +62,7 @@ std::size_t padded_stride(std::size_t n_fluid) {
   return n + (r <= 24 ? 24 - r : 512 + 24 - r);
 }
 
-FluidGraph build_fluid_graph(const LabelGrid& grid) {
+FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order) {
   FluidGraph fg;
   if (grid.label.size() != grid.size() || grid.size() == 0)
     throw std::invalid_argument("build_fluid_graph: empty label grid");
@@ -44,6 +74,23 @@ FluidGraph build_fluid_graph(const LabelGrid& grid) {
     }
   fg.n_fluid = fg.grid_of_cell.size();
   if (fg.n_fluid == 0) throw std::invalid_argument("build_fluid_graph: no fluid voxel");
+  if (order == CellOrder::LongestRun) {
+    std::vector<std::int64_t> rank(fg.cell_of_grid.begin(), fg.cell_of_grid.end());
+    const std::vector<std::uint8_t> axis = longest_run_axis(grid, rank, fg.n_fluid);
+    std::size_t next = 0;
+    for (int a = 0; a < 3; ++a) {  // the voxels of class a, axis a fastest
+      const int b = (a + 1) % 3, c = (a + 2) % 3;
+      int p[3];
+      for (p[c] = 0; p[c] < grid.n[c]; ++p[c])
+        for (p[b] = 0; p[b] < grid.n[b]; ++p[b])
+          for (p[a] = 0; p[a] < grid.n[a]; ++p[a]) {
+            const std::size_t g = grid.index(p[0], p[1], p[2]);
+            if (rank[g] < 0 || axis[static_cast<std::size_t>(rank[g])] != a) continue;
+            fg.cell_of_grid[g] = static_cast<std::int32_t>(next);
+            fg.grid_of_cell[next++] = static_cast<std::uint32_t>(g);
+          }
+    }
+  }
   fg.n_pad = padded_stride(fg.n_fluid);
   if (static_cast<double>(fg.n_pad) * kQ >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
     throw std::invalid_argument("build_fluid_graph: too many fluid cells for 32-bit addresses");

@@ -1,6 +1,6 @@
 #pragma once
 // Fluid cells only, indirect addressing (docs/lbm.md): the fluid voxels of a LabelGrid are
-// numbered in x-fastest scan order, padded to a multiple of kLanes with inert dummy cells, and
+// numbered along their longest fluid runs (CellOrder), padded to a multiple of kLanes with inert dummy cells, and
 // every cell gets, per moving direction q = 1..18, one 32-bit address into the population array
 // (q-major structure of arrays, f[q * n_pad + cell]). That address is what the AA pattern's odd
 // step reads for direction q (and writes for opposite(q)):
@@ -54,7 +54,16 @@ struct FluidGraph {
 inline constexpr std::size_t kStrideSkewMin = 16384;
 std::size_t padded_stride(std::size_t n_fluid);
 
+// Cell numbering. The odd step's plain vector path needs the 8 lanes of a block to read 8
+// consecutive addresses, which holds inside a run of fluid voxels along the fastest axis. In a
+// thin segment lying across x (the wings of a T: 8 cells in x, 200 in y) x-fastest numbering
+// makes rows of 8 and every block mixed; LongestRun gives each fluid voxel the axis along which
+// its run of fluid voxels is longest (x on ties) and numbers the voxels of each axis class
+// with that axis fastest, so each segment streams along its length. Scan is plain x-fastest.
+// Every cell's update is local, so the fields do not depend on the order (tests/lbm).
+enum class CellOrder { LongestRun, Scan };
+
 // Builds the graph; periodic axes wrap, a non-periodic grid edge acts as a wall.
-FluidGraph build_fluid_graph(const LabelGrid& grid);
+FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order = CellOrder::LongestRun);
 
 }  // namespace proppant::lbm

@@ -29,7 +29,7 @@ std::string Diagnosis::message() const {
 
 template <class Real>
 Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
-    : grid_(grid), cfg_(cfg), g_(build_fluid_graph(grid)) {
+    : grid_(grid), cfg_(cfg), g_(build_fluid_graph(grid, cfg.cell_order)) {
   if (!(cfg.smagorinsky >= 0 && cfg.smagorinsky <= 1))
     throw std::invalid_argument("lbm::Solver: Smagorinsky constant must lie in [0, 1]");
   smagorinsky_ = cfg.smagorinsky > 0;

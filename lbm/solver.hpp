@@ -47,6 +47,7 @@ struct SolverConfig {
   Vec3 body_force{0, 0, 0};           // constant body-force density (verification)
   bool epsilon_field = false;         // allocate and use a per-cell fluid fraction
   bool force_field = false;           // allocate and use a per-cell body-force density
+  CellOrder cell_order = CellOrder::LongestRun;  // numbering of the fluid cells (fluid_graph.hpp)
   // Divergence guard (check()): density bounds and Mach = |u| / c_s.
   double rho_min = 0.1, rho_max = 10.0, mach_max = 1.0;
 };
@@ -135,6 +136,10 @@ class Solver {
   // addresses of the mixed blocks, which depend on the geometry and add a few bytes per cell.
   static double bytes_per_cell_estimate(bool power_law, bool epsilon_field, bool force_field);
   double bytes_per_update() const;
+  // Share of the blocks of 8 cells whose odd step gathers in some direction (fluid_graph.hpp).
+  double mixed_block_fraction() const {
+    return static_cast<double>(g_.mixed_blocks.size()) * kLanes / static_cast<double>(g_.n_pad);
+  }
   const PowerLaw* power_law() const { return power_law_ ? &pl_ : nullptr; }
 
   // Every array step() reads or writes besides the fixed graph, for checkpoints

@@ -103,9 +103,10 @@ TEST_CASE("odd step: every block path streams as the per-cell addresses say (BGK
 }
 
 TEST_CASE("odd step: rows ended by walls stream as the per-cell addresses say (BGK)") {
-  // 10 x 6 x 6, walls at i = 0 and i = 9, periodic in y and z: every fluid row is one 8-cell
-  // block (as the thesis T's wings), whose x directions bounce back in place on one lane and
-  // stream from the neighbours on the other seven, so every block is mixed.
+  // 10 x 6 x 6, walls at i = 0 and i = 9, periodic in y and z, numbered x fastest: every fluid
+  // row is one 8-cell block (as the thesis T's wings in that order), whose x directions bounce
+  // back in place on one lane and stream from the neighbours on the other seven, so every block
+  // is mixed.
   LabelGrid grid({10, 6, 6}, 1.0, kFluid);
   grid.periodic = {false, true, true};
   for (int k = 0; k < 6; ++k)
@@ -113,7 +114,7 @@ TEST_CASE("odd step: rows ended by walls stream as the per-cell addresses say (B
       grid.at(0, j, k) = kSolid;
       grid.at(9, j, k) = kSolid;
     }
-  const FluidGraph fg = build_fluid_graph(grid);
+  const FluidGraph fg = build_fluid_graph(grid, CellOrder::Scan);
   REQUIRE(fg.n_fluid == 8 * 6 * 6);
   require_mixed_tables(fg);
   REQUIRE(fg.mixed_blocks.size() == fg.n_fluid / kLanes);
