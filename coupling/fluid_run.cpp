@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "coupling/driver/patches.hpp"
 #include "coupling/vtk_io.hpp"
 #include "lbm/d3q19.hpp"
+#include "lbm/collision_table.hpp"
 
 namespace proppant {
 
@@ -44,10 +46,9 @@ double power_law_profile_shape(double s_over_e, double n) {
 
 lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
   lbm::SolverConfig c;
-  c.collision = s.lattice.collision == "bgk" ? lbm::Collision::BGK
-              : s.lattice.collision == "regularized" ? lbm::Collision::Regularized
-              : s.lattice.collision == "recursive_regularized" ? lbm::Collision::RecursiveRegularized
-                                                               : lbm::Collision::TRT;
+  const auto op = lbm::collision_from_name(s.lattice.collision);
+  if (!op) throw std::invalid_argument("fluid_config: unknown collision operator '" + s.lattice.collision + "'");
+  c.collision = *op;
   c.trt_magic = s.lattice.trt_magic;
   c.smagorinsky = s.lattice.smagorinsky;
   c.bulk_relaxation = s.lattice.bulk_relaxation;

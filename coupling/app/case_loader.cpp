@@ -13,6 +13,7 @@
 #include "coupling/app/toml_reader.hpp"
 #include "coupling/driver/patches.hpp"
 #include "dem/size_distribution.hpp"
+#include "lbm/collision_table.hpp"
 
 namespace proppant::app {
 
@@ -295,7 +296,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   }
 
   if (auto l = top.table("lattice")) {
-    s.lattice.collision = l->choice("collision", "trt", {"bgk", "trt", "regularized", "recursive_regularized"});
+    std::vector<std::string> ops;  // the one table of collision operators (lbm/collision_table.hpp)
+    for (const auto& r : lbm::kCollisionTable) ops.emplace_back(r.name);
+    s.lattice.collision = l->choice("collision", "trt", ops);
     s.lattice.trt_magic = l->real("trt_magic", 3.0 / 16.0, 0, 10, "", true);
     s.lattice.smagorinsky = l->real("smagorinsky", 0.0, 0, 1, "");
     s.lattice.bulk_relaxation = l->real("bulk_relaxation", 0.0, 0, 1.9, "");

@@ -17,7 +17,8 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("case", o->file, "Case file (TOML)")->required();
   cmd->add_option("--set", o->sets, "Override a key: --set particles.loading_lb_per_gal=0.6 (repeatable)")->allow_extra_args(false);
   cmd->add_flag("--force", o->force, "Report a setup outside the stable range but exit 0");
-  cmd->footer("Examples:\n  proppant check cases/quickstart.toml\n  proppant check cases/case2_t.toml --set lattice.collision=bgk");
+  cmd->footer("Examples:\n  proppant check cases/quickstart.toml\n  proppant check cases/case2_t.toml --set lattice.collision=bgk\n\n" +
+              selectable_models_text());
   cmd->callback([o] {
     Scene s = load_scene(o->file, o->sets);
     Setup st = make_setup(s);

@@ -70,7 +70,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", o->checkpoint_minutes, "Also write a checkpoint every M wall-clock minutes")
       ->type_name("M")->check(CLI::PositiveNumber);
   cmd->footer("Examples:\n  proppant run cases/quickstart.toml\n"
-              "  proppant run cases/case2_t.toml --set run.end_time=0.05 --set particles.enabled=false --out runs/smoke");
+              "  proppant run cases/case2_t.toml --set run.end_time=0.05 --set particles.enabled=false --out runs/smoke\n\n" +
+              selectable_models_text());
   cmd->callback([o] {
     Scene s = load_scene(o->file, o->sets);
     if (!o->out.empty()) s.output.dir = o->out;

@@ -8,7 +8,9 @@
 #include <ostream>
 
 #include "coupling/dem_materials.hpp"
+#include "coupling/drag/drag_laws.hpp"
 #include "dem/insertion.hpp"
+#include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
 
 namespace proppant::app {
@@ -23,18 +25,28 @@ std::string fmt(const char* f, double v) {
 }  // namespace
 
 StabilityLimits stability_limits(const std::string& collision, double smagorinsky) {
-  // Recursive regularized with the Smagorinsky closure at C >= 0.1 ran the thesis T itself (8
-  // cells across 8 mm, power law, developed inlet ramped over 0.2 s) for 20 s at 0.33 m/s
-  // (tau_min - 1/2 = 9.1e-4) and 0.44 m/s (6.8e-4); docs/stability.md.
-  if (collision == "recursive_regularized" && smagorinsky >= 0.1) return {6.8e-4, 0.3};
-  // Smallest tau - 1/2 at which each operator has been seen to run a scene of this kind without
-  // diverging (docs/stability.md): regularized ran the half-scale thesis T (cases/quickstart.toml,
-  // power law with mu_min = 0.01 Pa s, tau_min - 1/2 = 6.4e-3) for 1 s; TRT and BGK diverged in
-  // the T at every tau_min - 1/2 tried up to 1.3e-2 and ran a straight slot with a plug inlet at
-  // tau = 0.6. The thesis floor (tau_min - 1/2 = 6.4e-4 at 8 cells) is below all three: such
-  // scenes are refused unless --force.
-  if (collision == "regularized" || collision == "recursive_regularized") return {6e-3, 0.3};
-  return {0.1, 0.3};
+  // The operator's row of the one collision table (lbm/collision_table.hpp); the loader has
+  // already refused names that are not in it.
+  const auto* row = lbm::find_collision(collision);
+  if (!row) return {0.1, 0.3};
+  const auto& r = row->stability;
+  return {smagorinsky >= 0.1 ? r.tau_minus_half_min_closure : r.tau_minus_half_min, r.u_lattice_max};
+}
+
+std::string selectable_models_text() {
+  std::string t = "Collision operators (lattice.collision):\n";
+  for (const auto& r : lbm::kCollisionTable) {
+    t += "  " + std::string(r.name) + std::string(r.name.size() < 22 ? 22 - r.name.size() : 1, ' ') +
+         std::string(r.summary) + "; refused below tau - 1/2 = " + fmt("%.2g", r.stability.tau_minus_half_min);
+    if (r.stability.tau_minus_half_min_closure != r.stability.tau_minus_half_min)
+      t += " (" + fmt("%.2g", r.stability.tau_minus_half_min_closure) + " with lattice.smagorinsky >= 0.1)";
+    t += "\n";
+  }
+  t += "Drag laws (coupling.drag):\n";
+  for (const auto& l : coupling::drag::drag_laws())
+    t += "  " + std::string(l.name) + std::string(l.name.size() < 22 ? 22 - l.name.size() : 1, ' ') +
+         std::string(l.summary) + "\n";
+  return t;
 }
 
 Setup make_setup(const Scene& s) {

@@ -18,6 +18,9 @@ struct StabilityLimits {
   double u_lattice_max;       // largest lattice speed (Mach = u sqrt(3))
 };
 StabilityLimits stability_limits(const std::string& collision, double smagorinsky);
+// The selectable models by case-file name with one line each, from their tables (collision
+// operators: lbm/collision_table.hpp; drag laws: coupling/drag/drag_laws.hpp), for --help.
+std::string selectable_models_text();
 
 struct Setup {
   Units units{1, 1, 1};
