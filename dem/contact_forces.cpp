@@ -115,8 +115,9 @@ void pair_law(const ParticleView p, const MaterialTable& table, const PairProper
     const PairProperties& pp = OneMaterial ? pp0 : table.pair(p.mat[i], nm > 1 ? p.mat[j] : p.mat[i]);
     Vec3 h = cb.spring(c);
     const auto r = contact_law<Rolling, Cohesion>(
-        pp, nrm, overlap, ri * rj / rs, 1 / (p.im[i] + p.im[j]), arm_i, arm_j, v_c, v_h,
-        p.omg[i] + p.domg[i] - p.omg[j] - p.domg[j], ri * p.ii[i] + rj * p.ii[j], ri, rj, h, dt);
+        pp, {nrm, overlap, ri * rj / rs, arm_i, arm_j},
+        {v_c, v_h, p.omg[i] + p.domg[i] - p.omg[j] - p.domg[j]},
+        {1 / (p.im[i] + p.im[j]), ri * p.ii[i] + rj * p.ii[j], ri, rj}, h, dt);
     cb.set_spring(c, h);
     cb.store(c, r.force, r.torque_i, r.torque_j);
   }
@@ -137,8 +138,8 @@ void wall_law(const ParticleView p, const MaterialTable& table, const PairProper
     const Vec3 v_c = p.vel[i] + p.dvel[i] + cross(arm * w_c, nrm);
     const PairProperties& pw = OneMaterial ? pw0 : table.with_wall(p.mat[i]);
     Vec3 h = wb.spring(c);
-    const auto r = contact_law<Rolling, Cohesion>(pw, nrm, wb.overlap[c], ri, 1 / p.im[i], arm,
-                                                  0.0, v_c, v_h, w_c, ri * p.ii[i], ri, 0.0, h, dt);
+    const auto r = contact_law<Rolling, Cohesion>(pw, {nrm, wb.overlap[c], ri, arm, 0.0}, {v_c, v_h, w_c},
+                                                  {1 / p.im[i], ri * p.ii[i], ri, 0.0}, h, dt);
     wb.set_spring(c, h);
     wb.store(c, r.force, r.torque_i, r.torque_j);
   }

@@ -61,8 +61,8 @@ TEST_CASE("SJKR cohesion attracts in proportion to the contact area, and only wh
   pp.cohesion = 1e6;
   Vec3 xi1{}, xi2{};
   const Vec3 n{1, 0, 0};
-  const auto without = contact_law<false, false>(pp, n, 1e-7, 1.6e-4, 2e-7, 3e-4, 3e-4, Vec3{}, Vec3{}, Vec3{}, 0, 3e-4, 3e-4, xi1, 1e-6);
-  const auto with = contact_law<false, true>(pp, n, 1e-7, 1.6e-4, 2e-7, 3e-4, 3e-4, Vec3{}, Vec3{}, Vec3{}, 0, 3e-4, 3e-4, xi2, 1e-6);
+  const auto without = contact_law<false, false>(pp, {n, 1e-7, 1.6e-4, 3e-4, 3e-4}, {}, {2e-7, 0, 3e-4, 3e-4}, xi1, 1e-6);
+  const auto with = contact_law<false, true>(pp, {n, 1e-7, 1.6e-4, 3e-4, 3e-4}, {}, {2e-7, 0, 3e-4, 3e-4}, xi2, 1e-6);
   // Force on i points away from j (-n) when repulsive; cohesion pulls it back towards +n.
   CHECK(without.force.x < 0);
   CHECK(with.force.x - without.force.x == doctest::Approx(CohesionSjkr::force(1e6, 1.6e-4, 1e-7)));
