@@ -1,4 +1,4 @@
-// `proppant bench exchange [--kernel-width W ...] [--steps N] [--repeat N] [--threads N] [--json]`:
+// `proppant bench exchange [--scheme S ...] [--kernel-width W ...] [--steps N] [--repeat N] [--threads N] [--json]`:
 // the cost of the LBM-DEM exchange (reading the fluid, stencils, deposition, interpolation,
 // drag, spreading; docs/coupling.md section 6) against the DEM sub-steps of the same LBM step,
 // measured in one run. Scene: a bed of 90 x 11 x 6 = 5940 thesis-sand grains (0.65 mm) on the
@@ -6,6 +6,7 @@
 // thesis power-law fluid at rest, 10 DEM sub-steps per LBM step. The target of the coupling
 // issue: coupling time <= 0.25 x DEM time.
 #include <CLI/CLI.hpp>
+#include <omp.h>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -25,6 +26,7 @@ namespace {
 
 struct CouplingBenchOptions {
   std::vector<double> kernel_width{3.0, 1.5};
+  std::vector<std::string> scheme{"pair", "separable"};
   int threads = 1;
   int steps = 20;
   int warmup = 3;
@@ -34,12 +36,14 @@ struct CouplingBenchOptions {
 
 std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
   std::vector<BenchRecord> out;
+  omp_set_num_threads(o.threads);
   constexpr int kNx = 128, kNy = 16, kNz = 62;
   constexpr double kDx = 0.5e-3, kD = 0.65e-3, kRhoF = 1000;
   const dem::MaterialTable table({dem::thesis_sand()}, dem::thesis_wall());
   const double dt_dem = dem::auto_timestep(table, 0.5 * kD, 0.0).dt_rayleigh;
   constexpr int kSub = 10;
   const double dt = kSub * dt_dem;
+  for (const std::string& scheme_name : o.scheme)
   for (double kw : o.kernel_width) {
     for (int rep = 0; rep < o.repeat; ++rep) {
       const Units units(kDx, dt, kRhoF);
@@ -69,6 +73,7 @@ std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
                              {0, 0, 0}, 0.5 * kD);
       coupling::exchange::CouplerConfig cc;
       cc.kernel_width = kw;
+      cc.scheme = coupling::exchange::find_exchange_scheme(scheme_name)->scheme;
       cc.dem_substeps = kSub;
       coupling::exchange::FluidParticleCoupler<double> cp(fluid, sys, units, cc);
       cp.run(o.warmup);
@@ -79,7 +84,7 @@ std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
       const auto& t = cp.times();
       const double ms = 1e3 / static_cast<double>(t.steps);
       char v[64];
-      std::snprintf(v, sizeof v, "bed5940-slot128x16x62-kernel%gd", kw);
+      std::snprintf(v, sizeof v, "bed5940-slot128x16x62-%s-kernel%gd", scheme_name.c_str(), kw);
       const std::string s = v;
       out.push_back({"coupling", s + "-coupling", o.threads, t.coupling * ms, "ms/LBM step", {}, {}});
       out.push_back({"coupling", s + "-dem", o.threads, t.dem * ms, "ms/LBM step", {}, {}});
@@ -89,7 +94,7 @@ std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
                      std::max(0.0, (c1.machine - c0.machine) - (c1.self - c0.self)) / wall,
                      "CPUs used by other processes", {}, {}});
       if (!o.json && rep == 0)
-        std::cerr << "kernel " << kw << " d: h = " << kw * kD / kDx << " cells, dt_LBM = " << dt << " s, "
+        std::cerr << scheme_name << " kernel " << kw << " d: h = " << kw * kD / kDx << " cells, dt_LBM = " << dt << " s, "
                   << kSub << " DEM sub-steps, " << o.steps << " timed LBM steps, max solid fraction "
                   << cp.last_exchange().max_solid_fraction << "\n";
     }
@@ -103,13 +108,18 @@ void add_coupling_bench(CLI::App& bench) {
   auto* cmd = bench.add_subcommand("exchange", "LBM-DEM exchange cost per LBM step against the DEM sub-steps (bed of 5940 grains)");
   auto o = std::make_shared<CouplingBenchOptions>();
   cmd->add_option("--kernel-width", o->kernel_width, "Kernel half-widths in grain diameters (default 3 1.5)");
-  cmd->add_option("--threads", o->threads, "OpenMP threads of the DEM (default 1)");
+  std::string schemes;
+  for (const auto& s : coupling::exchange::exchange_schemes()) schemes += (schemes.empty() ? "" : ", ") + std::string(s.name);
+  cmd->add_option("--scheme", o->scheme, "Exchange schemes (" + schemes + "; default all)");
+  cmd->add_option("--threads", o->threads, "OpenMP threads of the DEM, the exchange and the LBM (default 1)");
   cmd->add_option("--steps", o->steps, "Timed LBM steps per run (default 20)");
   cmd->add_option("--warmup", o->warmup, "Untimed LBM steps before timing (default 3)");
   cmd->add_option("--repeat", o->repeat, "Runs per setting, to show the spread (default 1)");
   cmd->add_flag("--json", o->json, "Print one JSON array of records");
   cmd->callback([o] {
     if (o->threads < 1 || o->steps < 1 || o->warmup < 0) throw InputError("bench exchange: --threads and --steps must be >= 1, --warmup >= 0");
+    for (const auto& s : o->scheme)
+      if (!coupling::exchange::find_exchange_scheme(s)) throw InputError("bench exchange: unknown --scheme '" + s + "'");
     for (double w : o->kernel_width)
       if (!(w > 0)) throw InputError("bench exchange: --kernel-width must be > 0");
     print_bench(std::cout, run_coupling_bench(*o), o->json);

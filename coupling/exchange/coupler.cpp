@@ -42,10 +42,15 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
   const auto& g = fluid.graph();
   fc_ = FluidCells::of(fluid.grid(), g.cell_of_grid, g.n_fluid);
   fc_.dx = units.dx();
+  separable_ = cfg.scheme == ExchangeScheme::Separable;
   alpha_s_.assign(g.n_fluid, 0.0);
   fields_.resize(g.n_fluid);
-  packed_.pack(fields_, {});
-  acc4_.assign(4 * g.n_fluid, 0.0);
+  if (separable_) {
+    sep_.set_grid(fc_);
+  } else {
+    packed_.pack(fields_, {});
+    acc4_.assign(4 * g.n_fluid, 0.0);
+  }
   for (auto& f : force_acc_) f.assign(g.n_fluid, 0.0);
 }
 
@@ -61,7 +66,11 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
     needed_.assign(n, 0);
     // A cell is in a stencil exactly when a positive weight deposited volume there: with the
     // deposition of the current stencils at hand, the cells are marked per cell, not per pair.
-    if (alpha_matches_stencils_) {
+    if (separable_) {
+      // The passes read every fluid cell of the region; with re-linearization the particles
+      // move before the next read, by less than a cell per LBM step.
+      sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0);
+    } else if (alpha_matches_stencils_) {
       for (std::size_t c = 0; c < n; ++c) needed_[c] = alpha_s_[c] > 0;
     } else {
       for (const auto& s : stencils_)
@@ -96,7 +105,8 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
     fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
   }
   pressure_gradient(fc_, fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
-  packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
+  if (!separable_)
+    packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
 }
 
 template <class Real>
@@ -114,15 +124,16 @@ void FluidParticleCoupler<Real>::update_stencils() {
     volume_[i] = sphere_volume(pd.radius[i]);
     skip_[i] = pd.parked[i];
   }
-  build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+  if (separable_) sep_.set_particles(pos_, half_width_, skip_);
+  else build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+  placed_ = n;
   alpha_matches_stencils_ = false;
 }
 
 template <class Real>
 void FluidParticleCoupler<Real>::refresh_solid_fraction() {
   update_stencils();
-  const auto r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
-  alpha_matches_stencils_ = true;
+  const auto r = deposit_current(false);
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
@@ -145,17 +156,36 @@ void FluidParticleCoupler<Real>::linearize_drag() {
   const double cg = cfg_.coarse_graining, cg3 = cg * cg * cg;
   const double rho_f = units_.rho();
   const double gp_scale = units_.pressure_to_si(1.0) / units_.dx();
+  if (separable_) {
+    for (auto& v : interp_) v.resize(n);
+    const std::span<const double> f0[4] = {fields_.u[0], fields_.u[1], fields_.u[2], fields_.eps};
+    const std::span<double> o0[4] = {interp_[0], interp_[1], interp_[2], interp_[3]};
+    sep_.interpolate(f0, o0);
+    const std::span<const double> f1[4] = {fields_.grad_p[0], fields_.grad_p[1], fields_.grad_p[2], fields_.nu};
+    const std::span<double> o1[4] = {interp_[4], interp_[5], interp_[6], interp_[7]};
+    sep_.interpolate(f1, o1);
+  }
 #pragma omp parallel for schedule(static) if (n > 2048)
   for (std::size_t i = 0; i < n; ++i) {
     ParticleFluid& pf = at_particle_[i];
-    if (skip_[i] || stencils_[i].empty()) {
+    if (skip_[i] || placed_empty(i)) {
       pf = ParticleFluid{};
       coeff[i] = 0;
       fext[i] = {0, 0, 0};
       explicit_force_by_id_[pd.id[i]] = {0, 0, 0};
       continue;
     }
-    const FluidAtParticle f = interpolate(stencils_[i], packed_);
+    FluidAtParticle f;
+    if (separable_) {
+      f.eps = interp_[3][i];
+      for (int a = 0; a < 3; ++a) {
+        f.u_f[a] = interp_[a][i] / f.eps;
+        f.grad_p[a] = interp_[4 + a][i];
+      }
+      f.nu = interp_[7][i];
+    } else {
+      f = interpolate(stencils_[i], packed_);
+    }
     for (int a = 0; a < 3; ++a) {
       pf.u_f[a] = units_.velocity_to_si(f.u_f[a]);
       pf.grad_p[a] = f.grad_p[a] * gp_scale + cfg_.imposed_pressure_gradient[a];
@@ -208,9 +238,18 @@ void FluidParticleCoupler<Real>::linearize_drag() {
 template <class Real>
 void FluidParticleCoupler<Real>::drag_stiffness() {
   drag_sum_.assign(fc_.n_fluid, 0.0);
-  for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
-    const Stencil& st = stencils_[i];
-    for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
+  if (separable_) {
+    const std::size_t n = std::min(placed_, at_particle_.size());
+    scratch_.assign(placed_, 0.0);
+    for (std::size_t i = 0; i < n; ++i) scratch_[i] = at_particle_[i].drag_coefficient;
+    const std::span<const double> v[1] = {scratch_};
+    const std::span<double> o[1] = {drag_sum_};
+    sep_.deposit(v, o);
+  } else {
+    for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
+      const Stencil& st = stencils_[i];
+      for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
+    }
   }
   const auto eps = fluid_.epsilon();
   const double scale = units_.dt() / (units_.rho() * fc_.dx * fc_.dx * fc_.dx);
@@ -247,10 +286,64 @@ void FluidParticleCoupler<Real>::collect_reactions(double h, bool spread_now) {
   // Momentum (SI, N s) -> lattice force density held over one LBM step on a unit cell:
   // force_to_lattice(momentum / dt_LBM).
   const double scale = units_.force_to_lattice(1.0 / units_.dt());
+  if (separable_) {
+    scratch_.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) scratch_[a * n + i] = reaction_[i][a] * scale;
+    const std::span<const double> v[3] = {std::span<const double>(scratch_).subspan(0, n),
+                                          std::span<const double>(scratch_).subspan(n, n),
+                                          std::span<const double>(scratch_).subspan(2 * n, n)};
+    const std::span<double> o[3] = {force_acc_[0], force_acc_[1], force_acc_[2]};
+    const auto t = sep_.deposit(v, o);
+    for (int a = 0; a < 3; ++a) last_.to_fluid[a] += t[a] / scale;
+    return;
+  }
   const auto spread = spread_vectors(stencils_, reaction_, scale,
                                      {std::span<double>(force_acc_[0]), std::span<double>(force_acc_[1]),
                                       std::span<double>(force_acc_[2])});
   for (int a = 0; a < 3; ++a) last_.to_fluid[a] += spread[a] / scale;
+}
+
+template <class Real>
+DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
+  const double cell_volume = fc_.dx * fc_.dx * fc_.dx;
+  const double scale = units_.force_to_lattice(1.0 / units_.dt());
+  DepositResult r;
+  if (!separable_) {
+    if (reactions) {
+      const auto ds = deposit_and_spread(stencils_, volume_, cell_volume, reaction_, scale, acc4_);
+      r = ds.deposit;
+      for (int a = 0; a < 3; ++a) last_.to_fluid[a] += ds.spread[a] / scale;
+      for (std::size_t c = 0; c < fc_.n_fluid; ++c) alpha_s_[c] = acc4_[4 * c];
+    } else {
+      r = deposit_solid_fraction(stencils_, volume_, cell_volume, alpha_s_);
+    }
+    alpha_matches_stencils_ = true;
+    return r;
+  }
+  const std::size_t n = placed_;
+  scratch_.assign(4 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.volume_particles += volume_[i];
+    if (sep_.empty(i)) {
+      ++r.missed;
+      r.volume_missed += volume_[i];
+      continue;
+    }
+    scratch_[i] = volume_[i] / cell_volume;
+    if (reactions)
+      for (int a = 0; a < 3; ++a) scratch_[(1 + a) * n + i] = reaction_[i][a] * scale;
+  }
+  std::fill(alpha_s_.begin(), alpha_s_.end(), 0.0);
+  const std::span<const double> all(scratch_);
+  const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
+  const std::span<double> o[4] = {alpha_s_, force_acc_[0], force_acc_[1], force_acc_[2]};
+  const int nf = reactions ? 4 : 1;
+  const auto t = sep_.deposit(std::span(v, nf), std::span(o, nf));
+  r.volume_deposited = t[0] * cell_volume;
+  for (int a = 0; a < nf - 1; ++a) last_.to_fluid[a] += t[1 + a] / scale;
+  alpha_matches_stencils_ = true;
+  return r;
 }
 
 template <class Real>
@@ -265,7 +358,7 @@ void FluidParticleCoupler<Real>::step() {
     first_ = false;
   } else {
     // Particles added or moved by hand since the last step: stencils at their positions.
-    if (stencils_.size() != dem_.particles().size()) update_stencils();
+    if (placed_ != dem_.particles().size()) update_stencils();
     if (two_way) read_fluid_fields();
   }
   for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
@@ -282,17 +375,7 @@ void FluidParticleCoupler<Real>::step() {
     collect_reactions(k * dem_.dt(), done < substeps_);
   }
   // Deposition at the new positions and the last segment's reactions, in one pass.
-  DepositResult r;
-  if (two_way) {
-    const double scale = units_.force_to_lattice(1.0 / units_.dt());
-    const auto ds = deposit_and_spread(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, reaction_, scale, acc4_);
-    r = ds.deposit;
-    for (int a = 0; a < 3; ++a) last_.to_fluid[a] += ds.spread[a] / scale;
-    for (std::size_t c = 0; c < fc_.n_fluid; ++c) alpha_s_[c] = acc4_[4 * c];
-  } else {
-    r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
-  }
-  alpha_matches_stencils_ = true;
+  const DepositResult r = deposit_current(two_way);
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
@@ -304,7 +387,10 @@ void FluidParticleCoupler<Real>::step() {
       double add = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
       if (cfg_.remove_mean_reaction && nf > 0) add -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
       auto out = fluid_.force(a);
-      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add;
+      if (separable_)  // the last segment's reactions went into force_acc_ with the deposition
+        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add;
+      else
+        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add;
     }
     const auto t0 = std::chrono::steady_clock::now();
     fluid_.step();

@@ -37,6 +37,8 @@
 #include "coupling/exchange/deposition.hpp"
 #include "coupling/exchange/interpolation.hpp"
 #include "coupling/exchange/kernel.hpp"
+#include "coupling/exchange/scheme.hpp"
+#include "coupling/exchange/separable.hpp"
 #include "coupling/units.hpp"
 #include "dem/system.hpp"
 #include "lbm/solver.hpp"
@@ -48,6 +50,7 @@ enum class CouplingMode { OneWay, TwoWay };
 struct CouplerConfig {
   drag::DragLaw drag = &drag::gidaspow;
   double kernel_width = 3;          // kernel half-width in primary-grain diameters
+  ExchangeScheme scheme = ExchangeScheme::Pair;  // exchange/scheme.hpp, docs/coupling.md section 6
   double min_half_width_cells = 1;  // lower bound of the half-width, cells (grains << dx)
   int dem_substeps = 0;             // 0: dt_LBM / dt_DEM, which must then be an integer
   CouplingMode mode = CouplingMode::TwoWay;
@@ -143,6 +146,11 @@ class FluidParticleCoupler {
   // the same pass as the deposition).
   void collect_reactions(double h, bool spread_now);
   void drag_stiffness();    // ExchangeTotals::max_drag_stiffness from the current c and stencils
+  bool placed_empty(std::size_t i) const { return separable_ ? sep_.empty(i) : stencils_[i].empty(); }
+  // Deposition of the current placement into alpha_s_ (overwritten); with `reactions`, the
+  // reaction_ momenta (times `scale`) are added into force_acc_ in the same pass (separable)
+  // or into acc4_ (pair). Fills the volume and to_fluid figures of last_.
+  DepositResult deposit_current(bool reactions);
 
   lbm::Solver<Real>& fluid_;
   dem::DemSystem& dem_;
@@ -152,7 +160,12 @@ class FluidParticleCoupler {
   int substeps_ = 1;
   bool first_ = true;
   bool alpha_matches_stencils_ = false;  // alpha_s_ is the deposition of the current stencils_
-  std::vector<Stencil> stencils_;
+  bool separable_ = false;
+  std::size_t placed_ = 0;                             // particles at the last update_stencils()
+  std::vector<Stencil> stencils_;                      // pair scheme
+  SeparableExchange sep_;                              // separable scheme
+  std::array<std::vector<double>, 8> interp_;          // separable: U (3), eps, grad p (3), nu per particle
+  std::vector<double> scratch_;                        // separable: per-particle values to deposit
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;
   std::vector<std::array<double, 3>> pos_;

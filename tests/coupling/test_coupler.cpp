@@ -108,6 +108,8 @@ TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without
 }
 
 TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to round-off") {
+  for (const auto& scheme : exchange::exchange_schemes()) {
+  CAPTURE(scheme.name);
   // No gravity: in a periodic box the weight would accelerate the whole suspension.
   Box b(10, 0.01, 8, {0, 0, 0});
   // 27 grains on a 3.3 mm lattice (no contacts), random positions within their sites and
@@ -121,6 +123,7 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to r
                             {uv(rng), uv(rng), uv(rng)}, 0.325e-3);
   CouplerConfig cc;
   cc.drag = &drag::di_felice;
+  cc.scheme = scheme.scheme;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   for (int s = 0; s < 15; ++s) {
     const auto j0 = b.fluid_momentum();
@@ -138,6 +141,7 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to r
     }
     CHECK(ex.volume_deposited == doctest::Approx(ex.volume_particles).epsilon(1e-13));
     CHECK(ex.missed == 0);
+  }
   }
 }
 
