@@ -81,6 +81,7 @@ struct DemSpec {
 struct CouplingSpec {
   std::string drag = "gidaspow";   // a name of coupling::drag::drag_laws()
   double kernel_width = 3;         // smoothing half-width, in particle diameters
+  std::string exchange = "separable";  // a name of coupling::exchange::exchange_schemes()
   std::string mode = "two_way";    // "two_way" or "one_way" (fluid frozen)
   int dem_substeps = 0;            // DEM steps per LBM step; 0 = dt_LBM / dt_DEM
   int relinearize_every = 0;       // DEM sub-steps between drag re-linearizations; 0 = once per LBM step

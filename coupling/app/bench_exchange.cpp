@@ -87,6 +87,11 @@ std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
       std::snprintf(v, sizeof v, "bed5940-slot128x16x62-%s-kernel%gd", scheme_name.c_str(), kw);
       const std::string s = v;
       out.push_back({"coupling", s + "-coupling", o.threads, t.coupling * ms, "ms/LBM step", {}, {}});
+      out.push_back({"coupling", s + "-coupling-read", o.threads, t.read * ms, "ms/LBM step", {}, {}});
+      out.push_back({"coupling", s + "-coupling-place", o.threads, t.place * ms, "ms/LBM step", {}, {}});
+      out.push_back({"coupling", s + "-coupling-interpolate", o.threads, t.interpolate * ms, "ms/LBM step", {}, {}});
+      out.push_back({"coupling", s + "-coupling-stiffness", o.threads, t.stiffness * ms, "ms/LBM step", {}, {}});
+      out.push_back({"coupling", s + "-coupling-deposit", o.threads, t.deposit * ms, "ms/LBM step", {}, {}});
       out.push_back({"coupling", s + "-dem", o.threads, t.dem * ms, "ms/LBM step", {}, {}});
       out.push_back({"coupling", s + "-lbm", o.threads, t.lbm * ms, "ms/LBM step", {}, {}});
       out.push_back({"coupling", s + "-coupling-over-dem", o.threads, t.coupling / t.dem, "ratio (target <= 0.25)", {}, {}});
@@ -96,7 +101,8 @@ std::vector<BenchRecord> run_coupling_bench(const CouplingBenchOptions& o) {
       if (!o.json && rep == 0)
         std::cerr << scheme_name << " kernel " << kw << " d: h = " << kw * kD / kDx << " cells, dt_LBM = " << dt << " s, "
                   << kSub << " DEM sub-steps, " << o.steps << " timed LBM steps, max solid fraction "
-                  << cp.last_exchange().max_solid_fraction << "\n";
+                  << cp.last_exchange().max_solid_fraction << ", fluid cells read " << cp.cells_read() << " of "
+                  << cp.fluid_cells().n_fluid << "\n";
     }
   }
   return out;

@@ -10,6 +10,7 @@
 #include "coupling/app/errors.hpp"
 #include "coupling/app/case_loader.hpp"
 #include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/scheme.hpp"
 #include "coupling/app/toml_reader.hpp"
 #include "coupling/driver/patches.hpp"
 #include "dem/size_distribution.hpp"
@@ -378,6 +379,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     for (const auto& l : coupling::drag::drag_laws()) drags.emplace_back(l.name);
     s.coupling.drag = c->choice("drag", "gidaspow", drags);
     s.coupling.kernel_width = c->real("kernel_width", 3.0, 0.5, 10, "particle diameters");
+    std::vector<std::string> schemes;  // the table of exchange schemes (coupling/exchange/scheme.hpp)
+    for (const auto& e : coupling::exchange::exchange_schemes()) schemes.emplace_back(e.name);
+    s.coupling.exchange = c->choice("exchange", "separable", schemes);
     s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
     s.coupling.dem_substeps = int(c->integer("dem_substeps", 0, 0, 100000));
     s.coupling.relinearize_every = int(c->integer("relinearize_every", 0, 0, 100000));

@@ -61,7 +61,7 @@ std::string case_fingerprint(const Scene& s, const Units& u) {
     f << "dem = fraction " << g(s.dem.timestep_fraction) << " dt " << opt(s.dem.timestep) << " v_impact "
       << opt(s.dem.max_impact_speed) << " skin " << g(s.dem.skin) << "\n";
     f << "coupling = " << s.coupling.drag << " width " << g(s.coupling.kernel_width) << " " << s.coupling.slurry_viscosity
-      << "\n";
+      << " exchange " << s.coupling.exchange << "\n";
     f << "run.seed = " << s.run.seed << "\n";
   }
   return f.str();

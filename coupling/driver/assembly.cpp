@@ -37,6 +37,9 @@ coupling::exchange::CouplerConfig coupler_config(const Scene& s, int substeps) {
   if (!law) throw std::invalid_argument("coupler_config: unknown drag law '" + s.coupling.drag + "'");
   c.drag = law->fn;
   c.kernel_width = s.coupling.kernel_width;
+  const auto* scheme = coupling::exchange::find_exchange_scheme(s.coupling.exchange);
+  if (!scheme) throw std::invalid_argument("coupler_config: unknown exchange scheme '" + s.coupling.exchange + "'");
+  c.scheme = scheme->scheme;
   c.dem_substeps = substeps;
   c.mode = s.coupling.mode == "one_way" ? coupling::exchange::CouplingMode::OneWay
                                         : coupling::exchange::CouplingMode::TwoWay;

@@ -62,15 +62,15 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
   // read: cell_moments() costs a pass over the populations per cell. One-way reads once, for
   // particles that will move anywhere: all cells.
   const bool all = cfg_.mode == CouplingMode::OneWay;
+  if (!all && separable_) {
+    read_listed_cells();
+    return;
+  }
   if (!all) {
     needed_.assign(n, 0);
     // A cell is in a stencil exactly when a positive weight deposited volume there: with the
     // deposition of the current stencils at hand, the cells are marked per cell, not per pair.
-    if (separable_) {
-      // The passes read every fluid cell of the region; with re-linearization the particles
-      // move before the next read, by less than a cell per LBM step.
-      sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0);
-    } else if (alpha_matches_stencils_) {
+    if (alpha_matches_stencils_) {
       for (std::size_t c = 0; c < n; ++c) needed_[c] = alpha_s_[c] > 0;
     } else {
       for (const auto& s : stencils_)
@@ -107,6 +107,57 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
   pressure_gradient(fc_, fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
   if (!separable_)
     packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
+}
+
+template <class Real>
+std::size_t FluidParticleCoupler<Real>::cells_read() const {
+  if (cfg_.mode == CouplingMode::OneWay) return fc_.n_fluid;
+  if (separable_) return read_list_.size();
+  return static_cast<std::size_t>(std::count_if(needed_.begin(), needed_.end(), [](unsigned char f) { return f != 0; }));
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::read_listed_cells() {
+  const std::size_t n = fc_.n_fluid;
+  if (needed_.size() != n) needed_.assign(n, 0);
+  for (auto c : read_list_) needed_[c] = 0;
+  read_list_.clear();
+  // The passes read every fluid cell of the regions (flag 1); with re-linearization the
+  // particles move before the next read, by less than a cell per LBM step. Their face
+  // neighbours (flag 2) for grad p.
+  sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0, read_list_);
+  const std::size_t marked = read_list_.size();
+  const std::size_t nx = fc_.n[0], ny = fc_.n[1];
+  for (std::size_t m = 0; m < marked; ++m) {
+    const std::size_t g = fluid_.grid_index_of(static_cast<std::size_t>(read_list_[m]));
+    const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
+                              static_cast<long long>(g / (nx * ny))};
+    for (int a = 0; a < 3; ++a)
+      for (int sgn = -1; sgn <= 1; sgn += 2) {
+        long long q[3] = {ijk[0], ijk[1], ijk[2]};
+        q[a] += sgn;
+        if (q[a] < 0 || q[a] >= fc_.n[a]) {
+          if (!fc_.periodic[a]) continue;
+          q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
+        }
+        const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
+        if (nb < 0) continue;
+        if (!needed_[nb]) read_list_.push_back(nb);
+        needed_[nb] |= 2;
+      }
+  }
+  const auto eps = fluid_.epsilon();
+  const std::size_t m = read_list_.size();
+#pragma omp parallel for schedule(static) if (m > 4096)
+  for (std::size_t t = 0; t < m; ++t) {
+    const std::size_t c = static_cast<std::size_t>(read_list_[t]);
+    const lbm::CellState s = fluid_.cell_moments(c);
+    fields_.rho[c] = s.rho;
+    for (int a = 0; a < 3; ++a) fields_.u[a][c] = s.u[a];
+    fields_.nu[c] = s.nu;
+    fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
+  }
+  pressure_gradient(fc_, fields_, std::span<const std::int32_t>(read_list_).first(marked), fluid_.graph().grid_of_cell);
 }
 
 template <class Real>
@@ -237,22 +288,37 @@ void FluidParticleCoupler<Real>::linearize_drag() {
 
 template <class Real>
 void FluidParticleCoupler<Real>::drag_stiffness() {
-  drag_sum_.assign(fc_.n_fluid, 0.0);
+  const auto eps = fluid_.epsilon();
+  const double scale = units_.dt() / (units_.rho() * fc_.dx * fc_.dx * fc_.dx);
   if (separable_) {
+    // Only the cells of the deposition's regions: the sum is zero elsewhere.
+    if (drag_sum_.size() != fc_.n_fluid) drag_sum_.assign(fc_.n_fluid, 0.0);
+    for (auto c : drag_cells_) drag_sum_[c] = 0;
     const std::size_t n = std::min(placed_, at_particle_.size());
     scratch_.assign(placed_, 0.0);
     for (std::size_t i = 0; i < n; ++i) scratch_[i] = at_particle_[i].drag_coefficient;
     const std::span<const double> v[1] = {scratch_};
     const std::span<double> o[1] = {drag_sum_};
     sep_.deposit(v, o);
-  } else {
+    drag_cells_ = sep_.region_fluid_cells();
+    double worst = 0;
+    std::int64_t cell = -1;
+    for (auto c : drag_cells_) {
+      if (drag_sum_[c] == 0) continue;
+      const double s = drag_sum_[c] * scale / (eps.empty() ? 1.0 : eps[c]);
+      if (s > worst) { worst = s; cell = c; }
+    }
+    last_.max_drag_stiffness = std::max(last_.max_drag_stiffness, worst);
+    if (worst >= last_.max_drag_stiffness) last_.drag_stiffness_cell = cell;
+    return;
+  }
+  drag_sum_.assign(fc_.n_fluid, 0.0);
+  {
     for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
       const Stencil& st = stencils_[i];
       for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
     }
   }
-  const auto eps = fluid_.epsilon();
-  const double scale = units_.dt() / (units_.rho() * fc_.dx * fc_.dx * fc_.dx);
   double worst = 0;
   std::int64_t cell = -1;
   for (std::size_t c = 0; c < fc_.n_fluid; ++c) {
@@ -296,6 +362,8 @@ void FluidParticleCoupler<Real>::collect_reactions(double h, bool spread_now) {
     const std::span<double> o[3] = {force_acc_[0], force_acc_[1], force_acc_[2]};
     const auto t = sep_.deposit(v, o);
     for (int a = 0; a < 3; ++a) last_.to_fluid[a] += t[a] / scale;
+    const auto& reg = sep_.region_fluid_cells();
+    force_cells_.insert(force_cells_.end(), reg.begin(), reg.end());
     return;
   }
   const auto spread = spread_vectors(stencils_, reaction_, scale,
@@ -334,7 +402,9 @@ DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
     if (reactions)
       for (int a = 0; a < 3; ++a) scratch_[(1 + a) * n + i] = reaction_[i][a] * scale;
   }
-  std::fill(alpha_s_.begin(), alpha_s_.end(), 0.0);
+  // alpha_s_ is zero outside the last deposition's region.
+  alpha_cells_prev_.swap(alpha_cells_);
+  for (auto c : alpha_cells_prev_) alpha_s_[c] = 0;
   const std::span<const double> all(scratch_);
   const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
   const std::span<double> o[4] = {alpha_s_, force_acc_[0], force_acc_[1], force_acc_[2]};
@@ -342,6 +412,8 @@ DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
   const auto t = sep_.deposit(std::span(v, nf), std::span(o, nf));
   r.volume_deposited = t[0] * cell_volume;
   for (int a = 0; a < nf - 1; ++a) last_.to_fluid[a] += t[1 + a] / scale;
+  alpha_cells_ = sep_.region_fluid_cells();
+  if (reactions) force_cells_.insert(force_cells_.end(), alpha_cells_.begin(), alpha_cells_.end());
   alpha_matches_stencils_ = true;
   return r;
 }
@@ -352,46 +424,97 @@ void FluidParticleCoupler<Real>::step() {
   double t_dem = 0, t_lbm = 0;
   last_ = ExchangeTotals{};
   const bool two_way = cfg_.mode == CouplingMode::TwoWay;
+  // The parts of the coupling, timed for `bench exchange` (CouplerTimes).
+  auto mark = std::chrono::steady_clock::now();
+  const auto lap = [&mark](double& into) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   if (first_) {
     refresh_solid_fraction();
+    lap(times_.deposit);
     read_fluid_fields();
     first_ = false;
   } else {
     // Particles added or moved by hand since the last step: stencils at their positions.
     if (placed_ != dem_.particles().size()) update_stencils();
+    lap(times_.place);
     if (two_way) read_fluid_fields();
   }
-  for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
+  lap(times_.read);
+  if (separable_) {  // force_acc_ is zero outside the cells of last step's depositions
+    force_cells_prev_.swap(force_cells_);
+    force_cells_.clear();
+    for (auto& f : force_acc_)
+      for (auto c : force_cells_prev_) f[c] = 0;
+  } else {
+    for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
+  }
   const int every = cfg_.relinearize_every > 0 ? std::min(cfg_.relinearize_every, substeps_) : substeps_;
   for (int done = 0; done < substeps_;) {
     linearize_drag();
+    lap(times_.interpolate);
     if (two_way) drag_stiffness();
+    lap(times_.stiffness);
     const int k = std::min(every, substeps_ - done);
     const auto t0 = std::chrono::steady_clock::now();
     dem_.run(static_cast<std::uint64_t>(k));
     t_dem += seconds_since(t0);
     done += k;
+    mark = std::chrono::steady_clock::now();
     update_stencils();  // positions after the segment: the reactions and the next linearization
+    lap(times_.place);
     collect_reactions(k * dem_.dt(), done < substeps_);
+    lap(times_.deposit);
   }
   // Deposition at the new positions and the last segment's reactions, in one pass.
   const DepositResult r = deposit_current(two_way);
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
-  last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  if (separable_) {
+    double mx = 0;
+    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
+    last_.max_solid_fraction = mx;
+  } else {
+    last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  }
   if (two_way) {
-    fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
     const double nf = static_cast<double>(fc_.n_fluid);
+    std::array<double, 3> add{};
     for (int a = 0; a < 3; ++a) {
-      double add = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
-      if (cfg_.remove_mean_reaction && nf > 0) add -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
-      auto out = fluid_.force(a);
-      if (separable_)  // the last segment's reactions went into force_acc_ with the deposition
-        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add;
-      else
-        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add;
+      add[a] = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
+      if (cfg_.remove_mean_reaction && nf > 0) add[a] -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
     }
+    if (separable_) {
+      // eps and force change only where this step's or the last step's depositions wrote; a
+      // uniform added force density, or the first step (the solver's force field may hold
+      // values the lists do not know, e.g. after a restart), needs every cell.
+      auto eps = fluid_.epsilon();
+      const double lo = cfg_.eps_min_fluid;
+      for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
+        for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
+      const auto& G = cfg_.imposed_pressure_gradient;
+      const bool uniform_zero = !cfg_.remove_mean_reaction && G[0] == 0 && G[1] == 0 && G[2] == 0;
+      for (int a = 0; a < 3; ++a) {
+        auto out = fluid_.force(a);
+        if (uniform_zero && force_written_) {
+          for (const auto* list : {&force_cells_prev_, &force_cells_})
+            for (auto c : *list) out[c] = force_acc_[a][c];
+        } else {
+          for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add[a];
+        }
+      }
+      force_written_ = true;
+    } else {
+      fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
+      for (int a = 0; a < 3; ++a) {
+        auto out = fluid_.force(a);
+        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add[a];
+      }
+    }
+    lap(times_.deposit);
     const auto t0 = std::chrono::steady_clock::now();
     fluid_.step();
     t_lbm += seconds_since(t0);

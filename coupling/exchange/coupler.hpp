@@ -50,7 +50,7 @@ enum class CouplingMode { OneWay, TwoWay };
 struct CouplerConfig {
   drag::DragLaw drag = &drag::gidaspow;
   double kernel_width = 3;          // kernel half-width in primary-grain diameters
-  ExchangeScheme scheme = ExchangeScheme::Pair;  // exchange/scheme.hpp, docs/coupling.md section 6
+  ExchangeScheme scheme = ExchangeScheme::Separable;  // exchange/scheme.hpp, docs/coupling.md section 6
   double min_half_width_cells = 1;  // lower bound of the half-width, cells (grains << dx)
   int dem_substeps = 0;             // 0: dt_LBM / dt_DEM, which must then be an integer
   CouplingMode mode = CouplingMode::TwoWay;
@@ -97,6 +97,11 @@ struct ExchangeTotals {
 // rest (the coupling: reading the fluid, stencils, deposition, interpolation, drag, spreading).
 struct CouplerTimes {
   double dem = 0, lbm = 0, coupling = 0;
+  // Parts of `coupling`: reading the fluid (moments, grad p at the cells the exchange reads),
+  // placing the particles on the cells (stencils / trilinear corners and regions), interpolation
+  // with the drag law, the drag-stiffness sum, deposition with the reactions, eps and force
+  // handed to the solver. The remainder is bookkeeping.
+  double read = 0, place = 0, interpolate = 0, stiffness = 0, deposit = 0;
   std::int64_t steps = 0;
 };
 
@@ -129,6 +134,8 @@ class FluidParticleCoupler {
   // Cell fields read from the solver at the start of the last step (lattice).
   const CellFields& cell_fields() const { return fields_; }
   const FluidCells& fluid_cells() const { return fc_; }
+  // Fluid cells read from the solver at the last step (all of them one-way).
+  std::size_t cells_read() const;
   const CouplerTimes& times() const { return times_; }
   void reset_times() { times_ = CouplerTimes{}; }
 
@@ -166,6 +173,12 @@ class FluidParticleCoupler {
   SeparableExchange sep_;                              // separable scheme
   std::array<std::vector<double>, 8> interp_;          // separable: U (3), eps, grad p (3), nu per particle
   std::vector<double> scratch_;                        // separable: per-particle values to deposit
+  // Separable: the fluid cells read, and the cells where alpha_s_, force_acc_, drag_sum_ may be
+  // non-zero (the regions of the last depositions), so that a step touches only the cells near
+  // particles (the *_prev_ lists: the same of the step before, whose cells are reset).
+  std::vector<std::int32_t> read_list_, alpha_cells_, alpha_cells_prev_, force_cells_, force_cells_prev_, drag_cells_;
+  void read_listed_cells(); // separable, two-way: read_fluid_fields at the listed cells
+  bool force_written_ = false;  // separable: the solver's force field was written whole once
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;
   std::vector<std::array<double, 3>> pos_;

@@ -13,20 +13,35 @@ void CellFields::resize(std::size_t n) {
   }
 }
 
-void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const unsigned char> only) {
+namespace {
+// grad p of fluid cell x at voxel g = i + n0 (j + n1 k): central difference of c_s^2 rho,
+// one-sided next to a non-fluid voxel, zero with no fluid neighbour on the axis.
+inline void gradient_at(const FluidCells& fc, CellFields& f, std::int32_t x, long long g, const long long q[3]) {
   const long long n[3] = {fc.n[0], fc.n[1], fc.n[2]};
   const long long stride[3] = {1, n[0], n[0] * n[1]};
   constexpr double kCs2 = 1.0 / 3.0;
-  // Fluid cell of the voxel one step along axis a (sign s) from voxel g at coordinate q on
-  // that axis, or -1.
-  const auto neighbour = [&](long long g, long long q, int a, int s) -> std::int32_t {
-    const long long e = q + s;
+  // Fluid cell of the voxel one step along axis a (sign s), or -1.
+  const auto neighbour = [&](long long qa, int a, int s) -> std::int32_t {
+    const long long e = qa + s;
     if (e < 0 || e >= n[a]) {
       if (!fc.periodic[a]) return -1;
       return fc.cell_of_grid[static_cast<std::size_t>(g - s * (n[a] - 1) * stride[a])];
     }
     return fc.cell_of_grid[static_cast<std::size_t>(g + s * stride[a])];
   };
+  for (int a = 0; a < 3; ++a) {
+    const std::int32_t m = neighbour(q[a], a, -1), p = neighbour(q[a], a, +1);
+    double d = 0;
+    if (m >= 0 && p >= 0) d = 0.5 * (f.rho[p] - f.rho[m]);
+    else if (p >= 0) d = f.rho[p] - f.rho[x];
+    else if (m >= 0) d = f.rho[x] - f.rho[m];
+    f.grad_p[a][x] = kCs2 * d;
+  }
+}
+}  // namespace
+
+void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const unsigned char> only) {
+  const long long n[3] = {fc.n[0], fc.n[1], fc.n[2]};
 #pragma omp parallel for schedule(static) if (n[0] * n[1] * n[2] > 65536)
   for (long long k = 0; k < n[2]; ++k)
   for (long long j = 0; j < n[1]; ++j)
@@ -35,14 +50,20 @@ void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const unsi
     const std::int32_t x = fc.cell_of_grid[static_cast<std::size_t>(g)];
     if (x < 0 || (!only.empty() && !(only[x] & 1))) continue;
     const long long q[3] = {i, j, k};
-    for (int a = 0; a < 3; ++a) {
-      const std::int32_t m = neighbour(g, q[a], a, -1), p = neighbour(g, q[a], a, +1);
-      double d = 0;
-      if (m >= 0 && p >= 0) d = 0.5 * (f.rho[p] - f.rho[m]);
-      else if (p >= 0) d = f.rho[p] - f.rho[x];
-      else if (m >= 0) d = f.rho[x] - f.rho[m];
-      f.grad_p[a][x] = kCs2 * d;
-    }
+    gradient_at(fc, f, x, g, q);
+  }
+}
+
+void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const std::int32_t> cells,
+                       std::span<const std::uint32_t> grid_of_cell) {
+  const long long nx = fc.n[0], ny = fc.n[1];
+  const std::size_t m = cells.size();
+#pragma omp parallel for schedule(static) if (m > 4096)
+  for (std::size_t t = 0; t < m; ++t) {
+    const std::int32_t x = cells[t];
+    const long long g = grid_of_cell[static_cast<std::size_t>(x)];
+    const long long q[3] = {g % nx, (g / nx) % ny, g / (nx * ny)};
+    gradient_at(fc, f, x, g, q);
   }
 }
 

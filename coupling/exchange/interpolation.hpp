@@ -29,6 +29,9 @@ struct CellFields {
 // grad_p from rho by central differences over the fluid cells (periodic axes wrap); with
 // `only` non-empty, at the cells c with bit 1 of only[c] set (the others keep their values).
 void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const unsigned char> only = {});
+// The same at the listed fluid cells only (grid_of_cell: the voxel of every fluid cell).
+void pressure_gradient(const FluidCells& fc, CellFields& f, std::span<const std::int32_t> cells,
+                       std::span<const std::uint32_t> grid_of_cell);
 
 // Lattice values at a particle.
 struct FluidAtParticle {

@@ -167,6 +167,14 @@ void SeparableExchange::set_particles(std::span<const std::array<double, 3>> pos
     }
     if (!g.cache_valid) build_normalization(g);
   }
+  region_fluid_.clear();
+  for (const auto& g : groups_)
+    for (int k = 0; k < g.len[2]; ++k)
+      for (int j = g.y0[k]; j < g.y1[k]; ++j)
+        for (int i = g.x0[k]; i < g.x1[k]; ++i) {
+          const std::int32_t c = fluid_cell(g, i, j, k);
+          if (c >= 0) region_fluid_.push_back(c);
+        }
 }
 
 void SeparableExchange::build_region(Group& g, std::span<const Corners> corners) {
@@ -436,7 +444,7 @@ void SeparableExchange::interpolate(std::span<const std::span<const double>> fie
   }
 }
 
-void SeparableExchange::mark_cells(std::span<unsigned char> needed, int margin) const {
+void SeparableExchange::mark_cells(std::span<unsigned char> needed, int margin, std::vector<std::int32_t>& list) const {
   const std::size_t nx = fc_.n[0], ny = fc_.n[1];
   for (const auto& g : groups_) {
     if (g.members.empty()) continue;
@@ -456,7 +464,10 @@ void SeparableExchange::mark_cells(std::span<unsigned char> needed, int margin) 
             else if (gi < 0 || gi >= fc_.n[0]) continue;
             const std::int32_t c = fc_.cell_of_grid[static_cast<std::size_t>(gi) +
                                                     nx * (static_cast<std::size_t>(gj) + ny * static_cast<std::size_t>(gk))];
-            if (c >= 0) needed[c] |= 1;
+            if (c >= 0 && !(needed[c] & 1)) {
+              if (!needed[c]) list.push_back(c);
+              needed[c] |= 1;
+            }
           }
         }
       }

@@ -46,7 +46,11 @@ class SeparableExchange {
   // Sets bit 1 of needed[c] for every fluid cell that interpolate() reads at the current
   // particles, the region grown by `margin` cells per axis (particles that move before the
   // next set_particles).
-  void mark_cells(std::span<unsigned char> needed, int margin) const;
+  // The cells newly flagged are appended to `list`.
+  void mark_cells(std::span<unsigned char> needed, int margin, std::vector<std::int32_t>& list) const;
+  // The fluid cells deposit() writes (all groups' regions; a cell in two groups' regions
+  // appears twice).
+  const std::vector<std::int32_t>& region_fluid_cells() const { return region_fluid_; }
   // Cells in all groups' regions (the work of one pass per field), for the benchmark.
   std::size_t region_cells() const;
 
@@ -90,6 +94,7 @@ class SeparableExchange {
   std::vector<Particle> part_;
   std::vector<Group> groups_;
   std::vector<Corners> corners_;
+  std::vector<std::int32_t> region_fluid_;
 };
 
 }  // namespace proppant::coupling::exchange

@@ -187,6 +187,7 @@ TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-si
   CouplerConfig cc;
   cc.drag = &drag::stokes;
   cc.kernel_width = 1.5 / 0.65;  // h = 1.5 cells
+  cc.scheme = exchange::ExchangeScheme::Pair;  // the weights below are the pair scheme's
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   cp.step();
   // Centre at a cell corner (4 mm on 1 mm cells): per axis the cell centres lie at 0.5 and 1.5

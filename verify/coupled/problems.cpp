@@ -30,6 +30,8 @@ namespace {
 
 using coupling::exchange::CouplerConfig;
 using coupling::exchange::CouplingMode;
+using coupling::exchange::ExchangeScheme;
+using coupling::exchange::exchange_scheme_name;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
 
@@ -116,7 +118,7 @@ struct SettleResult {
 // no bottom). dx = ratio * d; the LBM step is chosen so that the law's terminal velocity
 // (estimated at eps = 1 and the Newtonian or mean viscosity) is 0.03 in lattice units.
 SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double d, double ratio,
-                    double kernel_width, bool quick, bool correction = false) {
+                    double kernel_width, bool quick, bool correction, ExchangeScheme scheme) {
   const double dx = ratio * d;
   const double mu_est = fl.power_law ? 0.01 : fl.mu;
   const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
@@ -135,6 +137,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   CouplerConfig cc;
   cc.drag = law.fn;
   cc.kernel_width = kernel_width;
+  cc.scheme = scheme;
   cc.remove_mean_reaction = true;
   cc.self_velocity_correction = correction;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
@@ -167,7 +170,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
 std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   const char* P = "settling_sphere";
-  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; bool correction; };
+  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; bool correction; ExchangeScheme scheme = ExchangeScheme::Pair; };
   FluidChoice viscous;  viscous.mu = 0.1;
   FluidChoice water_ish; water_ish.mu = 0.01;
   FluidChoice thesis;   thesis.power_law = true;
@@ -180,12 +183,21 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
     cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, true});
     cases.push_back({"mu=0.1", viscous, 1.5, 3.0, false});
     cases.push_back({"power_law", thesis, 1.5, 3.0, false});
+    // The separable scheme on the same settings (without the self-velocity correction, whose
+    // sigma is the pair kernel's).
+    const std::size_t pair_cases = cases.size();
+    for (std::size_t i = 0; i < pair_cases; ++i)
+      if (!cases[i].correction) {
+        Case c = cases[i];
+        c.scheme = ExchangeScheme::Separable;
+        cases.push_back(c);
+      }
   }
   const auto& law = *drag::find_drag_law("gidaspow");
   for (const auto& cs : cases) {
     SettleResult r;
-    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.correction); });
-    const std::string set = std::string(cs.fluid) + " d=0.65mm" + fmt(" dx/d=%.2g", cs.ratio) +
+    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.correction, cs.scheme); });
+    const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + cs.fluid + " d=0.65mm" + fmt(" dx/d=%.2g", cs.ratio) +
                             fmt(" kernel=%.2gd", cs.kw) + fmt(" (h=%.2g cells)", r.h_cells) +
                             fmt(" Re=%.3g", r.re) + (cs.correction ? " self-velocity correction" : "") +
                             (r.steady ? "" : " NOT STEADY");
@@ -205,7 +217,7 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
 // pressure gradient G; Ergun: G = 150 alpha^2 mu U / (eps^3 d^2) + 1.75 alpha rho U^2 / (eps^3 d).
 struct BedResult { double U = 0, U_ergun = 0, re = 0; int steps = 0; bool steady = false; };
 
-BedResult packed_bed(double alpha, double mu, double U_target, bool quick, double jitter = 0) {
+BedResult packed_bed(double alpha, double mu, double U_target, bool quick, double jitter, ExchangeScheme scheme) {
   const double d = 0.65e-3, eps = 1 - alpha;
   const double dx = d * std::cbrt(kPi / (6 * alpha));
   const double A = 150 * alpha * alpha * mu / (eps * eps * eps * d * d);
@@ -231,6 +243,7 @@ BedResult packed_bed(double alpha, double mu, double U_target, bool quick, doubl
   CouplerConfig cc;
   cc.drag = &drag::gidaspow;
   cc.kernel_width = 3;
+  cc.scheme = scheme;
   cc.imposed_pressure_gradient = {-G, 0, 0};
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   BedResult r;
@@ -258,15 +271,18 @@ BedResult packed_bed(double alpha, double mu, double U_target, bool quick, doubl
 
 std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
-  struct Case { double alpha, mu, U, jitter; };
-  const std::vector<Case> cases = o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.1, 1e-3, 0.3}}
-                                          : std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.001, 0.05, 0},
-                                                              {0.5, 0.01, 0.01, 0}, {0.3, 0.01, 0.01, 0},
-                                                              {0.4, 0.1, 1e-3, 0.3}, {0.4, 0.001, 0.05, 0.3}};
+  struct Case { double alpha, mu, U, jitter; ExchangeScheme scheme = ExchangeScheme::Pair; };
+  constexpr auto kSep = ExchangeScheme::Separable;
+  const std::vector<Case> cases =
+      o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.1, 1e-3, 0.3}, {0.4, 0.1, 1e-3, 0.3, kSep}}
+              : std::vector<Case>{{0.4, 0.1, 1e-3, 0},          {0.4, 0.001, 0.05, 0},          {0.5, 0.01, 0.01, 0},
+                                  {0.3, 0.01, 0.01, 0},         {0.4, 0.1, 1e-3, 0.3},          {0.4, 0.001, 0.05, 0.3},
+                                  {0.4, 0.1, 1e-3, 0, kSep},    {0.4, 0.001, 0.05, 0, kSep},    {0.5, 0.01, 0.01, 0, kSep},
+                                  {0.3, 0.01, 0.01, 0, kSep},   {0.4, 0.1, 1e-3, 0.3, kSep},    {0.4, 0.001, 0.05, 0.3, kSep}};
   for (const auto& cs : cases) {
     BedResult r;
-    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick, cs.jitter); });
-    const std::string set = fmt("alpha_s=%.2g", cs.alpha) + fmt(" mu=%.3g", cs.mu) + fmt(" Re_s=%.3g", r.re) +
+    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick, cs.jitter, cs.scheme); });
+    const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + fmt("alpha_s=%.2g", cs.alpha) + fmt(" mu=%.3g", cs.mu) + fmt(" Re_s=%.3g", r.re) +
                             fmt(" jitter=%.2g cells", cs.jitter) + " gidaspow" + (r.steady ? "" : " NOT STEADY");
     out.push_back(rec("packed_bed_ergun", set, "rel_err_superficial_velocity", std::abs(r.U / r.U_ergun - 1), 0.05, wall));
   }
@@ -275,6 +291,7 @@ std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
 
 std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
+  for (const auto& scheme : coupling::exchange::exchange_schemes()) {
   FluidChoice fl;
   fl.mu = 0.01;
   const double dx = 1e-3, dt = (0.3 / 3) * dx * dx / (fl.mu / kRhoF);
@@ -294,6 +311,7 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
       }
   CouplerConfig cc;
   cc.drag = &drag::gidaspow_blend;
+  cc.scheme = scheme.scheme;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   const auto momentum = [&] {
     std::array<double, 3> j{0, 0, 0};
@@ -321,11 +339,13 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
       worst_vol = std::max(worst_vol, std::abs(ex.volume_deposited / ex.volume_particles - 1));
     }
   });
-  const std::string set = "64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " + std::to_string(steps) + " steps";
+  const std::string set = std::string(scheme.name) + ": 64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " +
+                          std::to_string(steps) + " steps";
   // The fluid's momentum is summed over 1000 cells; its round-off (~1e-16 of the sum of
   // |rho u|) sets the floor of the measured imbalance.
   out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-10, wall));
   out.push_back(rec("exchange_conservation", set, "max_rel_volume_error", worst_vol, 1e-12, 0));
+  }
   return out;
 }
 
