@@ -288,79 +288,73 @@ void SeparableExchange::build_normalization(Group& g) const {
   g.cache_valid = true;
 }
 
-void SeparableExchange::pass(Group& g, int axis, const double* pre, const double* post, int src, int nf) const {
+void SeparableExchange::pass(Group& g, int axis, const double* post, int src, int nf) const {
+  // Called by every thread of the enclosing parallel region (orphaned worksharing): each
+  // thread writes whole output lines, every value a gather in a fixed order.
   const int H = g.H, T = 2 * H + 1, nz = g.len[2];
   const double* tap = g.tap.data();
   auto& in = g.buf[src];
   auto& out = g.buf[1 - src];
-  if (pre) {
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k)
-      for (int j = g.y0[k]; j < g.y1[k]; ++j) {
-        const std::size_t r = index(g, 0, j, k);
-        for (int f = 0; f < nf; ++f) {
-          double* v = in[f].data() + r;
-          for (int i = g.x0[k]; i < g.x1[k]; ++i) v[i] *= pre[r + i];
-        }
-      }
-  }
-#pragma omp parallel
-  {
-    std::vector<double> pad;
-#pragma omp for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k) {
-      const int xa = g.x0[k], xb = g.x1[k], L = xb - xa;
-      if (L <= 0) continue;
-      for (int j = g.y0[k]; j < g.y1[k]; ++j) {
-        const std::size_t r = index(g, 0, j, k);
-        const double* ps = post + r;
-        for (int f = 0; f < nf; ++f) {
-          double* o = out[f].data() + r;
-          std::fill(o + xa, o + xb, 0.0);
-          if (axis == 0) {
-            // The line with H cells either side: zero outside the rectangle, or the periodic
-            // continuation when the axis is covered whole.
-            const double* s = in[f].data() + r;
-            pad.assign(static_cast<std::size_t>(L + 2 * H), 0.0);
-            if (g.wrap[0]) {
-              for (int t = 0; t < L + 2 * H; ++t) pad[t] = s[wrap_index(xa - H + t, g.len[0])];
-            } else {
-              std::copy(s + xa, s + xb, pad.begin() + H);
-            }
-            const double* pd = pad.data();
-            for (int t = 0; t < T; ++t) {
-              const double w = tap[t];
-              const double* pt = pd + t;
-              double* oo = o + xa;
-              for (int i = 0; i < L; ++i) oo[i] += w * pt[i];
-            }
-          } else if (axis == 1) {
-            for (int t = 0; t < T; ++t) {
-              int j2 = j + t - H;
-              if (g.wrap[1]) j2 = wrap_index(j2, g.len[1]);
-              else if (j2 < g.y0[k] || j2 >= g.y1[k]) continue;
-              const double w = tap[t];
-              const double* s = in[f].data() + index(g, 0, j2, k);
-              for (int i = xa; i < xb; ++i) o[i] += w * s[i];
-            }
+  std::vector<double> pad;
+#pragma omp for schedule(static)
+  for (int k = 0; k < nz; ++k) {
+    const int xa = g.x0[k], xb = g.x1[k], L = xb - xa;
+    if (L <= 0) continue;
+    for (int j = g.y0[k]; j < g.y1[k]; ++j) {
+      const std::size_t r = index(g, 0, j, k);
+      const double* ps = post + r;
+      for (int f = 0; f < nf; ++f) {
+        double* o = out[f].data() + r;
+        std::fill(o + xa, o + xb, 0.0);
+        if (axis == 0) {
+          // The line with H cells either side: zero outside the rectangle, or the periodic
+          // continuation when the axis is covered whole.
+          const double* s = in[f].data() + r;
+          pad.assign(static_cast<std::size_t>(L + 2 * H), 0.0);
+          if (g.wrap[0]) {
+            for (int t = 0; t < L + 2 * H; ++t) pad[t] = s[wrap_index(xa - H + t, g.len[0])];
           } else {
-            for (int t = 0; t < T; ++t) {
-              int k2 = k + t - H;
-              if (g.wrap[2]) k2 = wrap_index(k2, nz);
-              else if (k2 < 0 || k2 >= nz) continue;
-              if (j < g.y0[k2] || j >= g.y1[k2]) continue;
-              const int ia = std::max(xa, g.x0[k2]), ib = std::min(xb, g.x1[k2]);
-              const double w = tap[t];
-              const double* s = in[f].data() + index(g, 0, j, k2);
-              for (int i = ia; i < ib; ++i) o[i] += w * s[i];
-            }
+            std::copy(s + xa, s + xb, pad.begin() + H);
           }
-          for (int i = xa; i < xb; ++i) o[i] *= ps[i];
+          const double* pd = pad.data();
+          for (int t = 0; t < T; ++t) {
+            const double w = tap[t];
+            const double* pt = pd + t;
+            double* oo = o + xa;
+            for (int i = 0; i < L; ++i) oo[i] += w * pt[i];
+          }
+        } else if (axis == 1) {
+          for (int t = 0; t < T; ++t) {
+            int j2 = j + t - H;
+            if (g.wrap[1]) j2 = wrap_index(j2, g.len[1]);
+            else if (j2 < g.y0[k] || j2 >= g.y1[k]) continue;
+            const double w = tap[t];
+            const double* s = in[f].data() + index(g, 0, j2, k);
+            for (int i = xa; i < xb; ++i) o[i] += w * s[i];
+          }
+        } else {
+          for (int t = 0; t < T; ++t) {
+            int k2 = k + t - H;
+            if (g.wrap[2]) k2 = wrap_index(k2, nz);
+            else if (k2 < 0 || k2 >= nz) continue;
+            if (j < g.y0[k2] || j >= g.y1[k2]) continue;
+            const int ia = std::max(xa, g.x0[k2]), ib = std::min(xb, g.x1[k2]);
+            const double w = tap[t];
+            const double* s = in[f].data() + index(g, 0, j, k2);
+            for (int i = ia; i < ib; ++i) o[i] += w * s[i];
+          }
         }
+        for (int i = xa; i < xb; ++i) o[i] *= ps[i];
       }
     }
   }
 }
+
+namespace {
+// Below this many cell-field values a group's passes run on one thread: the barriers would
+// cost more than the work.
+constexpr std::size_t kParallelValues = 32768;
+}  // namespace
 
 std::array<double, SeparableExchange::kMaxFields> SeparableExchange::deposit(
     std::span<const std::span<const double>> value, std::span<const std::span<double>> out) {
@@ -369,38 +363,48 @@ std::array<double, SeparableExchange::kMaxFields> SeparableExchange::deposit(
   for (auto& g : groups_) {
     if (g.members.empty()) continue;
     const int nz = g.len[2];
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k)
-      for (int j = g.y0[k]; j < g.y1[k]; ++j) {
-        const std::size_t r = index(g, 0, j, k);
-        for (int f = 0; f < nf; ++f) std::fill(g.buf[0][f].data() + r + g.x0[k], g.buf[0][f].data() + r + g.x1[k], 0.0);
-      }
-    // Serial scatter in particle order: the sums do not depend on the thread count.
-    for (std::uint32_t p : g.members) {
-      const Particle& P = part_[p];
-      for (int f = 0; f < nf; ++f) {
-        double* b = g.buf[0][f].data();
-        const double v = value[f][p];
-        for (int q = 0; q < 8; ++q) b[P.local[q]] += P.w[q] * v;
-      }
-    }
-    pass(g, 0, g.inv_n[0].data(), g.mask.data(), 0, nf);
-    pass(g, 1, g.inv_n[1].data(), g.mask.data(), 1, nf);
-    pass(g, 2, g.inv_n[2].data(), g.mask.data(), 0, nf);
-    const auto& res = g.buf[1];
     std::vector<std::array<double, kMaxFields>> part(nz, std::array<double, kMaxFields>{});
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k)
-      for (int j = g.y0[k]; j < g.y1[k]; ++j)
-        for (int i = g.x0[k]; i < g.x1[k]; ++i) {
-          const std::int32_t c = fluid_cell(g, i, j, k);
-          if (c < 0) continue;
-          const std::size_t l = index(g, i, j, k);
+    const bool par = g.cells * nf >= kParallelValues;
+    // The line normalizations are folded into the neighbouring steps: a pass's 1/N of the
+    // source goes into the previous step's output (the scatter for x, the x and y passes'
+    // post factors for y and z), which equals the mask there since 1/N is 0 off the fluid.
+#pragma omp parallel if (par)
+    {
+#pragma omp single
+      {
+        for (int k = 0; k < nz; ++k)
+          for (int j = g.y0[k]; j < g.y1[k]; ++j) {
+            const std::size_t r = index(g, 0, j, k);
+            for (int f = 0; f < nf; ++f) std::fill(g.buf[0][f].data() + r + g.x0[k], g.buf[0][f].data() + r + g.x1[k], 0.0);
+          }
+        // Serial scatter in particle order: the sums do not depend on the thread count.
+        const double* inx = g.inv_n[0].data();
+        for (std::uint32_t p : g.members) {
+          const Particle& P = part_[p];
           for (int f = 0; f < nf; ++f) {
-            out[f][c] += res[f][l];
-            part[k][f] += res[f][l];
+            double* b = g.buf[0][f].data();
+            const double v = value[f][p];
+            for (int q = 0; q < 8; ++q) b[P.local[q]] += P.w[q] * v * inx[P.local[q]];
           }
         }
+      }
+      pass(g, 0, g.inv_n[1].data(), 0, nf);
+      pass(g, 1, g.inv_n[2].data(), 1, nf);
+      pass(g, 2, g.mask.data(), 0, nf);
+      const auto& res = g.buf[1];
+#pragma omp for schedule(static)
+      for (int k = 0; k < nz; ++k)
+        for (int j = g.y0[k]; j < g.y1[k]; ++j)
+          for (int i = g.x0[k]; i < g.x1[k]; ++i) {
+            const std::int32_t c = fluid_cell(g, i, j, k);
+            if (c < 0) continue;
+            const std::size_t l = index(g, i, j, k);
+            for (int f = 0; f < nf; ++f) {
+              out[f][c] += res[f][l];
+              part[k][f] += res[f][l];
+            }
+          }
+    }
     for (int k = 0; k < nz; ++k)
       for (int f = 0; f < nf; ++f) total[f] += part[k][f];
   }
@@ -416,29 +420,34 @@ void SeparableExchange::interpolate(std::span<const std::span<const double>> fie
   for (auto& g : groups_) {
     if (g.members.empty()) continue;
     const int nz = g.len[2];
-#pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < nz; ++k)
-      for (int j = g.y0[k]; j < g.y1[k]; ++j)
-        for (int i = g.x0[k]; i < g.x1[k]; ++i) {
-          const std::int32_t c = fluid_cell(g, i, j, k);
-          const std::size_t l = index(g, i, j, k);
-          for (int f = 0; f < nf; ++f) g.buf[0][f][l] = c >= 0 ? field[f][c] : 0.0;
+    const bool par = g.cells * nf >= kParallelValues;
+#pragma omp parallel if (par)
+    {
+#pragma omp for schedule(static)
+      for (int k = 0; k < nz; ++k)
+        for (int j = g.y0[k]; j < g.y1[k]; ++j)
+          for (int i = g.x0[k]; i < g.x1[k]; ++i) {
+            const std::int32_t c = fluid_cell(g, i, j, k);
+            const std::size_t l = index(g, i, j, k);
+            for (int f = 0; f < nf; ++f) g.buf[0][f][l] = c >= 0 ? field[f][c] : 0.0;
+          }
+      // The transposed passes, in reverse order: out(s) = (1/N(s)) sum_t b(t - s) f(t), with f
+      // zero off the fluid.
+      pass(g, 2, g.inv_n[2].data(), 0, nf);
+      pass(g, 1, g.inv_n[1].data(), 1, nf);
+      pass(g, 0, g.inv_n[0].data(), 0, nf);
+      const auto& res = g.buf[1];
+      const std::size_t nm = g.members.size();
+#pragma omp for schedule(static)
+      for (std::size_t m = 0; m < nm; ++m) {
+        const std::uint32_t p = g.members[m];
+        const Particle& P = part_[p];
+        for (int f = 0; f < nf; ++f) {
+          const double* b = res[f].data();
+          double s = 0;
+          for (int q = 0; q < 8; ++q) s += P.w[q] * b[P.local[q]];
+          out[f][p] = s;
         }
-    // The transposed passes, in reverse order.
-    pass(g, 2, nullptr, g.inv_n[2].data(), 0, nf);
-    pass(g, 1, nullptr, g.inv_n[1].data(), 1, nf);
-    pass(g, 0, nullptr, g.inv_n[0].data(), 0, nf);
-    const auto& res = g.buf[1];
-    const std::size_t nm = g.members.size();
-#pragma omp parallel for schedule(static) if (nm > 4096)
-    for (std::size_t m = 0; m < nm; ++m) {
-      const std::uint32_t p = g.members[m];
-      const Particle& P = part_[p];
-      for (int f = 0; f < nf; ++f) {
-        const double* b = res[f].data();
-        double s = 0;
-        for (int q = 0; q < 8; ++q) s += P.w[q] * b[P.local[q]];
-        out[f][p] = s;
       }
     }
   }

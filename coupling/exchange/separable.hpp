@@ -86,9 +86,9 @@ class SeparableExchange {
   std::int32_t fluid_cell(const Group& g, int i, int j, int k) const;
   void build_region(Group& g, std::span<const Corners> corners);
   void build_normalization(Group& g) const;
-  // out = post .* conv_axis(pre .* in) over the region's rectangles; pre may be null (in is
-  // then used as it is), in is scaled in place.
-  void pass(Group& g, int axis, const double* pre, const double* post, int src, int nf) const;
+  // buf[1 - src] = post .* conv_axis(buf[src]) over the region's rectangles; called inside a
+  // parallel region by all its threads.
+  void pass(Group& g, int axis, const double* post, int src, int nf) const;
 
   FluidCells fc_;
   std::vector<Particle> part_;

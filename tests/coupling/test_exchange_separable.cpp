@@ -197,8 +197,9 @@ TEST_CASE("separable momentum spreading: the sum deposited equals the sum handed
 }
 
 TEST_CASE("separable deposition and interpolation give identical results on 1 and 2 threads") {
-  auto p = place(closed_box(24, 9, 16, 1e-3));
-  const auto s = scatter(p, 500, 4);
+  // Large enough (40 x 24 x 40 cells, all near particles) for the passes to run threaded.
+  auto p = place(closed_box(40, 24, 40, 1e-3));
+  const auto s = scatter(p, 4000, 4);
   std::vector<double> f(p.fc.n_fluid);
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> U(-1, 1);
