@@ -226,3 +226,40 @@ TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid
     }
   }
 }
+
+TEST_CASE("separable exchange: cells that particles leave get eps = 1 and no force again") {
+  // Grains settling through a periodic box cross several cells; the coupler resets and writes
+  // only the cells of this and the last step's depositions, so a stale value would show as a
+  // fluid fraction that is not 1 - alpha_s or a force density summing to more than the
+  // momentum handed to the fluid.
+  // 24^3 cells, grains in the middle (x, y) starting high: the regions stay clear of the
+  // periodic seams, so they are smaller than the box and move with the grains.
+  Box b(24, 0.01, 8, {0, 0, -9.81});
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> ux(10e-3, 14e-3), uz(17e-3, 19e-3);
+  for (int i = 0; i < 6; ++i) b.dem->add_particle({ux(rng), ux(rng), uz(rng)}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.scheme = exchange::ExchangeScheme::Separable;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  const double scale = b.units.force_to_lattice(1.0 / b.units.dt());
+  const auto z0 = b.dem->particles().pos[0].z;
+  for (int s = 0; s < 30; ++s) {
+    cp.step();
+    const auto alpha = cp.solid_fraction();
+    const auto eps = b.fluid->epsilon();
+    std::size_t wrong = 0;
+    for (std::size_t c = 0; c < alpha.size(); ++c) wrong += eps[c] != std::max(1.0 - alpha[c], cc.eps_min_fluid);
+    CHECK(wrong == 0);
+    const auto& ex = cp.last_exchange();
+    for (int a = 0; a < 3; ++a) {
+      double sum = 0, mag = 0;
+      for (double f : b.fluid->force(a)) {
+        sum += f;
+        mag += std::abs(f);
+      }
+      CHECK(std::abs(sum / scale - ex.to_fluid[a]) <= 1e-12 * (mag / scale) + 1e-30);
+    }
+  }
+  // The grains moved by more than two cells.
+  CHECK(std::abs(b.dem->particles().pos[0].z - z0) > 2e-3);
+}
