@@ -125,27 +125,7 @@ void FluidParticleCoupler<Real>::read_listed_cells() {
   // The passes read every fluid cell of the regions (flag 1); with re-linearization the
   // particles move before the next read, by less than a cell per LBM step. Their face
   // neighbours (flag 2) for grad p.
-  sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0, read_list_);
-  const std::size_t marked = read_list_.size();
-  const std::size_t nx = fc_.n[0], ny = fc_.n[1];
-  for (std::size_t m = 0; m < marked; ++m) {
-    const std::size_t g = fluid_.grid_index_of(static_cast<std::size_t>(read_list_[m]));
-    const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
-                              static_cast<long long>(g / (nx * ny))};
-    for (int a = 0; a < 3; ++a)
-      for (int sgn = -1; sgn <= 1; sgn += 2) {
-        long long q[3] = {ijk[0], ijk[1], ijk[2]};
-        q[a] += sgn;
-        if (q[a] < 0 || q[a] >= fc_.n[a]) {
-          if (!fc_.periodic[a]) continue;
-          q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
-        }
-        const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
-        if (nb < 0) continue;
-        if (!needed_[nb]) read_list_.push_back(nb);
-        needed_[nb] |= 2;
-      }
-  }
+  const std::size_t marked = sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0, read_list_, true);
   const auto eps = fluid_.epsilon();
   const std::size_t m = read_list_.size();
 #pragma omp parallel for schedule(static) if (m > 4096)
@@ -209,12 +189,11 @@ void FluidParticleCoupler<Real>::linearize_drag() {
   const double gp_scale = units_.pressure_to_si(1.0) / units_.dx();
   if (separable_) {
     for (auto& v : interp_) v.resize(n);
-    const std::span<const double> f0[4] = {fields_.u[0], fields_.u[1], fields_.u[2], fields_.eps};
-    const std::span<double> o0[4] = {interp_[0], interp_[1], interp_[2], interp_[3]};
-    sep_.interpolate(f0, o0);
-    const std::span<const double> f1[4] = {fields_.grad_p[0], fields_.grad_p[1], fields_.grad_p[2], fields_.nu};
-    const std::span<double> o1[4] = {interp_[4], interp_[5], interp_[6], interp_[7]};
-    sep_.interpolate(f1, o1);
+    const std::span<const double> f[8] = {fields_.u[0], fields_.u[1], fields_.u[2], fields_.eps,
+                                          fields_.grad_p[0], fields_.grad_p[1], fields_.grad_p[2], fields_.nu};
+    const std::span<double> o[8] = {interp_[0], interp_[1], interp_[2], interp_[3],
+                                    interp_[4], interp_[5], interp_[6], interp_[7]};
+    sep_.interpolate(f, o);
   }
 #pragma omp parallel for schedule(static) if (n > 2048)
   for (std::size_t i = 0; i < n; ++i) {

@@ -149,6 +149,8 @@ void SeparableExchange::set_particles(std::span<const std::array<double, 3>> pos
     groups_[gi].members.push_back(static_cast<std::uint32_t>(p));
   }
   // 3. Regions, local corner indices, normalization.
+  bool changed = groups_.size() != region_groups_;
+  region_groups_ = groups_.size();
   for (auto& g : groups_) {
     build_region(g, corners_);
     for (std::uint32_t p : g.members) {
@@ -165,8 +167,12 @@ void SeparableExchange::set_particles(std::span<const std::array<double, 3>> pos
         P.local[q] = static_cast<std::int32_t>(index(g, l[0], l[1], l[2]));
       }
     }
-    if (!g.cache_valid) build_normalization(g);
+    if (!g.cache_valid) {
+      build_normalization(g);
+      changed = true;
+    }
   }
+  if (!changed) return;
   region_fluid_.clear();
   for (const auto& g : groups_)
     for (int k = 0; k < g.len[2]; ++k)
@@ -252,8 +258,6 @@ void SeparableExchange::build_region(Group& g, std::span<const Corners> corners)
   g.cache_valid = false;
   g.mask.resize(g.cells);
   for (auto& v : g.inv_n) v.resize(g.cells);
-  for (auto& b : g.buf)
-    for (auto& v : b) v.resize(g.cells);
 }
 
 void SeparableExchange::build_normalization(Group& g) const {
@@ -364,6 +368,7 @@ std::array<double, SeparableExchange::kMaxFields> SeparableExchange::deposit(
     if (g.members.empty()) continue;
     const int nz = g.len[2];
     std::vector<std::array<double, kMaxFields>> part(nz, std::array<double, kMaxFields>{});
+    g.buffers(nf);
     const bool par = g.cells * nf >= kParallelValues;
     // The line normalizations are folded into the neighbouring steps: a pass's 1/N of the
     // source goes into the previous step's output (the scatter for x, the x and y passes'
@@ -421,6 +426,7 @@ void SeparableExchange::interpolate(std::span<const std::span<const double>> fie
     if (g.members.empty()) continue;
     const int nz = g.len[2];
     const bool par = g.cells * nf >= kParallelValues;
+    g.buffers(nf);
 #pragma omp parallel if (par)
     {
 #pragma omp for schedule(static)
@@ -453,35 +459,70 @@ void SeparableExchange::interpolate(std::span<const std::span<const double>> fie
   }
 }
 
-void SeparableExchange::mark_cells(std::span<unsigned char> needed, int margin, std::vector<std::int32_t>& list) const {
+std::size_t SeparableExchange::mark_cells(std::span<unsigned char> needed, int margin, std::vector<std::int32_t>& list,
+                                          bool neighbours) const {
   const std::size_t nx = fc_.n[0], ny = fc_.n[1];
-  for (const auto& g : groups_) {
+  // Fluid cell at local (i, j, L - off) of group g, wrapped or -1 outside a closed grid.
+  const auto cell_at = [&](const Group& g, int i, int j, int k) -> std::int32_t {
+    int q[3] = {g.lo[0] + i, g.lo[1] + j, g.lo[2] + k};
+    for (int a = 0; a < 3; ++a) {
+      if (fc_.periodic[a]) q[a] = wrap_index(q[a], fc_.n[a]);
+      else if (q[a] < 0 || q[a] >= fc_.n[a]) return -1;
+    }
+    return fc_.cell_of_grid[static_cast<std::size_t>(q[0]) + nx * (static_cast<std::size_t>(q[1]) + ny * static_cast<std::size_t>(q[2]))];
+  };
+  const auto mark = [&](std::int32_t c, unsigned char bit) {
+    if (c < 0) return;
+    if (!needed[c]) list.push_back(c);
+    needed[c] |= bit;
+  };
+  struct Rect { int x0 = 0, x1 = 0, y0 = 0, y1 = 0; };
+  // Per layer (offset by margin + 1): the rectangle of cells read, the region's rectangles of
+  // the layers within `margin`, grown by `margin`.
+  std::vector<std::vector<Rect>> rects(groups_.size());
+  const int off = margin + 1;
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const Group& g = groups_[gi];
+    auto& R = rects[gi];
+    R.assign(g.members.empty() ? 0 : g.len[2] + 2 * off, Rect{});
     if (g.members.empty()) continue;
     for (int k = 0; k < g.len[2]; ++k) {
       if (g.x1[k] <= g.x0[k]) continue;
       for (int dz = -margin; dz <= margin; ++dz) {
-        int gk = g.lo[2] + k + dz;
-        if (fc_.periodic[2]) gk = wrap_index(gk, fc_.n[2]);
-        else if (gk < 0 || gk >= fc_.n[2]) continue;
-        for (int gj0 = g.lo[1] + g.y0[k] - margin; gj0 < g.lo[1] + g.y1[k] + margin; ++gj0) {
-          int gj = gj0;
-          if (fc_.periodic[1]) gj = wrap_index(gj, fc_.n[1]);
-          else if (gj < 0 || gj >= fc_.n[1]) continue;
-          for (int gi0 = g.lo[0] + g.x0[k] - margin; gi0 < g.lo[0] + g.x1[k] + margin; ++gi0) {
-            int gi = gi0;
-            if (fc_.periodic[0]) gi = wrap_index(gi, fc_.n[0]);
-            else if (gi < 0 || gi >= fc_.n[0]) continue;
-            const std::int32_t c = fc_.cell_of_grid[static_cast<std::size_t>(gi) +
-                                                    nx * (static_cast<std::size_t>(gj) + ny * static_cast<std::size_t>(gk))];
-            if (c >= 0 && !(needed[c] & 1)) {
-              if (!needed[c]) list.push_back(c);
-              needed[c] |= 1;
-            }
-          }
-        }
+        Rect& r = R[k + dz + off];
+        const Rect a{g.x0[k] - margin, g.x1[k] + margin, g.y0[k] - margin, g.y1[k] + margin};
+        if (r.x1 <= r.x0) r = a;
+        else r = {std::min(r.x0, a.x0), std::max(r.x1, a.x1), std::min(r.y0, a.y0), std::max(r.y1, a.y1)};
+      }
+    }
+    for (int L = 0; L < static_cast<int>(R.size()); ++L)
+      for (int j = R[L].y0; j < R[L].y1; ++j)
+        for (int i = R[L].x0; i < R[L].x1; ++i) mark(cell_at(g, i, j, L - off), 1);
+  }
+  const std::size_t marked = list.size();
+  if (!neighbours) return marked;
+  // Face neighbours of the rectangles: the same rectangle one layer up and down, and the cells
+  // just outside its four sides.
+  for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+    const Group& g = groups_[gi];
+    const auto& R = rects[gi];
+    for (int L = 0; L < static_cast<int>(R.size()); ++L) {
+      const Rect& r = R[L];
+      if (r.x1 <= r.x0) continue;
+      for (int dz = -1; dz <= 1; dz += 2)
+        for (int j = r.y0; j < r.y1; ++j)
+          for (int i = r.x0; i < r.x1; ++i) mark(cell_at(g, i, j, L - off + dz), 2);
+      for (int j = r.y0; j < r.y1; ++j) {
+        mark(cell_at(g, r.x0 - 1, j, L - off), 2);
+        mark(cell_at(g, r.x1, j, L - off), 2);
+      }
+      for (int i = r.x0; i < r.x1; ++i) {
+        mark(cell_at(g, i, r.y0 - 1, L - off), 2);
+        mark(cell_at(g, i, r.y1, L - off), 2);
       }
     }
   }
+  return marked;
 }
 
 std::size_t SeparableExchange::region_cells() const {

@@ -28,7 +28,7 @@ namespace proppant::coupling::exchange {
 
 class SeparableExchange {
  public:
-  static constexpr int kMaxFields = 4;
+  static constexpr int kMaxFields = 8;
 
   void set_grid(const FluidCells& fc);
   // Particles (x: SI centres, h: half-width in cells; skip[p] != 0: empty).
@@ -45,9 +45,10 @@ class SeparableExchange {
   void interpolate(std::span<const std::span<const double>> field, std::span<const std::span<double>> out);
   // Sets bit 1 of needed[c] for every fluid cell that interpolate() reads at the current
   // particles, the region grown by `margin` cells per axis (particles that move before the
-  // next set_particles).
-  // The cells newly flagged are appended to `list`.
-  void mark_cells(std::span<unsigned char> needed, int margin, std::vector<std::int32_t>& list) const;
+  // next set_particles), and with `neighbours` bit 2 for their face neighbours (grad p). Cells
+  // not flagged before are appended to `list`, those with bit 1 first; returns their number.
+  std::size_t mark_cells(std::span<unsigned char> needed, int margin, std::vector<std::int32_t>& list,
+                         bool neighbours = false) const;
   // The fluid cells deposit() writes (all groups' regions; a cell in two groups' regions
   // appears twice).
   const std::vector<std::int32_t>& region_fluid_cells() const { return region_fluid_; }
@@ -78,6 +79,10 @@ class SeparableExchange {
     std::array<std::array<std::vector<double>, kMaxFields>, 2> buf;
     std::size_t cells = 0;
     bool cache_valid = false;
+    void buffers(int nf) {  // the first nf work arrays of both buffers, region-sized
+      for (auto& b : buf)
+        for (int f = 0; f < nf; ++f) b[f].resize(cells);
+    }
   };
 
   std::size_t index(const Group& g, int i, int j, int k) const {
@@ -95,6 +100,7 @@ class SeparableExchange {
   std::vector<Group> groups_;
   std::vector<Corners> corners_;
   std::vector<std::int32_t> region_fluid_;
+  std::size_t region_groups_ = 0;
 };
 
 }  // namespace proppant::coupling::exchange
