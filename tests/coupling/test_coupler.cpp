@@ -202,6 +202,27 @@ TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-si
   CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(expect).epsilon(1e-10));
 }
 
+TEST_CASE("drag stiffness with the separable scheme: the largest composite weight, computed by hand") {
+  // Grain at a cell corner (4 mm on 1 mm cells): per axis the trilinear step gives 1/2 to the
+  // two cells either side; the bell pass at h = 1.5 (taps b(0) = 1, b(+-1) = 1/4, line sum
+  // N = 3/2 in the open periodic box) gives each of them (1/2 + 1/8) / (3/2) = 5/12, the top
+  // weight of the composite kernel is (5/12)^3.
+  Box b(8, 0.01, 4, {0, 0, 0});
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.drag = &drag::stokes;
+  cc.kernel_width = 1.5 / 0.65;  // h = 1.5 cells
+  cc.scheme = exchange::ExchangeScheme::Separable;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  cp.step();
+  const double w_max = std::pow(5.0 / 12.0, 3);
+  const double c = 3 * kPi * 0.01 * 0.65e-3;
+  const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
+  CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(c * w_max * b.units.dt() / (eps * 1000 * 1e-9)).epsilon(1e-10));
+  // The same weights deposit the volume: the cell's solid fraction is V w_max / dx^3.
+  CHECK(cp.last_exchange().max_solid_fraction == doctest::Approx(kPi / 6 * std::pow(0.65e-3, 3) * w_max / 1e-9).epsilon(1e-10));
+}
+
 TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid") {
   // The coupler reads rho, u and nu with the cheaper cell_moments(); for a power law its
   // viscosity is the one of the shear rate the last collision solved.
