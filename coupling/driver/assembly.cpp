@@ -40,6 +40,10 @@ coupling::exchange::CouplerConfig coupler_config(const Scene& s, int substeps) {
   const auto* scheme = coupling::exchange::find_exchange_scheme(s.coupling.exchange);
   if (!scheme) throw std::invalid_argument("coupler_config: unknown exchange scheme '" + s.coupling.exchange + "'");
   c.scheme = scheme->scheme;
+  // A continuous size range: widths on a grid of 8 steps per octave (+-4.4 %), a few groups of
+  // passes instead of one per grain (docs/coupling.md 6.2).
+  const auto& sz = s.particles.sizes;
+  if (sz.size() == 1 && sz.front().d_min != sz.front().d_max) c.half_width_steps_per_octave = 8;
   c.dem_substeps = substeps;
   c.mode = s.coupling.mode == "one_way" ? coupling::exchange::CouplingMode::OneWay
                                         : coupling::exchange::CouplingMode::TwoWay;

@@ -39,6 +39,7 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
                                 " s) must be an integer number of DEM steps (" + std::to_string(dem.dt()) +
                                 " s); " + std::to_string(substeps_) + " sub-steps do not match");
   if (cfg.relinearize_every < 0) throw std::invalid_argument("coupler: relinearize_every must be >= 0");
+  if (cfg.half_width_steps_per_octave < 0) throw std::invalid_argument("coupler: half_width_steps_per_octave must be >= 0");
   const auto& g = fluid.graph();
   fc_ = FluidCells::of(fluid.grid(), g.cell_of_grid, g.n_fluid);
   fc_.dx = units.dx();
@@ -152,6 +153,10 @@ void FluidParticleCoupler<Real>::update_stencils() {
     pos_[i] = {pd.pos[i].x, pd.pos[i].y, pd.pos[i].z};
     // The kernel's width follows the parcel's diameter: its volume is cg^3 grains'.
     half_width_[i] = half_width_cells(2 * pd.radius[i], fc_.dx, cfg_.kernel_width, cfg_.min_half_width_cells);
+    if (separable_ && cfg_.half_width_steps_per_octave > 0) {
+      const double n = cfg_.half_width_steps_per_octave;
+      half_width_[i] = std::max(cfg_.min_half_width_cells, std::exp2(std::round(n * std::log2(half_width_[i])) / n));
+    }
     volume_[i] = sphere_volume(pd.radius[i]);
     skip_[i] = pd.parked[i];
   }

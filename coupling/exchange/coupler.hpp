@@ -51,6 +51,10 @@ struct CouplerConfig {
   drag::DragLaw drag = &drag::gidaspow;
   double kernel_width = 3;          // kernel half-width in primary-grain diameters
   ExchangeScheme scheme = ExchangeScheme::Separable;  // exchange/scheme.hpp, docs/coupling.md section 6
+  // Separable scheme: > 0 rounds each half-width to the geometric grid 2^(m / n), n steps per
+  // octave, so that a continuous size range forms a few groups of passes instead of one per
+  // particle (docs/coupling.md 6.2); 0 keeps the exact widths (monodisperse, discrete sizes).
+  int half_width_steps_per_octave = 0;
   double min_half_width_cells = 1;  // lower bound of the half-width, cells (grains << dx)
   int dem_substeps = 0;             // 0: dt_LBM / dt_DEM, which must then be an integer
   CouplingMode mode = CouplingMode::TwoWay;
@@ -134,6 +138,8 @@ class FluidParticleCoupler {
   // Cell fields read from the solver at the start of the last step (lattice).
   const CellFields& cell_fields() const { return fields_; }
   const FluidCells& fluid_cells() const { return fc_; }
+  // Groups of equal half-width of the separable scheme (0 for the pair scheme).
+  std::size_t exchange_groups() const { return separable_ ? sep_.groups() : 0; }
   // Fluid cells read from the solver at the last step (all of them one-way).
   std::size_t cells_read() const;
   const CouplerTimes& times() const { return times_; }

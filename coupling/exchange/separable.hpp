@@ -35,6 +35,7 @@ class SeparableExchange {
   void set_particles(std::span<const std::array<double, 3>> pos, std::span<const double> half_width,
                      std::span<const unsigned char> skip);
   std::size_t size() const { return part_.size(); }
+  std::size_t groups() const { return groups_.size(); }
   bool empty(std::size_t p) const { return part_[p].group < 0; }
 
   // out[f][c] += sum_p W_p(c) value[f][p] over the fluid cells c (solver order), for

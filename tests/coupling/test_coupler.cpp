@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <set>
 
 #include "coupling/exchange/coupler.hpp"
 #include "coupling/units.hpp"
@@ -283,4 +284,28 @@ TEST_CASE("separable exchange: cells that particles leave get eps = 1 and no for
   }
   // The grains moved by more than two cells.
   CHECK(std::abs(b.dem->particles().pos[0].z - z0) > 2e-3);
+}
+
+TEST_CASE("separable exchange with a continuous size range: a few groups of passes, volume still exact") {
+  // 300 grains of diameters uniform in [0.3, 1.2] mm: exact widths would make one group (one
+  // set of passes) per grain; on a grid of 8 steps per octave they make at most 17.
+  Box b(16, 0.01, 4, {0, 0, 0});
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> ux(0.5e-3, 15.5e-3), ud(0.3e-3, 1.2e-3);
+  for (int i = 0; i < 300; ++i) b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {0, 0, 0}, 0.5 * ud(rng));
+  for (int steps : {0, 8}) {
+    CAPTURE(steps);
+    CouplerConfig cc;
+    cc.scheme = exchange::ExchangeScheme::Separable;
+    cc.half_width_steps_per_octave = steps;
+    FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+    cp.refresh_solid_fraction();
+    // Exact widths: one group per distinct max(3 d / dx, 1) (the grains below 1/3 mm share h = 1).
+    std::set<double> distinct;
+    for (double r : b.dem->particles().radius) distinct.insert(std::max(3 * 2 * r / 1e-3, 1.0));
+    if (steps == 0) CHECK(cp.exchange_groups() == distinct.size());
+    else CHECK(cp.exchange_groups() <= 17);
+    const auto& ex = cp.last_exchange();
+    CHECK(std::abs(ex.volume_deposited / ex.volume_particles - 1) <= 1e-12);
+  }
 }
