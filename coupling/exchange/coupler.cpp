@@ -39,13 +39,19 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
                                 " s) must be an integer number of DEM steps (" + std::to_string(dem.dt()) +
                                 " s); " + std::to_string(substeps_) + " sub-steps do not match");
   if (cfg.relinearize_every < 0) throw std::invalid_argument("coupler: relinearize_every must be >= 0");
+  if (cfg.half_width_steps_per_octave < 0) throw std::invalid_argument("coupler: half_width_steps_per_octave must be >= 0");
   const auto& g = fluid.graph();
   fc_ = FluidCells::of(fluid.grid(), g.cell_of_grid, g.n_fluid);
   fc_.dx = units.dx();
+  separable_ = cfg.scheme == ExchangeScheme::Separable;
   alpha_s_.assign(g.n_fluid, 0.0);
   fields_.resize(g.n_fluid);
-  packed_.pack(fields_, {});
-  acc4_.assign(4 * g.n_fluid, 0.0);
+  if (separable_) {
+    sep_.set_grid(fc_);
+  } else {
+    packed_.pack(fields_, {});
+    acc4_.assign(4 * g.n_fluid, 0.0);
+  }
   for (auto& f : force_acc_) f.assign(g.n_fluid, 0.0);
 }
 
@@ -57,6 +63,10 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
   // read: cell_moments() costs a pass over the populations per cell. One-way reads once, for
   // particles that will move anywhere: all cells.
   const bool all = cfg_.mode == CouplingMode::OneWay;
+  if (!all && separable_) {
+    read_listed_cells();
+    return;
+  }
   if (!all) {
     needed_.assign(n, 0);
     // A cell is in a stencil exactly when a positive weight deposited volume there: with the
@@ -96,7 +106,39 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
     fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
   }
   pressure_gradient(fc_, fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
-  packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
+  if (!separable_)
+    packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
+}
+
+template <class Real>
+std::size_t FluidParticleCoupler<Real>::cells_read() const {
+  if (cfg_.mode == CouplingMode::OneWay) return fc_.n_fluid;
+  if (separable_) return read_list_.size();
+  return static_cast<std::size_t>(std::count_if(needed_.begin(), needed_.end(), [](unsigned char f) { return f != 0; }));
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::read_listed_cells() {
+  const std::size_t n = fc_.n_fluid;
+  if (needed_.size() != n) needed_.assign(n, 0);
+  for (auto c : read_list_) needed_[c] = 0;
+  read_list_.clear();
+  // The passes read every fluid cell of the regions (flag 1); with re-linearization the
+  // particles move before the next read, by less than a cell per LBM step. Their face
+  // neighbours (flag 2) for grad p.
+  const std::size_t marked = sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0, read_list_, true);
+  const auto eps = fluid_.epsilon();
+  const std::size_t m = read_list_.size();
+#pragma omp parallel for schedule(static) if (m > 4096)
+  for (std::size_t t = 0; t < m; ++t) {
+    const std::size_t c = static_cast<std::size_t>(read_list_[t]);
+    const lbm::CellState s = fluid_.cell_moments(c);
+    fields_.rho[c] = s.rho;
+    for (int a = 0; a < 3; ++a) fields_.u[a][c] = s.u[a];
+    fields_.nu[c] = s.nu;
+    fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
+  }
+  pressure_gradient(fc_, fields_, std::span<const std::int32_t>(read_list_).first(marked), fluid_.graph().grid_of_cell);
 }
 
 template <class Real>
@@ -111,18 +153,23 @@ void FluidParticleCoupler<Real>::update_stencils() {
     pos_[i] = {pd.pos[i].x, pd.pos[i].y, pd.pos[i].z};
     // The kernel's width follows the parcel's diameter: its volume is cg^3 grains'.
     half_width_[i] = half_width_cells(2 * pd.radius[i], fc_.dx, cfg_.kernel_width, cfg_.min_half_width_cells);
+    if (separable_ && cfg_.half_width_steps_per_octave > 0) {
+      const double n = cfg_.half_width_steps_per_octave;
+      half_width_[i] = std::max(cfg_.min_half_width_cells, std::exp2(std::round(n * std::log2(half_width_[i])) / n));
+    }
     volume_[i] = sphere_volume(pd.radius[i]);
     skip_[i] = pd.parked[i];
   }
-  build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+  if (separable_) sep_.set_particles(pos_, half_width_, skip_);
+  else build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+  placed_ = n;
   alpha_matches_stencils_ = false;
 }
 
 template <class Real>
 void FluidParticleCoupler<Real>::refresh_solid_fraction() {
   update_stencils();
-  const auto r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
-  alpha_matches_stencils_ = true;
+  const auto r = deposit_current(false);
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
@@ -145,17 +192,35 @@ void FluidParticleCoupler<Real>::linearize_drag() {
   const double cg = cfg_.coarse_graining, cg3 = cg * cg * cg;
   const double rho_f = units_.rho();
   const double gp_scale = units_.pressure_to_si(1.0) / units_.dx();
+  if (separable_) {
+    for (auto& v : interp_) v.resize(n);
+    const std::span<const double> f[8] = {fields_.u[0], fields_.u[1], fields_.u[2], fields_.eps,
+                                          fields_.grad_p[0], fields_.grad_p[1], fields_.grad_p[2], fields_.nu};
+    const std::span<double> o[8] = {interp_[0], interp_[1], interp_[2], interp_[3],
+                                    interp_[4], interp_[5], interp_[6], interp_[7]};
+    sep_.interpolate(f, o);
+  }
 #pragma omp parallel for schedule(static) if (n > 2048)
   for (std::size_t i = 0; i < n; ++i) {
     ParticleFluid& pf = at_particle_[i];
-    if (skip_[i] || stencils_[i].empty()) {
+    if (skip_[i] || placed_empty(i)) {
       pf = ParticleFluid{};
       coeff[i] = 0;
       fext[i] = {0, 0, 0};
       explicit_force_by_id_[pd.id[i]] = {0, 0, 0};
       continue;
     }
-    const FluidAtParticle f = interpolate(stencils_[i], packed_);
+    FluidAtParticle f;
+    if (separable_) {
+      f.eps = interp_[3][i];
+      for (int a = 0; a < 3; ++a) {
+        f.u_f[a] = interp_[a][i] / f.eps;
+        f.grad_p[a] = interp_[4 + a][i];
+      }
+      f.nu = interp_[7][i];
+    } else {
+      f = interpolate(stencils_[i], packed_);
+    }
     for (int a = 0; a < 3; ++a) {
       pf.u_f[a] = units_.velocity_to_si(f.u_f[a]);
       pf.grad_p[a] = f.grad_p[a] * gp_scale + cfg_.imposed_pressure_gradient[a];
@@ -207,13 +272,37 @@ void FluidParticleCoupler<Real>::linearize_drag() {
 
 template <class Real>
 void FluidParticleCoupler<Real>::drag_stiffness() {
-  drag_sum_.assign(fc_.n_fluid, 0.0);
-  for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
-    const Stencil& st = stencils_[i];
-    for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
-  }
   const auto eps = fluid_.epsilon();
   const double scale = units_.dt() / (units_.rho() * fc_.dx * fc_.dx * fc_.dx);
+  if (separable_) {
+    // Only the cells of the deposition's regions: the sum is zero elsewhere.
+    if (drag_sum_.size() != fc_.n_fluid) drag_sum_.assign(fc_.n_fluid, 0.0);
+    for (auto c : drag_cells_) drag_sum_[c] = 0;
+    const std::size_t n = std::min(placed_, at_particle_.size());
+    scratch_.assign(placed_, 0.0);
+    for (std::size_t i = 0; i < n; ++i) scratch_[i] = at_particle_[i].drag_coefficient;
+    const std::span<const double> v[1] = {scratch_};
+    const std::span<double> o[1] = {drag_sum_};
+    sep_.deposit(v, o);
+    drag_cells_ = sep_.region_fluid_cells();
+    double worst = 0;
+    std::int64_t cell = -1;
+    for (auto c : drag_cells_) {
+      if (drag_sum_[c] == 0) continue;
+      const double s = drag_sum_[c] * scale / (eps.empty() ? 1.0 : eps[c]);
+      if (s > worst) { worst = s; cell = c; }
+    }
+    last_.max_drag_stiffness = std::max(last_.max_drag_stiffness, worst);
+    if (worst >= last_.max_drag_stiffness) last_.drag_stiffness_cell = cell;
+    return;
+  }
+  drag_sum_.assign(fc_.n_fluid, 0.0);
+  {
+    for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
+      const Stencil& st = stencils_[i];
+      for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
+    }
+  }
   double worst = 0;
   std::int64_t cell = -1;
   for (std::size_t c = 0; c < fc_.n_fluid; ++c) {
@@ -247,10 +336,70 @@ void FluidParticleCoupler<Real>::collect_reactions(double h, bool spread_now) {
   // Momentum (SI, N s) -> lattice force density held over one LBM step on a unit cell:
   // force_to_lattice(momentum / dt_LBM).
   const double scale = units_.force_to_lattice(1.0 / units_.dt());
+  if (separable_) {
+    scratch_.resize(3 * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int a = 0; a < 3; ++a) scratch_[a * n + i] = reaction_[i][a] * scale;
+    const std::span<const double> v[3] = {std::span<const double>(scratch_).subspan(0, n),
+                                          std::span<const double>(scratch_).subspan(n, n),
+                                          std::span<const double>(scratch_).subspan(2 * n, n)};
+    const std::span<double> o[3] = {force_acc_[0], force_acc_[1], force_acc_[2]};
+    const auto t = sep_.deposit(v, o);
+    for (int a = 0; a < 3; ++a) last_.to_fluid[a] += t[a] / scale;
+    const auto& reg = sep_.region_fluid_cells();
+    force_cells_.insert(force_cells_.end(), reg.begin(), reg.end());
+    return;
+  }
   const auto spread = spread_vectors(stencils_, reaction_, scale,
                                      {std::span<double>(force_acc_[0]), std::span<double>(force_acc_[1]),
                                       std::span<double>(force_acc_[2])});
   for (int a = 0; a < 3; ++a) last_.to_fluid[a] += spread[a] / scale;
+}
+
+template <class Real>
+DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
+  const double cell_volume = fc_.dx * fc_.dx * fc_.dx;
+  const double scale = units_.force_to_lattice(1.0 / units_.dt());
+  DepositResult r;
+  if (!separable_) {
+    if (reactions) {
+      const auto ds = deposit_and_spread(stencils_, volume_, cell_volume, reaction_, scale, acc4_);
+      r = ds.deposit;
+      for (int a = 0; a < 3; ++a) last_.to_fluid[a] += ds.spread[a] / scale;
+      for (std::size_t c = 0; c < fc_.n_fluid; ++c) alpha_s_[c] = acc4_[4 * c];
+    } else {
+      r = deposit_solid_fraction(stencils_, volume_, cell_volume, alpha_s_);
+    }
+    alpha_matches_stencils_ = true;
+    return r;
+  }
+  const std::size_t n = placed_;
+  scratch_.assign(4 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    r.volume_particles += volume_[i];
+    if (sep_.empty(i)) {
+      ++r.missed;
+      r.volume_missed += volume_[i];
+      continue;
+    }
+    scratch_[i] = volume_[i] / cell_volume;
+    if (reactions)
+      for (int a = 0; a < 3; ++a) scratch_[(1 + a) * n + i] = reaction_[i][a] * scale;
+  }
+  // alpha_s_ is zero outside the last deposition's region.
+  alpha_cells_prev_.swap(alpha_cells_);
+  for (auto c : alpha_cells_prev_) alpha_s_[c] = 0;
+  const std::span<const double> all(scratch_);
+  const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
+  const std::span<double> o[4] = {alpha_s_, force_acc_[0], force_acc_[1], force_acc_[2]};
+  const int nf = reactions ? 4 : 1;
+  const auto t = sep_.deposit(std::span(v, nf), std::span(o, nf));
+  r.volume_deposited = t[0] * cell_volume;
+  for (int a = 0; a < nf - 1; ++a) last_.to_fluid[a] += t[1 + a] / scale;
+  alpha_cells_ = sep_.region_fluid_cells();
+  if (reactions) force_cells_.insert(force_cells_.end(), alpha_cells_.begin(), alpha_cells_.end());
+  alpha_matches_stencils_ = true;
+  return r;
 }
 
 template <class Real>
@@ -259,53 +408,97 @@ void FluidParticleCoupler<Real>::step() {
   double t_dem = 0, t_lbm = 0;
   last_ = ExchangeTotals{};
   const bool two_way = cfg_.mode == CouplingMode::TwoWay;
+  // The parts of the coupling, timed for `bench exchange` (CouplerTimes).
+  auto mark = std::chrono::steady_clock::now();
+  const auto lap = [&mark](double& into) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   if (first_) {
     refresh_solid_fraction();
+    lap(times_.deposit);
     read_fluid_fields();
     first_ = false;
   } else {
     // Particles added or moved by hand since the last step: stencils at their positions.
-    if (stencils_.size() != dem_.particles().size()) update_stencils();
+    if (placed_ != dem_.particles().size()) update_stencils();
+    lap(times_.place);
     if (two_way) read_fluid_fields();
   }
-  for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
+  lap(times_.read);
+  if (separable_) {  // force_acc_ is zero outside the cells of last step's depositions
+    force_cells_prev_.swap(force_cells_);
+    force_cells_.clear();
+    for (auto& f : force_acc_)
+      for (auto c : force_cells_prev_) f[c] = 0;
+  } else {
+    for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
+  }
   const int every = cfg_.relinearize_every > 0 ? std::min(cfg_.relinearize_every, substeps_) : substeps_;
   for (int done = 0; done < substeps_;) {
     linearize_drag();
+    lap(times_.interpolate);
     if (two_way) drag_stiffness();
+    lap(times_.stiffness);
     const int k = std::min(every, substeps_ - done);
     const auto t0 = std::chrono::steady_clock::now();
     dem_.run(static_cast<std::uint64_t>(k));
     t_dem += seconds_since(t0);
     done += k;
+    mark = std::chrono::steady_clock::now();
     update_stencils();  // positions after the segment: the reactions and the next linearization
+    lap(times_.place);
     collect_reactions(k * dem_.dt(), done < substeps_);
+    lap(times_.deposit);
   }
   // Deposition at the new positions and the last segment's reactions, in one pass.
-  DepositResult r;
-  if (two_way) {
-    const double scale = units_.force_to_lattice(1.0 / units_.dt());
-    const auto ds = deposit_and_spread(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, reaction_, scale, acc4_);
-    r = ds.deposit;
-    for (int a = 0; a < 3; ++a) last_.to_fluid[a] += ds.spread[a] / scale;
-    for (std::size_t c = 0; c < fc_.n_fluid; ++c) alpha_s_[c] = acc4_[4 * c];
-  } else {
-    r = deposit_solid_fraction(stencils_, volume_, fc_.dx * fc_.dx * fc_.dx, alpha_s_);
-  }
-  alpha_matches_stencils_ = true;
+  const DepositResult r = deposit_current(two_way);
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
-  last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  if (separable_) {
+    double mx = 0;
+    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
+    last_.max_solid_fraction = mx;
+  } else {
+    last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  }
   if (two_way) {
-    fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
     const double nf = static_cast<double>(fc_.n_fluid);
+    std::array<double, 3> add{};
     for (int a = 0; a < 3; ++a) {
-      double add = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
-      if (cfg_.remove_mean_reaction && nf > 0) add -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
-      auto out = fluid_.force(a);
-      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add;
+      add[a] = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
+      if (cfg_.remove_mean_reaction && nf > 0) add[a] -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
     }
+    if (separable_) {
+      // eps and force change only where this step's or the last step's depositions wrote; a
+      // uniform added force density, or the first step (the solver's force field may hold
+      // values the lists do not know, e.g. after a restart), needs every cell.
+      auto eps = fluid_.epsilon();
+      const double lo = cfg_.eps_min_fluid;
+      for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
+        for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
+      const auto& G = cfg_.imposed_pressure_gradient;
+      const bool uniform_zero = !cfg_.remove_mean_reaction && G[0] == 0 && G[1] == 0 && G[2] == 0;
+      for (int a = 0; a < 3; ++a) {
+        auto out = fluid_.force(a);
+        if (uniform_zero && force_written_) {
+          for (const auto* list : {&force_cells_prev_, &force_cells_})
+            for (auto c : *list) out[c] = force_acc_[a][c];
+        } else {
+          for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add[a];
+        }
+      }
+      force_written_ = true;
+    } else {
+      fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
+      for (int a = 0; a < 3; ++a) {
+        auto out = fluid_.force(a);
+        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add[a];
+      }
+    }
+    lap(times_.deposit);
     const auto t0 = std::chrono::steady_clock::now();
     fluid_.step();
     t_lbm += seconds_since(t0);

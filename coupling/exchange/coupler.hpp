@@ -37,6 +37,8 @@
 #include "coupling/exchange/deposition.hpp"
 #include "coupling/exchange/interpolation.hpp"
 #include "coupling/exchange/kernel.hpp"
+#include "coupling/exchange/scheme.hpp"
+#include "coupling/exchange/separable.hpp"
 #include "coupling/units.hpp"
 #include "dem/system.hpp"
 #include "lbm/solver.hpp"
@@ -48,6 +50,11 @@ enum class CouplingMode { OneWay, TwoWay };
 struct CouplerConfig {
   drag::DragLaw drag = &drag::gidaspow;
   double kernel_width = 3;          // kernel half-width in primary-grain diameters
+  ExchangeScheme scheme = ExchangeScheme::Separable;  // exchange/scheme.hpp, docs/coupling.md section 6
+  // Separable scheme: > 0 rounds each half-width to the geometric grid 2^(m / n), n steps per
+  // octave, so that a continuous size range forms a few groups of passes instead of one per
+  // particle (docs/coupling.md 6.2); 0 keeps the exact widths (monodisperse, discrete sizes).
+  int half_width_steps_per_octave = 0;
   double min_half_width_cells = 1;  // lower bound of the half-width, cells (grains << dx)
   int dem_substeps = 0;             // 0: dt_LBM / dt_DEM, which must then be an integer
   CouplingMode mode = CouplingMode::TwoWay;
@@ -94,6 +101,11 @@ struct ExchangeTotals {
 // rest (the coupling: reading the fluid, stencils, deposition, interpolation, drag, spreading).
 struct CouplerTimes {
   double dem = 0, lbm = 0, coupling = 0;
+  // Parts of `coupling`: reading the fluid (moments, grad p at the cells the exchange reads),
+  // placing the particles on the cells (stencils / trilinear corners and regions), interpolation
+  // with the drag law, the drag-stiffness sum, deposition with the reactions, eps and force
+  // handed to the solver. The remainder is bookkeeping.
+  double read = 0, place = 0, interpolate = 0, stiffness = 0, deposit = 0;
   std::int64_t steps = 0;
 };
 
@@ -126,6 +138,10 @@ class FluidParticleCoupler {
   // Cell fields read from the solver at the start of the last step (lattice).
   const CellFields& cell_fields() const { return fields_; }
   const FluidCells& fluid_cells() const { return fc_; }
+  // Groups of equal half-width of the separable scheme (0 for the pair scheme).
+  std::size_t exchange_groups() const { return separable_ ? sep_.groups() : 0; }
+  // Fluid cells read from the solver at the last step (all of them one-way).
+  std::size_t cells_read() const;
   const CouplerTimes& times() const { return times_; }
   void reset_times() { times_ = CouplerTimes{}; }
 
@@ -143,6 +159,11 @@ class FluidParticleCoupler {
   // the same pass as the deposition).
   void collect_reactions(double h, bool spread_now);
   void drag_stiffness();    // ExchangeTotals::max_drag_stiffness from the current c and stencils
+  bool placed_empty(std::size_t i) const { return separable_ ? sep_.empty(i) : stencils_[i].empty(); }
+  // Deposition of the current placement into alpha_s_ (overwritten); with `reactions`, the
+  // reaction_ momenta (times `scale`) are added into force_acc_ in the same pass (separable)
+  // or into acc4_ (pair). Fills the volume and to_fluid figures of last_.
+  DepositResult deposit_current(bool reactions);
 
   lbm::Solver<Real>& fluid_;
   dem::DemSystem& dem_;
@@ -152,7 +173,18 @@ class FluidParticleCoupler {
   int substeps_ = 1;
   bool first_ = true;
   bool alpha_matches_stencils_ = false;  // alpha_s_ is the deposition of the current stencils_
-  std::vector<Stencil> stencils_;
+  bool separable_ = false;
+  std::size_t placed_ = 0;                             // particles at the last update_stencils()
+  std::vector<Stencil> stencils_;                      // pair scheme
+  SeparableExchange sep_;                              // separable scheme
+  std::array<std::vector<double>, 8> interp_;          // separable: U (3), eps, grad p (3), nu per particle
+  std::vector<double> scratch_;                        // separable: per-particle values to deposit
+  // Separable: the fluid cells read, and the cells where alpha_s_, force_acc_, drag_sum_ may be
+  // non-zero (the regions of the last depositions), so that a step touches only the cells near
+  // particles (the *_prev_ lists: the same of the step before, whose cells are reset).
+  std::vector<std::int32_t> read_list_, alpha_cells_, alpha_cells_prev_, force_cells_, force_cells_prev_, drag_cells_;
+  void read_listed_cells(); // separable, two-way: read_fluid_fields at the listed cells
+  bool force_written_ = false;  // separable: the solver's force field was written whole once
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;
   std::vector<std::array<double, 3>> pos_;

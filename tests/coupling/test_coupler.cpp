@@ -6,6 +6,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <set>
 
 #include "coupling/exchange/coupler.hpp"
 #include "coupling/units.hpp"
@@ -108,6 +109,8 @@ TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without
 }
 
 TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to round-off") {
+  for (const auto& scheme : exchange::exchange_schemes()) {
+  CAPTURE(scheme.name);
   // No gravity: in a periodic box the weight would accelerate the whole suspension.
   Box b(10, 0.01, 8, {0, 0, 0});
   // 27 grains on a 3.3 mm lattice (no contacts), random positions within their sites and
@@ -121,6 +124,7 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to r
                             {uv(rng), uv(rng), uv(rng)}, 0.325e-3);
   CouplerConfig cc;
   cc.drag = &drag::di_felice;
+  cc.scheme = scheme.scheme;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   for (int s = 0; s < 15; ++s) {
     const auto j0 = b.fluid_momentum();
@@ -138,6 +142,7 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to r
     }
     CHECK(ex.volume_deposited == doctest::Approx(ex.volume_particles).epsilon(1e-13));
     CHECK(ex.missed == 0);
+  }
   }
 }
 
@@ -183,6 +188,7 @@ TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-si
   CouplerConfig cc;
   cc.drag = &drag::stokes;
   cc.kernel_width = 1.5 / 0.65;  // h = 1.5 cells
+  cc.scheme = exchange::ExchangeScheme::Pair;  // the weights below are the pair scheme's
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   cp.step();
   // Centre at a cell corner (4 mm on 1 mm cells): per axis the cell centres lie at 0.5 and 1.5
@@ -195,6 +201,27 @@ TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-si
   const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
   const double expect = c * w_max * b.units.dt() / (eps * 1000 * 1e-9);
   CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(expect).epsilon(1e-10));
+}
+
+TEST_CASE("drag stiffness with the separable scheme: the largest composite weight, computed by hand") {
+  // Grain at a cell corner (4 mm on 1 mm cells): per axis the trilinear step gives 1/2 to the
+  // two cells either side; the bell pass at h = 1.5 (taps b(0) = 1, b(+-1) = 1/4, line sum
+  // N = 3/2 in the open periodic box) gives each of them (1/2 + 1/8) / (3/2) = 5/12, the top
+  // weight of the composite kernel is (5/12)^3.
+  Box b(8, 0.01, 4, {0, 0, 0});
+  b.dem->add_particle({4e-3, 4e-3, 4e-3}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.drag = &drag::stokes;
+  cc.kernel_width = 1.5 / 0.65;  // h = 1.5 cells
+  cc.scheme = exchange::ExchangeScheme::Separable;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  cp.step();
+  const double w_max = std::pow(5.0 / 12.0, 3);
+  const double c = 3 * kPi * 0.01 * 0.65e-3;
+  const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
+  CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(c * w_max * b.units.dt() / (eps * 1000 * 1e-9)).epsilon(1e-10));
+  // The same weights deposit the volume: the cell's solid fraction is V w_max / dx^3.
+  CHECK(cp.last_exchange().max_solid_fraction == doctest::Approx(kPi / 6 * std::pow(0.65e-3, 3) * w_max / 1e-9).epsilon(1e-10));
 }
 
 TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid") {
@@ -219,5 +246,66 @@ TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid
       // The kernel's warm start is its accepted solve (|dx| < 1e-3, error < 2.5e-10 in ln gamma).
       CHECK(b.nu == doctest::Approx(a.nu).epsilon(pl ? 1e-6 : 1e-14));
     }
+  }
+}
+
+TEST_CASE("separable exchange: cells that particles leave get eps = 1 and no force again") {
+  // Grains settling through a periodic box cross several cells; the coupler resets and writes
+  // only the cells of this and the last step's depositions, so a stale value would show as a
+  // fluid fraction that is not 1 - alpha_s or a force density summing to more than the
+  // momentum handed to the fluid.
+  // 24^3 cells, grains in the middle (x, y) starting high: the regions stay clear of the
+  // periodic seams, so they are smaller than the box and move with the grains.
+  Box b(24, 0.01, 8, {0, 0, -9.81});
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> ux(10e-3, 14e-3), uz(17e-3, 19e-3);
+  for (int i = 0; i < 6; ++i) b.dem->add_particle({ux(rng), ux(rng), uz(rng)}, {0, 0, 0}, 0.325e-3);
+  CouplerConfig cc;
+  cc.scheme = exchange::ExchangeScheme::Separable;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  const double scale = b.units.force_to_lattice(1.0 / b.units.dt());
+  const auto z0 = b.dem->particles().pos[0].z;
+  for (int s = 0; s < 30; ++s) {
+    cp.step();
+    const auto alpha = cp.solid_fraction();
+    const auto eps = b.fluid->epsilon();
+    std::size_t wrong = 0;
+    for (std::size_t c = 0; c < alpha.size(); ++c) wrong += eps[c] != std::max(1.0 - alpha[c], cc.eps_min_fluid);
+    CHECK(wrong == 0);
+    const auto& ex = cp.last_exchange();
+    for (int a = 0; a < 3; ++a) {
+      double sum = 0, mag = 0;
+      for (double f : b.fluid->force(a)) {
+        sum += f;
+        mag += std::abs(f);
+      }
+      CHECK(std::abs(sum / scale - ex.to_fluid[a]) <= 1e-12 * (mag / scale) + 1e-30);
+    }
+  }
+  // The grains moved by more than two cells.
+  CHECK(std::abs(b.dem->particles().pos[0].z - z0) > 2e-3);
+}
+
+TEST_CASE("separable exchange with a continuous size range: a few groups of passes, volume still exact") {
+  // 300 grains of diameters uniform in [0.3, 1.2] mm: exact widths would make one group (one
+  // set of passes) per grain; on a grid of 8 steps per octave they make at most 17.
+  Box b(16, 0.01, 4, {0, 0, 0});
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> ux(0.5e-3, 15.5e-3), ud(0.3e-3, 1.2e-3);
+  for (int i = 0; i < 300; ++i) b.dem->add_particle({ux(rng), ux(rng), ux(rng)}, {0, 0, 0}, 0.5 * ud(rng));
+  for (int steps : {0, 8}) {
+    CAPTURE(steps);
+    CouplerConfig cc;
+    cc.scheme = exchange::ExchangeScheme::Separable;
+    cc.half_width_steps_per_octave = steps;
+    FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+    cp.refresh_solid_fraction();
+    // Exact widths: one group per distinct max(3 d / dx, 1) (the grains below 1/3 mm share h = 1).
+    std::set<double> distinct;
+    for (double r : b.dem->particles().radius) distinct.insert(std::max(3 * 2 * r / 1e-3, 1.0));
+    if (steps == 0) CHECK(cp.exchange_groups() == distinct.size());
+    else CHECK(cp.exchange_groups() <= 17);
+    const auto& ex = cp.last_exchange();
+    CHECK(std::abs(ex.volume_deposited / ex.volume_particles - 1) <= 1e-12);
   }
 }
