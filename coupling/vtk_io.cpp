@@ -305,9 +305,19 @@ std::vector<std::pair<double, std::string>> PvdSeries::entries() const {
   return out;
 }
 
-void PvdSeries::restore(const std::vector<std::pair<double, std::string>>& entries) {
+std::vector<int> PvdSeries::parts() const {
+  std::vector<int> out;
+  for (const auto& e : entries_) out.push_back(e.part);
+  return out;
+}
+
+void PvdSeries::restore(const std::vector<std::pair<double, std::string>>& entries, const std::vector<int>& parts) {
+  if (!parts.empty() && parts.size() != entries.size())
+    throw std::runtime_error(path_ + ": " + std::to_string(parts.size()) + " parts for " + std::to_string(entries.size()) +
+                             " series entries");
   entries_.clear();
-  for (const auto& [t, f] : entries) entries_.push_back({t, 0, f});
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    entries_.push_back({entries[k].first, parts.empty() ? 0 : parts[k], entries[k].second});
   write();
 }
 

@@ -49,11 +49,12 @@ class PvdSeries {
   // part 0 and the particle .vtp as part 1; ParaView opens them as one multiblock series).
   void add(double time, const std::string& file, int part = 0);
   const std::string& path() const { return path_; }
-  // For checkpoints of fluid-only runs (one part per time step): the entries so far (file
-  // relative to the .pvd), and a series restored from them as part 0 (rewrites the .pvd so it
-  // lists exactly these).
+  // For checkpoints: the entries so far (file relative to the .pvd) and their parts, and a
+  // series restored from them (rewrites the .pvd so it lists exactly these). Without parts every
+  // entry is part 0 (a fluid-only run).
   std::vector<std::pair<double, std::string>> entries() const;
-  void restore(const std::vector<std::pair<double, std::string>>& entries);
+  std::vector<int> parts() const;
+  void restore(const std::vector<std::pair<double, std::string>>& entries, const std::vector<int>& parts = {});
 
  private:
   void write() const;

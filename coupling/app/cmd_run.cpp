@@ -19,33 +19,19 @@ namespace proppant::app {
 
 namespace {
 
-void run_with_particles(const Scene& s, const Setup& st) {
-  driver::CoupledOptions o;
-  o.dem.particle_rate = st.particle_rate;
-  o.dem.dem_dt_max = st.dem_dt.dt;
-  o.dem.threads = omp_get_max_threads();
-  o.inlet_flow_rate = st.inlet_flow_rate;
-  std::cout << "mode            " << driver::mode_name(driver::mode_of(s)) << "\n"
-            << "output          " << s.output.dir << "/ (geometry.vti, run.pvd = fluid_*.vti + particles_*.vtp, "
-            << "monitors.csv, dune_profiles.csv); " << omp_get_max_threads() << " thread(s)\n";
-  Progress progress(s.run.end_time);
-  const driver::CoupledResult r = driver::run_coupled(s, st.units, o, s.output.dir, progress);
-  std::cout << "stepper         " << r.stepper << "\n";
-  if (r.diverged) {
-    std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
-              << "       output written so far is valid (" << r.outputs << " outputs in " << s.output.dir
-              << "/run.pvd, monitors.csv)\n";
-    throw ExitRequest{3};
-  }
+void print_coupled_result(const driver::CoupledResult& r) {
   std::printf("done            %lld LBM steps x %d DEM sub-steps (%.3g s), %.4g s simulated in %.1f s wall; %d outputs\n",
               r.steps, r.substeps, r.dem_dt, r.sim_time, r.wall_s, r.outputs);
   std::printf("particles       injected %llu, inside %llu, removed %llu (accounting %s)\n",
               (unsigned long long)r.injected, (unsigned long long)r.inside, (unsigned long long)r.removed,
               r.accounting_exact ? "exact" : "BROKEN");
+  const auto& p = r.momentum_to_particles;
+  const auto& f = r.momentum_to_fluid;
+  std::printf("momentum        to particles (%.4g, %.4g, %.4g) N s, to fluid (%.4g, %.4g, %.4g) N s, sum (%.3g, %.3g, %.3g)\n",
+              p[0], p[1], p[2], f[0], f[1], f[2], p[0] + f[0], p[1] + f[1], p[2] + f[2]);
   std::printf("wall time       coupled steps %.1f s, monitors %.1f s, output %.1f s (split: proppant bench coupled)\n",
               r.times.total, r.monitor_s, r.output_s);
   std::cout << "equilibrium     " << r.equilibrium << "\n";
-  if (!r.accounting_exact) throw ExitRequest{3};
 }
 
 }  // namespace
@@ -98,21 +84,17 @@ void add_run_command(CLI::App& app) {
     std::error_code ec;
     fs::create_directories(s.output.dir, ec);
     if (ec) throw InputError(s.output.dir + ": cannot create the output directory (" + ec.message() + ")");
-    if (s.particles.enabled) {
-      if (!o->restart.empty() || o->checkpoint_minutes > 0 || s.run.checkpoint_interval > 0)
-        throw InputError(o->file + ": checkpoints (--restart, --checkpoint-every, run.checkpoint_interval) cover "
-                         "fluid-only runs in this build; the coupled run does not write them yet");
-      if (s.coupling.slurry_viscosity != "none")
-        throw InputError(o->file + ": coupling.slurry_viscosity: '" + s.coupling.slurry_viscosity +
-                         "' is not in the coupled step of this build; use \"none\"");
-      if (s.output.geometry) geom::write_label_vti((fs::path(s.output.dir) / "geometry.vti").string(), s.grid);
-      run_with_particles(s, st);
-      return;
-    }
-    // Fluid only: no DEM object is built (the path of coupling/fluid_run).
+    if (s.particles.enabled && s.coupling.slurry_viscosity != "none")
+      throw InputError(o->file + ": coupling.slurry_viscosity: '" + s.coupling.slurry_viscosity +
+                       "' is not in the coupled step of this build; use \"none\"");
     if (s.output.geometry && o->restart.empty()) geom::write_label_vti((fs::path(s.output.dir) / "geometry.vti").string(), s.grid);
-    std::cout << "output          " << s.output.dir << "/ (geometry.vti, fluid.pvd, monitors.csv); "
-              << omp_get_max_threads() << " thread(s)\n";
+    if (s.particles.enabled)
+      std::cout << "mode            " << driver::mode_name(driver::mode_of(s)) << "\n"
+                << "output          " << s.output.dir << "/ (geometry.vti, run.pvd = fluid_*.vti + particles_*.vtp, "
+                << "monitors.csv, dune_profiles.csv); " << omp_get_max_threads() << " thread(s)\n";
+    else
+      std::cout << "output          " << s.output.dir << "/ (geometry.vti, fluid.pvd, monitors.csv); "
+                << omp_get_max_threads() << " thread(s)\n";
     Progress progress(s.run.end_time);
     RunControl ctl;
     ctl.checkpoint_wall_s = o->checkpoint_minutes * 60;
@@ -127,16 +109,30 @@ void add_run_command(CLI::App& app) {
                   << "; free space and resume with: proppant run " << o->file << " --restart " << s.output.dir << "\n";
       throw ExitRequest{5};
     };
+    driver::CoupledResult cr;
     RunResult r;
     try {
-      r = run_fluid(s, st.units, s.output.dir, progress, ctl);
+      if (s.particles.enabled) {
+        driver::CoupledOptions co;
+        co.dem.particle_rate = st.particle_rate;
+        co.dem.dem_dt_max = st.dem_dt.dt;
+        co.dem.threads = omp_get_max_threads();
+        co.inlet_flow_rate = st.inlet_flow_rate;
+        cr = driver::run_coupled(s, st.units, co, s.output.dir, progress, ctl);
+        r = cr;
+      } else {
+        // Fluid only: no DEM object is built (the path of coupling/fluid_run).
+        r = run_fluid(s, st.units, s.output.dir, progress, ctl);
+      }
     } catch (const checkpoint::WriteError& e) {
       report_write_failure(e);
     } catch (const checkpoint::CheckpointError& e) {
       throw InputError(e.what());
     } catch (const std::exception& e) {
+      if (s.particles.enabled) throw;  // the coupled run marks its write failures as WriteError
       report_write_failure(e);
     }
+    if (s.particles.enabled) std::cout << "stepper         " << cr.stepper << "\n";
     if (r.restart_step) std::cout << "restarted       from step " << r.restart_step << " (" << checkpoint::checkpoint_path(s.output.dir) << ")\n";
     if (r.stop_signal) {
       std::cerr << "\nstopped by " << (r.stop_signal == SIGINT ? "SIGINT" : r.stop_signal == SIGTERM ? "SIGTERM" : "a signal")
@@ -148,10 +144,16 @@ void add_run_command(CLI::App& app) {
     }
     if (r.diverged) {
       std::cerr << "\nerror: the run went unstable: " << r.diagnosis << "\n"
-                << "       output written so far is valid (" << r.outputs << " fluid files in " << s.output.dir << ")\n";
+                << "       output written so far is valid (" << r.outputs << " outputs in " << s.output.dir
+                << (s.particles.enabled ? "/run.pvd, monitors.csv)\n" : ")\n");
       if (r.checkpoint_time >= 0 || ctl.restart)
         std::cerr << "       the last good state is the checkpoint " << checkpoint::checkpoint_path(s.output.dir) << "\n";
       throw ExitRequest{3};
+    }
+    if (s.particles.enabled) {
+      print_coupled_result(cr);
+      if (!cr.accounting_exact) throw ExitRequest{3};
+      return;
     }
     const double mlups = double(st.fluid_cells) * double(r.steps - r.restart_step) / r.wall_s / 1e6;
     std::printf("done            %lld steps, %.4g s simulated in %.1f s wall (%.1f MLUPS); %d fluid outputs\n",

@@ -60,8 +60,9 @@ std::string case_fingerprint(const Scene& s, const Units& u) {
       << " mu_r " << g(s.walls.rolling_friction) << " e " << g(s.walls.restitution) << "\n";
     f << "dem = fraction " << g(s.dem.timestep_fraction) << " dt " << opt(s.dem.timestep) << " v_impact "
       << opt(s.dem.max_impact_speed) << " skin " << g(s.dem.skin) << "\n";
-    f << "coupling = " << s.coupling.drag << " width " << g(s.coupling.kernel_width) << " " << s.coupling.slurry_viscosity
-      << "\n";
+    f << "coupling = " << s.coupling.mode << " " << s.coupling.drag << " width " << g(s.coupling.kernel_width)
+      << " substeps " << s.coupling.dem_substeps << " relinearize " << s.coupling.relinearize_every << " "
+      << s.coupling.slurry_viscosity << "\n";
     f << "run.seed = " << s.run.seed << "\n";
   }
   return f.str();
@@ -132,6 +133,7 @@ void save_counters(Writer& w, const RunCounters& c) {
   std::string pvd;
   for (const auto& [t, f] : c.pvd) pvd += g(t) + "\t" + f + "\n";
   w.add_string("run.pvd", pvd);
+  if (!c.pvd_parts.empty()) w.add_vector("run.pvd_parts", std::vector<std::int32_t>(c.pvd_parts.begin(), c.pvd_parts.end()));
 }
 
 RunCounters restore_counters(const Reader& r) {
@@ -145,6 +147,10 @@ RunCounters restore_counters(const Reader& r) {
     const auto tab = line.find('\t');
     if (tab == std::string::npos) throw CheckpointError(r.where() + ": malformed .pvd entry in the checkpoint");
     c.pvd.emplace_back(std::strtod(line.substr(0, tab).c_str(), nullptr), line.substr(tab + 1));
+  }
+  if (r.has("run.pvd_parts")) {
+    const auto p = r.vector<std::int32_t>("run.pvd_parts", c.pvd.size());
+    c.pvd_parts.assign(p.begin(), p.end());
   }
   return c;
 }

@@ -40,6 +40,7 @@ struct RunCounters {
   double boundary_time = -1;  // simulated time of the last apply_boundaries (the inlet ramp state)
   int outputs = 0;            // fluid_NNNNNN.vti files written
   std::vector<std::pair<double, std::string>> pvd;  // the .pvd series' entries
+  std::vector<int> pvd_parts;       // their parts (empty: all part 0, a fluid-only run)
   std::uint64_t monitor_bytes = 0;  // length of monitors.csv after the last row
 };
 void save_counters(Writer& w, const RunCounters& c);

@@ -5,11 +5,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "coupling/checkpoint/fluid_state.hpp"
 #include "coupling/dem_materials.hpp"
 #include "coupling/monitors/monitor_set.hpp"
 #include "coupling/particle_output.hpp"
 #include "coupling/vtk_io.hpp"
+#include "dem/checkpoint.hpp"
 
 namespace proppant::driver {
 
@@ -48,9 +51,26 @@ std::string grain_diagnosis(const dem::DemSystem& dem, const lbm::LabelGrid& g, 
   return "";
 }
 
+// Outputs and table rows: a failure to write them is a WriteError (exit 5, the last checkpoint
+// named), not an internal error.
+template <class F>
+void writing(F&& f) {
+  try {
+    f();
+  } catch (const checkpoint::CheckpointError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw checkpoint::WriteError(e.what());
+  }
+}
+
+std::string section_name(const char* base, std::size_t k, const char* what) {
+  return std::string(base) + "." + std::to_string(k) + "." + what;
+}
+
 template <class Real>
 CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, const std::string& out_dir,
-                       Progress& progress) {
+                       Progress& progress, const RunControl& ctl) {
   namespace fs = std::filesystem;
   CoupledResult r;
   r.out_dir = out_dir;
@@ -75,6 +95,47 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.coupled = true;
   };
 
+  // Restart (docs/robustness.md): every piece of state from the checkpoint, checked against the
+  // case first.
+  const std::string ckpt_path = checkpoint::checkpoint_path(out_dir);
+  checkpoint::RunCounters cnt;
+  std::optional<checkpoint::Reader> rd;
+  std::optional<monitors::MonitorResume> mon_resume;
+  std::vector<double> saved_alpha;
+  if (ctl.restart) {
+    rd = checkpoint::Reader::read(ckpt_path);
+    rd->require_compatible(checkpoint::make_header(s, u, 0, 0));
+    if (!rd->has("dem.state"))
+      throw checkpoint::CheckpointError(ckpt_path + ": a checkpoint of a fluid-only run; the case has particles");
+    checkpoint::restore_solver(*rd, solver);
+    cnt = checkpoint::restore_counters(*rd);
+    if (cnt.boundary_time >= 0) apply_boundaries(solver, s, u, cnt.boundary_time);
+    try {
+      dem::restore_state(dem, rd->section("dem.state"));
+    } catch (const std::runtime_error& e) {
+      throw checkpoint::CheckpointError(ckpt_path + ": " + e.what());
+    }
+    saved_alpha = rd->vector<double>("coupled.solid_fraction", solver.num_fluid_cells());
+    const auto mom = rd->value<std::array<double, 6>>("coupled.momentum");
+    for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] = mom[a], r.momentum_to_fluid[a] = mom[3 + a];
+    r.spinup_time = rd->value<double>("coupled.spinup_time");
+    monitors::MonitorResume mr;
+    mr.csv_bytes = cnt.monitor_bytes;
+    mr.dune_bytes = rd->value<std::uint64_t>("monitors.dune_bytes");
+    const auto n_seg = rd->value<std::uint32_t>("monitors.segments");
+    for (std::uint32_t k = 0; k < n_seg; ++k) {
+      monitors::Equilibrium::State st;
+      st.t = rd->vector_any<double>(section_name("monitors.equilibrium", k, "t"));
+      st.h = rd->vector_any<double>(section_name("monitors.equilibrium", k, "h"));
+      st.next = rd->value<std::uint64_t>(section_name("monitors.equilibrium", k, "next"));
+      st.t_eq = rd->value<double>(section_name("monitors.equilibrium", k, "t_eq"));
+      mr.equilibrium.push_back(std::move(st));
+    }
+    mon_resume = std::move(mr);
+    r.outputs = cnt.outputs;
+    r.restart_step = cnt.step;
+  }
+
   // Monitors.
   monitors::MonitorConfig mc;
   mc.segments = s.boxes.empty() ? std::vector<monitors::Segment>{monitors::segment_from_grid(s.grid, "domain")}
@@ -89,7 +150,14 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
   const auto& seg0 = mc.segments.front();
   mc.primary_volume = (seg0.hi[0] - seg0.lo[0]) * (seg0.hi[1] - seg0.lo[1]) * (seg0.hi[2] - seg0.lo[2]);
   mc.inlet_flow_rate = o.inlet_flow_rate;
-  monitors::MonitorSet mon(mc, out_dir);
+  std::unique_ptr<monitors::MonitorSet> mon_ptr;
+  try {
+    mon_ptr = std::make_unique<monitors::MonitorSet>(mc, out_dir, mon_resume ? &*mon_resume : nullptr);
+  } catch (const std::runtime_error& e) {
+    if (ctl.restart) throw checkpoint::CheckpointError(e.what());
+    throw checkpoint::WriteError(e.what());
+  }
+  monitors::MonitorSet& mon = *mon_ptr;
   monitors::FlowMonitor flow(s.grid, int(s.inlets.size()), int(s.outlets.size()));
 
   const long long steps = std::llround(std::ceil(s.run.end_time / u.dt() - 1e-9));
@@ -101,35 +169,38 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
   const double vmax = o.blowup_speed > 0 ? o.blowup_speed : std::max(1.0, 20 * v_in);
 
   io::PvdSeries pvd((fs::path(out_dir) / "run.pvd").string());
+  if (ctl.restart) writing([&] { pvd.restore(cnt.pvd, cnt.pvd_parts); });
   const bool write_fluid = s.output.fluid, write_grains = s.output.particles;
   auto write_output = [&](double t) {
     const double w0 = progress.wall();
-    if (write_fluid) {
-      auto fields = fluid_fields_si(solver, u);
-      const auto sf = stepper ? stepper->solid_fraction() : std::span<const double>{};
-      std::vector<double> solid(s.grid.size(), 0.0);
-      if (!sf.empty())
-        for (std::size_t c = 0; c < sf.size(); ++c) solid[solver.grid_index_of(c)] = sf[c];
-      else
-        for (const auto& f : fields)
-          if (f.name == "epsilon")
-            for (std::size_t gi = 0; gi < solid.size(); ++gi) solid[gi] = s.grid.label[gi] == lbm::kFluid ? 1.0 - f.values[gi] : 0.0;
-      fields.push_back({"solid_fraction", 1, std::move(solid)});
-      const std::string path = (fs::path(out_dir) / fmt("fluid_%06d.vti", r.outputs)).string();
-      io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, fields);
-      pvd.add(t, path, 0);
-    }
-    if (write_grains) {
-      const std::string path = (fs::path(out_dir) / fmt("particles_%06d.vtp", r.outputs)).string();
-      write_particles_vtp(path, dem);
-      pvd.add(t, path, 1);
-    }
+    writing([&] {
+      if (write_fluid) {
+        auto fields = fluid_fields_si(solver, u);
+        const auto sf = stepper ? stepper->solid_fraction() : std::span<const double>{};
+        std::vector<double> solid(s.grid.size(), 0.0);
+        if (!sf.empty())
+          for (std::size_t c = 0; c < sf.size(); ++c) solid[solver.grid_index_of(c)] = sf[c];
+        else
+          for (const auto& f : fields)
+            if (f.name == "epsilon")
+              for (std::size_t gi = 0; gi < solid.size(); ++gi) solid[gi] = s.grid.label[gi] == lbm::kFluid ? 1.0 - f.values[gi] : 0.0;
+        fields.push_back({"solid_fraction", 1, std::move(solid)});
+        const std::string path = (fs::path(out_dir) / fmt("fluid_%06d.vti", r.outputs)).string();
+        io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, fields);
+        pvd.add(t, path, 0);
+      }
+      if (write_grains) {
+        const std::string path = (fs::path(out_dir) / fmt("particles_%06d.vtp", r.outputs)).string();
+        write_particles_vtp(path, dem);
+        pvd.add(t, path, 1);
+      }
+    });
     ++r.outputs;
     r.output_s += progress.wall() - w0;
   };
   auto sample = [&](double t, long long step) {
     const double w0 = progress.wall();
-    mon.sample(t, step, dem, flow.sample(solver, u));
+    writing([&] { mon.sample(t, step, dem, flow.sample(solver, u)); });
     r.monitor_s += progress.wall() - w0;
   };
   auto status = [&] {
@@ -159,44 +230,114 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.wall_s = progress.wall();
   };
 
+  // Checkpoints: every run.checkpoint_interval simulated seconds and/or ctl.checkpoint_wall_s
+  // wall seconds, at the end, and on SIGINT/SIGTERM; only a state that passed the checks.
+  const bool checkpointing = s.run.checkpoint_interval > 0 || ctl.checkpoint_wall_s > 0;
+  const long long ckpt_every = s.run.checkpoint_interval > 0 ? std::max(1LL, std::llround(s.run.checkpoint_interval / u.dt())) : 0;
+  double last_ckpt_wall = progress.wall();
+  auto write_checkpoint = [&](long long t) {
+    checkpoint::Writer w;
+    checkpoint::save_solver(w, solver);
+    cnt.step = t;
+    cnt.outputs = r.outputs;
+    cnt.pvd = pvd.entries();
+    cnt.pvd_parts = pvd.parts();
+    const auto ms = mon.resume_state();
+    cnt.monitor_bytes = ms.csv_bytes;
+    checkpoint::save_counters(w, cnt);
+    w.add_vector("dem.state", dem::save_state(dem));
+    const auto sf = stepper->solid_fraction();
+    w.add("coupled.solid_fraction", sf.data(), sf.size_bytes());
+    const std::array<double, 6> mom{r.momentum_to_particles[0], r.momentum_to_particles[1], r.momentum_to_particles[2],
+                                    r.momentum_to_fluid[0], r.momentum_to_fluid[1], r.momentum_to_fluid[2]};
+    w.add_value("coupled.momentum", mom);
+    w.add_value("coupled.spinup_time", r.spinup_time);
+    w.add_value("monitors.dune_bytes", ms.dune_bytes);
+    w.add_value("monitors.segments", std::uint32_t(ms.equilibrium.size()));
+    for (std::size_t k = 0; k < ms.equilibrium.size(); ++k) {
+      const auto& e = ms.equilibrium[k];
+      w.add_vector(section_name("monitors.equilibrium", k, "t"), e.t);
+      w.add_vector(section_name("monitors.equilibrium", k, "h"), e.h);
+      w.add_value(section_name("monitors.equilibrium", k, "next"), e.next);
+      w.add_value(section_name("monitors.equilibrium", k, "t_eq"), e.t_eq);
+    }
+    w.write(ckpt_path, checkpoint::make_header(s, u, t, double(t) * u.dt()));
+    r.checkpoint = ckpt_path;
+    r.checkpoint_time = double(t) * u.dt();
+    last_ckpt_wall = progress.wall();
+  };
+
   // One-way: the fluid alone, inlets ramped, until its velocity field changes by less than
   // spinup_tol (relative, per 100 steps) or spinup_max; then it is frozen and only the grains move.
+  // A restart finds the frozen fluid in the checkpoint.
   if (mode_of(s) == Mode::OneWay) {
-    std::vector<double> prev = solver.grid_fields().velocity;
-    long long k = 0;
-    const long long kmax = std::max(100LL, std::llround(o.spinup_max / u.dt()));
-    for (; k < kmax; ++k) {
-      if (double(k) * u.dt() <= ramp_end) apply_boundaries(solver, s, u, double(k) * u.dt());
-      solver.step();
-      if ((k + 1) % 100 || double(k + 1) * u.dt() <= ramp_end) continue;
-      std::vector<double> cur = solver.grid_fields().velocity;
-      double dmax = 0, umax = 0;
-      for (std::size_t i = 0; i < cur.size(); ++i) dmax = std::max(dmax, std::abs(cur[i] - prev[i])), umax = std::max(umax, std::abs(cur[i]));
-      prev = std::move(cur);
-      if (dmax <= o.spinup_tol * umax) { ++k; break; }
+    if (!ctl.restart) {
+      std::vector<double> prev = solver.grid_fields().velocity;
+      long long k = 0;
+      const long long kmax = std::max(100LL, std::llround(o.spinup_max / u.dt()));
+      for (; k < kmax; ++k) {
+        if (double(k) * u.dt() <= ramp_end) {
+          cnt.boundary_time = double(k) * u.dt();
+          apply_boundaries(solver, s, u, cnt.boundary_time);
+        }
+        solver.step();
+        if ((k + 1) % 100 || double(k + 1) * u.dt() <= ramp_end) continue;
+        std::vector<double> cur = solver.grid_fields().velocity;
+        double dmax = 0, umax = 0;
+        for (std::size_t i = 0; i < cur.size(); ++i) dmax = std::max(dmax, std::abs(cur[i] - prev[i])), umax = std::max(umax, std::abs(cur[i]));
+        prev = std::move(cur);
+        if (dmax <= o.spinup_tol * umax) { ++k; break; }
+      }
+      if (const auto d = solver.check(); !d.ok) {
+        r.diverged = true;
+        r.diagnosis = "fluid spin-up: " + d.message();
+        finish(0);
+        return r;
+      }
+      r.spinup_time = double(k) * u.dt();
     }
-    if (const auto d = solver.check(); !d.ok) {
-      r.diverged = true;
-      r.diagnosis = "fluid spin-up: " + d.message();
-      finish(0);
-      return r;
-    }
-    r.spinup_time = double(k) * u.dt();
     ramp_end = -1;  // boundaries stay as converged
   }
   make_stepper();
-  sample(0, 0);
-  write_output(0);
-  for (long long t = 1; t <= steps; ++t) {
-    if (double(t - 1) * u.dt() <= ramp_end) apply_boundaries(solver, s, u, double(t - 1) * u.dt());
+  if (ctl.restart) {
+    // The deposition of the restored grains must give back the saved solid fraction bit for bit
+    // (it is a pure function of the positions, summed in particle order); otherwise the particles
+    // and the fluid of the file do not belong together.
+    stepper->refresh_solid_fraction();
+    const auto sf = stepper->solid_fraction();
+    std::size_t differ = 0;
+    double worst = 0;
+    for (std::size_t c = 0; c < sf.size(); ++c)
+      if (sf[c] != saved_alpha[c]) ++differ, worst = std::max(worst, std::abs(sf[c] - saved_alpha[c]));
+    if (differ)
+      throw checkpoint::CheckpointError(ckpt_path + fmt(": the restored particles deposit a solid fraction that differs "
+                                                        "from the saved one in %zu cells (by up to %.3g): the particle and "
+                                                        "fluid states do not belong together", differ, worst));
+  } else {
+    sample(0, 0);
+    write_output(0);
+  }
+  for (long long t = cnt.step + 1; t <= steps; ++t) {
+    if (double(t - 1) * u.dt() <= ramp_end) {
+      cnt.boundary_time = double(t - 1) * u.dt();
+      apply_boundaries(solver, s, u, cnt.boundary_time);
+    }
     stepper->step();
+    {
+      const auto& ex = stepper->coupler().last_exchange();
+      for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] += ex.to_particles[a], r.momentum_to_fluid[a] += ex.to_fluid[a];
+    }
     r.particle_steps += double(dem.inside()) * da.substeps;
     if (!stepper->fluid_frozen()) r.cell_updates += double(solver.num_fluid_cells());
+    const int sig = checkpoint::stop_signal();
+    const bool ckpt_due = sig || (ckpt_every && t % ckpt_every == 0) ||
+                          (ctl.checkpoint_wall_s > 0 && progress.wall() - last_ckpt_wall >= ctl.checkpoint_wall_s) ||
+                          (checkpointing && t == steps);
     // Grains every step (a runaway grain must be caught before the next list rebuild sees it),
-    // the fluid every check interval.
+    // the fluid every check interval and before a checkpoint.
     {
       std::string why = grain_diagnosis(dem, s.grid, vmax);
-      if (why.empty() && (t % check_every == 0 || t == steps))
+      if (why.empty() && (t % check_every == 0 || t == steps || ckpt_due))
         if (const auto d = solver.check(); !d.ok) {
           why = "fluid: " + d.message();
           // The explicit fluid-side drag is unstable above a stiffness of 2 (docs/coupling.md 5.4).
@@ -218,10 +359,17 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
         return r;
       }
     }
+    // No monitor row for a stop by signal, so a resumed run's table equals an uninterrupted one's.
     const bool out_due = t % out_every == 0 || t == steps;
     if (t % mon_every == 0 || out_due) sample(double(t) * u.dt(), t);
-    if (out_due) write_output(double(t) * u.dt());
+    if (out_due || sig) write_output(double(t) * u.dt());
+    if (ckpt_due) write_checkpoint(t);
     progress.update(double(t) * u.dt(), status());
+    if (sig) {
+      r.stop_signal = sig;
+      finish(t);
+      return r;
+    }
   }
   finish(steps);
   progress.finish(r.sim_time, status());
@@ -232,9 +380,9 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
 }  // namespace
 
 CoupledResult run_coupled(const Scene& s, const Units& u, const CoupledOptions& o, const std::string& out_dir,
-                          Progress& progress) {
-  if (s.lattice.precision == "single") return run_impl<float>(s, u, o, out_dir, progress);
-  return run_impl<double>(s, u, o, out_dir, progress);
+                          Progress& progress, const RunControl& ctl) {
+  if (s.lattice.precision == "single") return run_impl<float>(s, u, o, out_dir, progress, ctl);
+  return run_impl<double>(s, u, o, out_dir, progress, ctl);
 }
 
 }  // namespace proppant::driver

@@ -6,6 +6,7 @@
 // the fluid (density, Mach) and the grains (finite, not faster than the blow-up speed, inside
 // the grid) are checked; a failure stops the run with a diagnosis naming the cell or the grain,
 // after writing a last output and monitor row, so every file stays readable.
+#include <array>
 #include <string>
 
 #include "coupling/driver/assembly.hpp"
@@ -40,9 +41,20 @@ struct CoupledResult : RunResult {
   double cell_updates = 0;      // fluid cells x LBM steps advanced with the grains
   std::string equilibrium;      // per segment "name: t_eq" or "not reached"
   std::string out_dir;
+  // Momentum exchanged over the whole run (restarts included), N s: what the particles received
+  // from the fluid (drag and pressure gradient) and what was spread into the fluid cells. They
+  // cancel to round-off unless grains were outside every kernel (ExchangeTotals::missed).
+  std::array<double, 3> momentum_to_particles{0, 0, 0}, momentum_to_fluid{0, 0, 0};
 };
 
+// With run.checkpoint_interval or ctl.checkpoint_wall_s it writes out_dir/checkpoint.ppck (and
+// one at the end and on SIGINT/SIGTERM, after which it returns with stop_signal set): the fluid
+// solver, the DEM state (dem/checkpoint.hpp), the coupler's solid fraction, the exchange totals,
+// the monitors' accumulators and table lengths, the output counters and the .pvd series with its
+// parts. ctl.restart continues from it in out_dir, appending to the same series and tables.
+// Writing failures throw checkpoint::WriteError; a checkpoint that does not fit the case,
+// checkpoint::CheckpointError.
 CoupledResult run_coupled(const Scene& s, const Units& u, const CoupledOptions& o,
-                          const std::string& out_dir, Progress& progress);
+                          const std::string& out_dir, Progress& progress, const RunControl& ctl = {});
 
 }  // namespace proppant::driver

@@ -33,6 +33,9 @@ class CoupledStepper {
   // Per fluid cell (solver order), unfloored, after the last deposition.
   std::span<const double> solid_fraction() const { return coupler_.solid_fraction(); }
   const coupling::exchange::FluidParticleCoupler<Real>& coupler() const { return coupler_; }
+  // Stencils and solid fraction at the particles' current positions (and eps to the solver,
+  // two-way): what a restart recomputes before its first step, to check against the checkpoint.
+  void refresh_solid_fraction() { coupler_.refresh_solid_fraction(); }
   const StepTimes& times() const { return times_; }
 
  private:

@@ -1,5 +1,8 @@
 #include "coupling/monitors/equilibrium.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace proppant::monitors {
 
 void Equilibrium::add(double t, double h) {
@@ -18,6 +21,17 @@ void Equilibrium::add(double t, double h) {
       return;
     }
   }
+}
+
+void Equilibrium::restore(State st) {
+  if (st.t.size() != st.h.size() || st.next > st.t.size())
+    throw std::runtime_error("equilibrium monitor state: " + std::to_string(st.t.size()) + " times, " +
+                             std::to_string(st.h.size()) + " heights, next " + std::to_string(st.next));
+  t_ = std::move(st.t);
+  h_ = std::move(st.h);
+  next_ = std::size_t(st.next);
+  t_eq_.reset();
+  if (st.t_eq >= 0) t_eq_ = st.t_eq;
 }
 
 }  // namespace proppant::monitors

@@ -4,6 +4,7 @@
 // rel_tol * h_max(t0) during the following `window` seconds (every sample in [t0, t0 + window]
 // stays below (1 + rel_tol) h_max(t0)). Known only once a full window after t0 has been seen;
 // before that time() is empty ("not reached").
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -17,6 +18,16 @@ class Equilibrium {
   std::optional<double> time() const { return t_eq_; }
   double window() const { return window_; }
   double rel_tol() const { return tol_; }
+
+  // The accumulated samples and search position, for checkpoints (docs/robustness.md): an
+  // Equilibrium restored from state() continues exactly as the saved one would have.
+  struct State {
+    std::vector<double> t, h;
+    std::uint64_t next = 0;
+    double t_eq = -1;  // < 0: not reached
+  };
+  State state() const { return {t_, h_, next_, t_eq_ ? *t_eq_ : -1.0}; }
+  void restore(State st);
 
  private:
   double window_, tol_, floor_;

@@ -8,6 +8,7 @@
 //   dune_profiles.csv  long format: time, segment, s, h(s) of the resting bed and of the deposit
 //                      (bed + rolling layer).
 // Sampling also stores each grain's zone in the particle data (written to the .vtp).
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -45,10 +46,21 @@ struct MonitorSample {
   FlowSample flow;
 };
 
+// Where a restarted run continues its tables (docs/robustness.md): their lengths after the last
+// row of the checkpointed state and each segment's equilibrium accumulator.
+struct MonitorResume {
+  std::uint64_t csv_bytes = 0, dune_bytes = 0;
+  std::vector<Equilibrium::State> equilibrium;
+};
+
 class MonitorSet {
  public:
-  // Opens out_dir/monitors.csv and out_dir/dune_profiles.csv and writes their headers.
-  MonitorSet(MonitorConfig cfg, const std::string& out_dir);
+  // Opens out_dir/monitors.csv and out_dir/dune_profiles.csv and writes their headers; with
+  // `resume`, cuts both back to the lengths it gives (rows written after the checkpoint go) and
+  // appends to them. Throws std::runtime_error if a table is shorter than that (rows missing).
+  MonitorSet(MonitorConfig cfg, const std::string& out_dir, const MonitorResume* resume = nullptr);
+  // The state a checkpoint saves to resume from (lengths of the tables as written so far).
+  MonitorResume resume_state() const;
   // Computes every monitor now (zones written into dem's particle data) and appends the rows.
   const MonitorSample& sample(double t, long long step, dem::DemSystem& dem, const FlowSample& flow);
   const MonitorSample& last() const { return last_; }
@@ -57,7 +69,10 @@ class MonitorSet {
 
  private:
   MonitorConfig cfg_;
+  static void append(std::ofstream& f, const std::string& path, std::uint64_t& bytes, const std::string& text);
+  std::string csv_path_, dunes_path_;
   std::ofstream csv_, dunes_;
+  std::uint64_t csv_bytes_ = 0, dune_bytes_ = 0;
   std::vector<Equilibrium> eq_;
   MonitorSample last_;
 };
