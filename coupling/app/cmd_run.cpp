@@ -138,6 +138,8 @@ void add_run_command(CLI::App& app) {
       std::cerr << "\nstopped by " << (r.stop_signal == SIGINT ? "SIGINT" : r.stop_signal == SIGTERM ? "SIGTERM" : "a signal")
                 << " after step " << r.steps << " (t = " << r.sim_time << " s); checkpoint and outputs written to "
                 << s.output.dir << "\n       resume with: proppant run " << o->file << " --restart " << s.output.dir;
+      // The same thread count: restarts are bit-identical at the same count (docs/robustness.md).
+      if (o->threads) std::cerr << " --threads " << o->threads;
       for (const auto& set : o->sets) std::cerr << " --set " << set;
       std::cerr << "\n";
       throw ExitRequest{checkpoint::kExitInterrupted};
