@@ -22,6 +22,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <fcntl.h>
@@ -92,10 +93,74 @@ void write_with(Writer* w, const std::string& path) {
   finish_atomic(tmp, path);
 }
 
-// VTK 9.1's XML reader dereferences a null pointer when an inline ASCII DataArray holds fewer
-// values than its piece's extent needs (found by tests/fuzz/fuzz_vti: a label file cut short
-// crashed `proppant check`). The values are counted here first, with VTK's own XML parser.
-void check_ascii_arrays(const std::string& path) {
+// VTK 9.1's XML image reader trusts the attributes of its DataArrays: it dereferences a null
+// pointer when an inline ASCII array holds fewer values than its piece's extent needs (a label
+// file cut short), and streams a null or unknown `format` or `type` string into its error
+// message, or reads through a null array, when one is missing or misspelt (tests/fuzz/fuzz_vti;
+// the inputs are in tests/data/fuzz/vti/). Every DataArray is therefore checked here first, with
+// VTK's own XML parser: a known numeric type, a known format (an appended one with an offset),
+// a name unique in its group, a sane component count, and for ASCII arrays as many numeric
+// values as the extent needs.
+namespace {
+
+bool one_of(const char* v, std::initializer_list<const char*> names) {
+  if (!v) return false;
+  for (const char* n : names)
+    if (std::strcmp(v, n) == 0) return true;
+  return false;
+}
+
+// Whether VTK's ASCII parser reads `tok` as one value of `type`: it streams each value with
+// operator>> into the C++ type (8-bit types through an int), and fails at a token it cannot take
+// whole (".0" or "1e3" for an integer type, an overflowing float).
+template <class T>
+bool streams_as(const std::string& tok) {
+  std::istringstream in(tok);
+  T v{};
+  in >> v;
+  return !in.fail() && in.eof();
+}
+bool reads_as(const char* type, const std::string& tok) {
+  const std::string t = type;
+  if (t == "Int8" || t == "UInt8" || t == "Int32") return streams_as<int>(tok);
+  if (t == "Int16") return streams_as<short>(tok);
+  if (t == "UInt16") return streams_as<unsigned short>(tok);
+  if (t == "UInt32") return streams_as<unsigned int>(tok);
+  if (t == "Int64") return streams_as<long long>(tok);
+  if (t == "UInt64") return streams_as<unsigned long long>(tok);
+  if (t == "Float32") return streams_as<float>(tok);
+  return streams_as<double>(tok);
+}
+
+void check_data_array(const std::string& path, const char* group, vtkXMLDataElement* arr) {
+  const char* name = arr->GetAttribute("Name");
+  const std::string what = path + ": " + group + " DataArray '" + (name ? name : "") + "'";
+  if (!name || !*name) throw std::runtime_error(path + ": a " + group + " DataArray has no Name attribute");
+  const char* type = arr->GetAttribute("type");
+  if (!one_of(type, {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Float32", "Float64"}))
+    throw std::runtime_error(what + ": type '" + (type ? type : "(none)") +
+                             "' is not one of Int8 UInt8 Int16 UInt16 Int32 UInt32 Int64 UInt64 Float32 Float64");
+  const char* format = arr->GetAttribute("format");
+  if (!one_of(format, {"ascii", "binary", "appended"}))
+    throw std::runtime_error(what + ": format '" + (format ? format : "(none)") + "' is not ascii, binary or appended");
+  if (std::strcmp(format, "appended") == 0) {
+    const char* off = arr->GetAttribute("offset");
+    char* end = nullptr;
+    const long long o = off ? std::strtoll(off, &end, 10) : -1;
+    if (!off || end == off || *end || o < 0)
+      throw std::runtime_error(what + ": an appended array needs a non-negative integer offset attribute");
+  }
+  if (const char* nc = arr->GetAttribute("NumberOfComponents")) {
+    char* end = nullptr;
+    const long c = std::strtol(nc, &end, 10);
+    if (end == nc || *end || c < 1 || c > 64)
+      throw std::runtime_error(what + ": NumberOfComponents '" + nc + "' is not an integer in [1, 64]");
+  }
+}
+
+}  // namespace
+
+void check_arrays(const std::string& path) {
   vtkNew<vtkXMLDataParser> parser;
   parser->SetFileName(path.c_str());
   if (!parser->Parse()) throw std::runtime_error(path + ": not well-formed XML");
@@ -123,10 +188,17 @@ void check_ascii_arrays(const std::string& path) {
       const char* gname = group->GetName();
       if (!gname || (std::strcmp(gname, "CellData") != 0 && std::strcmp(gname, "PointData") != 0)) continue;
       const double tuples = std::strcmp(gname, "CellData") == 0 ? cells : points;
+      std::vector<std::string> names;
       for (int m = 0; m < group->GetNumberOfNestedElements(); ++m) {
         vtkXMLDataElement* arr = group->GetNestedElement(m);
+        if (!arr->GetName() || std::strcmp(arr->GetName(), "DataArray") != 0) continue;
+        check_data_array(path, gname, arr);
+        const char* name = arr->GetAttribute("Name");
+        if (std::find(names.begin(), names.end(), name) != names.end())
+          throw std::runtime_error(path + ": " + gname + " has two DataArrays named '" + name + "'");
+        names.emplace_back(name);
         const char* format = arr->GetAttribute("format");
-        if (!format || std::strcmp(format, "ascii") != 0) continue;
+        if (std::strcmp(format, "ascii") != 0) continue;
         int comps = 1;
         arr->GetScalarAttribute("NumberOfComponents", comps);
         std::size_t values = 0;
@@ -134,17 +206,15 @@ void check_ascii_arrays(const std::string& path) {
         const std::size_t open = std::min(text.find('>', std::min(at, text.size())), text.size());
         const std::size_t close = std::min(text.find('<', open), text.size());
         std::istringstream data(text.substr(std::min(open + 1, close), close - std::min(open + 1, close)));
+        const char* type = arr->GetAttribute("type");
         for (std::string tok; data >> tok;) {
-          char* end = nullptr;
-          std::strtod(tok.c_str(), &end);
-          if (end != tok.c_str() + tok.size())
-            throw std::runtime_error(path + ": " + gname + " array '" + (arr->GetAttribute("Name") ? arr->GetAttribute("Name") : "") +
-                                     "': value " + std::to_string(values + 1) + " is '" + tok.substr(0, 20) + "', not a number");
+          if (!reads_as(type, tok))
+            throw std::runtime_error(path + ": " + gname + " array '" + name + "': value " + std::to_string(values + 1) +
+                                     " is '" + tok.substr(0, 20) + "', not a " + type + " number");
           ++values;
         }
-        const char* name = arr->GetAttribute("Name");
         if (double(values) < tuples * std::max(comps, 1))
-          throw std::runtime_error(path + ": " + gname + " array '" + (name ? name : "") + "' has " + std::to_string(values) +
+          throw std::runtime_error(path + ": " + gname + " array '" + name + "' has " + std::to_string(values) +
                                    " values, the piece's extent needs " + std::to_string(static_cast<long long>(tuples * std::max(comps, 1))));
       }
     }
@@ -177,6 +247,8 @@ void probe_in_child(const std::string& path) {
                              std::string(WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "could not read it" : "crashed on it") +
                              "; check that every DataArray has type, Name and format attributes and as many values as the extent needs");
 }
+
+bool g_child_probe = true;
 
 void require_readable(const std::string& path) {
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
@@ -220,12 +292,14 @@ void write_vtp(const std::string& path, const std::vector<double>& xyz,
   write_with(w.Get(), path);
 }
 
+void set_vti_child_probe(bool on) { g_child_probe = on; }
+
 ImageRead read_vti(const std::string& path) {
   require_readable(path);
   vtkNew<vtkXMLImageDataReader> r;
   if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML image data (.vti) file");
-  check_ascii_arrays(path);
-  probe_in_child(path);
+  check_arrays(path);
+  if (g_child_probe) probe_in_child(path);
   r->SetFileName(path.c_str());
   r->Update();
   vtkImageData* img = r->GetOutput();

@@ -33,6 +33,10 @@ struct ImageRead {
 // Reads cell data (and, if the file has none, point data treated as voxels) of a .vti file.
 // Throws std::runtime_error naming the file when it cannot be read.
 ImageRead read_vti(const std::string& path);
+// Whether read_vti first reads the file in a child process, so that a crash of VTK's reader
+// becomes an error message (on by default). The fuzz target and the corpus replay turn it off:
+// in-process, any input the checks before VTK let through and VTK crashes on is a finding.
+void set_vti_child_probe(bool on);
 
 struct PolyRead {
   std::vector<double> xyz;

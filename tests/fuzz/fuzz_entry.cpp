@@ -11,6 +11,7 @@
 #include "coupling/app/errors.hpp"
 #include "coupling/checkpoint/checkpoint_file.hpp"
 #include "coupling/geometry.hpp"
+#include "coupling/vtk_io.hpp"
 
 namespace proppant::fuzz {
 
@@ -24,6 +25,8 @@ std::string scratch_dir() {
     // Bound each input's grid so one execution stays fast and within libFuzzer's memory limit;
     // larger grids take the same code paths.
     geom::set_voxel_limit(std::size_t(1) << 12);
+    // VTK's reader in-process: a crash is a finding, not hidden in a child (coupling/vtk_io.hpp).
+    io::set_vti_child_probe(false);
     // A small voxel file next to the fuzzed case, so `geometry.file = "v.raw"` / "v.vti" exercise
     // the voxel-file branch of the loader (inlet 64 on x-, outlet 128 on x+ of a 4 x 3 x 3 block).
     lbm::LabelGrid g({4, 3, 3}, 1e-3);
