@@ -198,10 +198,20 @@ TEST_CASE("a coupled restart from another case, a fluid-only checkpoint or a dam
   r = run_cli("run " + kCase + " --restart " + dir);
   CHECK(r.code == 2);
   CHECK(r.out.find("particles.enabled: checkpoint false") != std::string::npos);
-  // The untouched checkpoint still restarts (nothing above damaged the tables).
+  // The untouched checkpoint still restarts; rows a killed run would have written past it are
+  // dropped from both tables, not duplicated.
   std::ofstream(ck, std::ios::binary) << good;
+  const std::string mon = slurp(dir + "/monitors.csv"), dunes = slurp(dir + "/dune_profiles.csv");
+  std::ofstream(dir + "/monitors.csv", std::ios::app) << "0.0105,21,garbage\n";
+  std::ofstream(dir + "/dune_profiles.csv", std::ios::app) << "0.0105,slot,garbage\n";
   r = run_cli("run " + kCase + " --restart " + dir + " --set run.end_time=0.012");
   CHECK_MESSAGE(r.code == 0, r.out);
+  const std::string mon2 = slurp(dir + "/monitors.csv"), dunes2 = slurp(dir + "/dune_profiles.csv");
+  CHECK(mon2.rfind(mon, 0) == 0);
+  CHECK(dunes2.rfind(dunes, 0) == 0);
+  CHECK(mon2.find("garbage") == std::string::npos);
+  CHECK(dunes2.find("garbage") == std::string::npos);
+  CHECK(std::count(mon2.begin(), mon2.end(), '\n') == std::count(mon.begin(), mon.end(), '\n') + 1);  // the row at step 24
 }
 
 TEST_CASE("a coupled run whose output cannot be written (file-size limit) stops with exit 5 and the last checkpoint intact") {
