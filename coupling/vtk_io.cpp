@@ -25,6 +25,7 @@
 #include <initializer_list>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -158,6 +159,26 @@ void check_data_array(const std::string& path, const char* group, vtkXMLDataElem
   }
 }
 
+// An attribute that must hold exactly `count` numbers of type T (VTK reads the first `count` and
+// goes on with whatever follows: a WholeExtent of "0 6 0 3 0 3.001 0.001" crashed its reader).
+template <class T>
+void check_numbers(const std::string& path, vtkXMLDataElement* e, const char* attr, std::size_t count, bool required) {
+  const char* v = e->GetAttribute(attr);
+  if (!v) {
+    if (required) throw std::runtime_error(path + ": " + e->GetName() + " has no " + attr + " attribute");
+    return;
+  }
+  std::istringstream in(v);
+  std::size_t n = 0;
+  for (std::string tok; in >> tok; ++n)
+    if (!streams_as<T>(tok))
+      throw std::runtime_error(path + ": " + e->GetName() + " " + attr + " '" + std::string(v).substr(0, 60) + "': '" +
+                               tok.substr(0, 20) + "' is not " + (std::is_integral_v<T> ? "an integer" : "a number"));
+  if (n != count)
+    throw std::runtime_error(path + ": " + e->GetName() + " " + attr + " '" + std::string(v).substr(0, 60) + "' has " +
+                             std::to_string(n) + " values, not " + std::to_string(count));
+}
+
 }  // namespace
 
 void check_arrays(const std::string& path) {
@@ -167,12 +188,17 @@ void check_arrays(const std::string& path) {
   vtkXMLDataElement* root = parser->GetRootElement();
   vtkXMLDataElement* img = root ? root->FindNestedElementWithName("ImageData") : nullptr;
   if (!img) return;  // VTK refuses it with its own message
+  check_numbers<int>(path, img, "WholeExtent", 6, true);
+  check_numbers<double>(path, img, "Origin", 3, false);
+  check_numbers<double>(path, img, "Spacing", 3, false);
+  check_numbers<double>(path, img, "Direction", 9, false);
   // The parser keeps no inline array text, only where each element starts.
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
     vtkXMLDataElement* piece = img->GetNestedElement(pc);
     if (!piece->GetName() || std::strcmp(piece->GetName(), "Piece") != 0) continue;
+    check_numbers<int>(path, piece, "Extent", 6, true);
     int e[6], w[6];
     if (piece->GetVectorAttribute("Extent", 6, e) != 6) continue;
     if (img->GetVectorAttribute("WholeExtent", 6, w) == 6 && !std::equal(e, e + 6, w))
