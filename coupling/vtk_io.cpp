@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -112,8 +113,10 @@ bool one_of(const char* v, std::initializer_list<const char*> names) {
 }
 
 // Whether VTK's ASCII parser reads `tok` as one value of `type`: it streams each value with
-// operator>> into the C++ type (8-bit types through an int), and fails at a token it cannot take
-// whole (".0" or "1e3" for an integer type, an overflowing float).
+// operator>> and fails at a token it cannot take whole (".0" or "1e3" for an integer type, an
+// overflowing float; 80064 in a UInt8 array, found by the fuzzer), after which it crashes
+// formatting its message. Integers must also lie in the type's range: a label of 300 is an
+// error, not 44.
 template <class T>
 bool streams_as(const std::string& tok) {
   std::istringstream in(tok);
@@ -121,14 +124,20 @@ bool streams_as(const std::string& tok) {
   in >> v;
   return !in.fail() && in.eof();
 }
+bool integer_in(const std::string& tok, long long lo, unsigned long long hi) {
+  if (tok.empty() || tok[0] == '-') return streams_as<long long>(tok) && std::stoll(tok) >= lo;
+  return streams_as<unsigned long long>(tok) && std::stoull(tok) <= hi;
+}
 bool reads_as(const char* type, const std::string& tok) {
   const std::string t = type;
-  if (t == "Int8" || t == "UInt8" || t == "Int32") return streams_as<int>(tok);
-  if (t == "Int16") return streams_as<short>(tok);
-  if (t == "UInt16") return streams_as<unsigned short>(tok);
-  if (t == "UInt32") return streams_as<unsigned int>(tok);
-  if (t == "Int64") return streams_as<long long>(tok);
-  if (t == "UInt64") return streams_as<unsigned long long>(tok);
+  if (t == "Int8") return integer_in(tok, INT8_MIN, INT8_MAX);
+  if (t == "UInt8") return integer_in(tok, 0, UINT8_MAX);
+  if (t == "Int16") return integer_in(tok, INT16_MIN, INT16_MAX);
+  if (t == "UInt16") return integer_in(tok, 0, UINT16_MAX);
+  if (t == "Int32") return integer_in(tok, INT32_MIN, INT32_MAX);
+  if (t == "UInt32") return integer_in(tok, 0, UINT32_MAX);
+  if (t == "Int64") return integer_in(tok, INT64_MIN, INT64_MAX);
+  if (t == "UInt64") return integer_in(tok, 0, UINT64_MAX);
   if (t == "Float32") return streams_as<float>(tok);
   return streams_as<double>(tok);
 }
@@ -188,6 +197,22 @@ void check_arrays(const std::string& path) {
   vtkXMLDataElement* root = parser->GetRootElement();
   vtkXMLDataElement* img = root ? root->FindNestedElementWithName("ImageData") : nullptr;
   if (!img) return;  // VTK refuses it with its own message
+  auto check_choice = [&](const char* attr, std::initializer_list<const char*> names) {
+    const char* v = root->GetAttribute(attr);
+    if (v && !one_of(v, names)) throw std::runtime_error(path + ": VTKFile " + attr + " '" + std::string(v).substr(0, 40) + "' is not known");
+  };
+  check_choice("type", {"ImageData"});
+  check_choice("byte_order", {"LittleEndian", "BigEndian"});
+  check_choice("header_type", {"UInt32", "UInt64"});
+  check_choice("compressor", {"vtkZLibDataCompressor", "vtkLZ4DataCompressor", "vtkLZMADataCompressor"});
+  if (const char* v = root->GetAttribute("version")) {
+    const std::string ver = v;
+    const auto dot = ver.find('.');
+    const bool digits = dot != std::string::npos && dot > 0 && dot + 1 < ver.size() &&
+                        std::all_of(ver.begin(), ver.end(), [](char c) { return c == '.' || (c >= '0' && c <= '9'); }) &&
+                        ver.find('.', dot + 1) == std::string::npos;
+    if (!digits) throw std::runtime_error(path + ": VTKFile version '" + ver.substr(0, 40) + "' is not major.minor");
+  }
   check_numbers<int>(path, img, "WholeExtent", 6, true);
   check_numbers<double>(path, img, "Origin", 3, false);
   check_numbers<double>(path, img, "Spacing", 3, false);
@@ -236,7 +261,7 @@ void check_arrays(const std::string& path) {
         for (std::string tok; data >> tok;) {
           if (!reads_as(type, tok))
             throw std::runtime_error(path + ": " + gname + " array '" + name + "': value " + std::to_string(values + 1) +
-                                     " is '" + tok.substr(0, 20) + "', not a " + type + " number");
+                                     " is '" + tok.substr(0, 20) + "', not a " + type + " value");
           ++values;
         }
         if (double(values) < tuples * std::max(comps, 1))
