@@ -1,5 +1,7 @@
 #include "dem/checkpoint.hpp"
 
+#include <cmath>
+
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -168,6 +170,64 @@ struct StateAccess {
         (!s.need_rebuild_ && (s.pairs_.offset.size() != n + 1 || s.wall_contacts_.offset.size() != n + 1 ||
                               s.chunk_.back() != n)))
       throw std::runtime_error("DEM state: inconsistent lists for " + std::to_string(n) + " particles");
+    check_indices(s);
+  }
+
+  // Every index the step follows must point inside its array: the checksums of the checkpoint
+  // file catch damage, this catches a record that is well-formed but not of a consistent system.
+  static void check_indices(const DemSystem& s) {
+    const auto& pd = s.pd_;
+    const std::size_t n = pd.size();
+    auto bad = [](const std::string& what) { throw std::runtime_error("DEM state: inconsistent " + what); };
+    for (std::size_t m : {pd.vel.size(), pd.omega.size(), pd.force.size(), pd.torque.size(), pd.dvel.size(), pd.domega.size(),
+                          pd.radius.size(), pd.mass.size(), pd.inv_mass.size(), pd.inv_inertia.size(), pd.insert_time.size(),
+                          pd.id.size(), pd.material.size(), pd.zone.size(), pd.parked.size()})
+      if (m != n) bad("particle arrays (" + std::to_string(m) + " entries for " + std::to_string(n) + " particles)");
+    const auto materials = std::size_t(s.table_.count());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (pd.material[i] >= materials) bad("material index of particle " + std::to_string(i));
+      if (!(pd.radius[i] > 0) || !std::isfinite(pd.radius[i])) bad("radius of particle " + std::to_string(i));
+    }
+    for (const auto& p : s.pending_)
+      if (p.material < 0 || std::size_t(p.material) >= materials || !(p.radius > 0) || !std::isfinite(p.radius))
+        bad("pending insertion");
+    for (const auto& sl : s.slots_)
+      if (sl.removed.size() != s.outlets_.size()) bad("per-outlet removal slots");
+    auto check_offsets = [&](const std::vector<std::uint32_t>& off, std::size_t entries, const char* what) {
+      if (off.empty() || off.front() != 0 || off.back() != entries) bad(what);
+      for (std::size_t k = 1; k < off.size(); ++k)
+        if (off[k] < off[k - 1]) bad(what);
+    };
+    if (!s.need_rebuild_) {
+      const auto& pl = s.pairs_;
+      check_offsets(pl.offset, pl.partner.size(), "pair list offsets");
+      if (pl.history.size() != pl.partner.size() || pl.active.size() != pl.partner.size()) bad("pair history");
+      for (auto j : pl.partner)
+        if (j >= n) bad("pair partner index");
+      const auto& wl = s.wall_contacts_;
+      check_offsets(wl.offset, wl.surface.size(), "wall list offsets");
+      if (wl.history.size() != wl.surface.size()) bad("wall history");
+      for (auto w : wl.surface)
+        if (w < 0 || w >= s.walls_.surface_count()) bad("wall surface index");
+      if (s.pos_at_rebuild_.size() != n) bad("positions at the last rebuild");
+      for (std::size_t c = 1; c < s.chunk_.size(); ++c)
+        if (s.chunk_[c] < s.chunk_[c - 1]) bad("chunk split");
+    }
+    if (s.spill_.size() != s.spill_start_.size()) bad("queued reactions");
+    for (std::size_t c = 0; c < s.spill_.size(); ++c) {
+      for (const auto& q : s.spill_[c])
+        if (q.j >= n) bad("queued reaction target");
+      for (auto q : s.spill_start_[c])
+        if (q > s.spill_[c].size()) bad("queued reaction ranges");
+    }
+    auto sized = [&](bool on, std::size_t m, const char* what) {
+      if (on && m != n) bad(what);
+    };
+    sized(s.has_ext_force_, s.ext_force_.size(), "external forces");
+    sized(s.has_ext_torque_, s.ext_torque_.size(), "external torques");
+    sized(s.has_drag_, s.drag_coeff_.size(), "drag coefficients");
+    sized(s.has_drag_, s.drag_vel_.size(), "drag velocities");
+    sized(s.has_drag_, s.drag_impulse_.size(), "drag impulses");
   }
 };
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (tests/fuzz/, clang + ASan + UBSan) into build-fuzz/ and runs
 # them one at a time, niced, on the corpus in tests/data/fuzz/<target>/ (docs/robustness.md).
-#   tools/fuzz.sh [TARGET...]           default: case_loader vti raw checkpoint
+#   tools/fuzz.sh [TARGET...]           default: case_loader vti raw checkpoint dem_state
 # Environment: RUNS (executions per target, default 1000000), TIME (seconds per target, 0 = no
 # limit, default 0), MERGE=1 to minimize each corpus into tests/data/fuzz/<target>/ afterwards,
 # FUZZ_DIR (build dir, default build-fuzz).
@@ -12,7 +12,7 @@ dir=${FUZZ_DIR:-build-fuzz}
 runs=${RUNS:-1000000}
 time=${TIME:-0}
 targets=("$@")
-((${#targets[@]})) || targets=(case_loader vti raw checkpoint)
+((${#targets[@]})) || targets=(case_loader vti raw checkpoint dem_state)
 
 CXX=clang++ cmake -S "$top" -B "$dir" -DPROPPANT_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 nice cmake --build "$dir" -j "${JOBS:-2}" --target $(printf 'fuzz_%s ' "${targets[@]}")

@@ -23,3 +23,18 @@ foreach(t case_loader vti raw checkpoint)
   target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_${t} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()
+
+# The DEM state reader (dem/checkpoint.hpp) with the DEM it restores into: the DEM library itself,
+# built here with the same instrumentation.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+file(GLOB dem_sources CONFIGURE_DEPENDS ${src}/dem/*.cpp)
+add_library(proppant_fuzz_dem STATIC ${dem_sources})
+target_include_directories(proppant_fuzz_dem PUBLIC ${src})
+target_compile_options(proppant_fuzz_dem PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1)
+target_link_options(proppant_fuzz_dem PUBLIC -fsanitize=address,undefined)
+target_link_libraries(proppant_fuzz_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+add_executable(fuzz_dem_state fuzz_dem_state.cpp)
+target_link_libraries(fuzz_dem_state PRIVATE proppant_fuzz_dem)
+target_link_options(fuzz_dem_state PRIVATE -fsanitize=fuzzer)
+set_target_properties(fuzz_dem_state PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
