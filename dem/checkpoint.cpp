@@ -187,6 +187,9 @@ struct StateAccess {
     for (std::size_t i = 0; i < n; ++i) {
       if (pd.material[i] >= materials) bad("material index of particle " + std::to_string(i));
       if (!(pd.radius[i] > 0) || !std::isfinite(pd.radius[i])) bad("radius of particle " + std::to_string(i));
+      for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(pd.pos[i][a]) || !std::isfinite(pd.vel[i][a]) || !std::isfinite(pd.omega[i][a]))
+          bad("state of particle " + std::to_string(i) + " (not finite)");
     }
     for (const auto& p : s.pending_)
       if (p.material < 0 || std::size_t(p.material) >= materials || !(p.radius > 0) || !std::isfinite(p.radius))

@@ -1,5 +1,7 @@
 #include "dem/neighbor_list.hpp"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <omp.h>
@@ -80,6 +82,11 @@ std::vector<std::uint32_t> cell_sort_order(const ParticleData& pd, double cell, 
       hi[a] = std::max(hi[a], pd.pos[i][a]);
     }
   if (n == 0) lo = hi = Vec3{};
+  // A non-finite position would make the coarsening below loop for ever (found by
+  // tests/fuzz/fuzz_dem_state): stop with a message instead.
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(hi[a] - lo[a]))
+      throw std::runtime_error("DEM: a particle position is not finite at a neighbour-list rebuild (the particles have blown up)");
   // Keep the number of cells O(N): a stray particle far away coarsens the grid, it cannot make
   // the grid explode.
   const double max_cells = 8.0 * static_cast<double>(n) + 4096;

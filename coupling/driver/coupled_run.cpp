@@ -322,7 +322,16 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
       cnt.boundary_time = double(t - 1) * u.dt();
       apply_boundaries(solver, s, u, cnt.boundary_time);
     }
-    stepper->step();
+    try {
+      stepper->step();
+    } catch (const std::runtime_error& e) {
+      // The DEM refuses to go on with particles that have blown up (dem/neighbor_list.cpp).
+      r.diverged = true;
+      r.diagnosis = std::string(e.what()) + fmt(" during t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s)",
+                                                 double(t) * u.dt(), t, u.dt(), da.substeps, dem.dt());
+      finish(t - 1);
+      return r;
+    }
     {
       const auto& ex = stepper->coupler().last_exchange();
       for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] += ex.to_particles[a], r.momentum_to_fluid[a] += ex.to_fluid[a];

@@ -6,7 +6,7 @@
 // rather than crashing the step after it. The input edits a valid record: each 3 bytes are a
 // little-endian 16-bit position (modulo the record's length) and a byte XOR-ed in there; an input
 // whose length is not a multiple of 3 also drops the record's last (first input byte mod 64)
-// bytes. A record that is accepted is run for 20 steps.
+// bytes. A record that is accepted is run for 20 steps (which may stop with a runtime_error).
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
@@ -74,7 +74,12 @@ inline void dem_state(const std::uint8_t* data, std::size_t size) {
   } catch (const std::runtime_error&) {
     return;
   }
-  s.run(20);
+  // Finite but absurd values (a velocity of 1e300) are the physics' business: the DEM may stop
+  // them with a runtime_error (blown-up particles at a rebuild), never hang or crash.
+  try {
+    s.run(20);
+  } catch (const std::runtime_error&) {
+  }
 }
 
 }  // namespace proppant::fuzz
