@@ -220,6 +220,20 @@ void check_arrays(const std::string& path) {
   // The parser keeps no inline array text, only where each element starts.
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One Piece, and nothing but FieldData beside it (VTK's reader crashed on a CellData placed
+  // directly in ImageData with no Piece, found by the fuzzer).
+  int pieces = 0;
+  for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
+    const char* n = img->GetNestedElement(pc)->GetName();
+    if (n && std::strcmp(n, "Piece") == 0) ++pieces;
+    else if (!n || std::strcmp(n, "FieldData") != 0)
+      throw std::runtime_error(path + ": ImageData holds a <" + (n ? std::string(n).substr(0, 40) : std::string("?")) +
+                               "> element; only Piece and FieldData belong there");
+    else
+      for (int m = 0; m < img->GetNestedElement(pc)->GetNumberOfNestedElements(); ++m)
+        check_data_array(path, "FieldData", img->GetNestedElement(pc)->GetNestedElement(m));
+  }
+  if (pieces != 1) throw std::runtime_error(path + ": ImageData has " + std::to_string(pieces) + " Piece elements; one is read");
   for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
     vtkXMLDataElement* piece = img->GetNestedElement(pc);
     if (!piece->GetName() || std::strcmp(piece->GetName(), "Piece") != 0) continue;
