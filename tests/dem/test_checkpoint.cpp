@@ -3,6 +3,11 @@
 // restored system also carries the counters, the random stream (later insertions) and histories.
 #include <doctest/doctest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "../fuzz/dem_state_entry.hpp"
 #include "dem/checkpoint.hpp"
 #include "dem/insertion.hpp"
 #include "dem/size_distribution.hpp"
@@ -86,4 +91,20 @@ TEST_CASE("DEM state of another configuration or damaged bytes is refused") {
     DemSystem c = channel();
     CHECK_THROWS_AS(restore_state(c, std::span<const std::uint8_t>(bytes.data(), n)), std::runtime_error);
   }
+}
+
+// The fuzz corpus of the DEM state reader (tests/fuzz/dem_state_entry.hpp, tools/fuzz.sh
+// dem_state): every damaged record is refused or restores a system that runs.
+TEST_CASE("the DEM state fuzz corpus is refused or runs, without a crash") {
+  const std::filesystem::path dir = std::filesystem::path(PROPPANT_TEST_DATA) / "fuzz" / "dem_state";
+  REQUIRE(std::filesystem::is_directory(dir));
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    std::ifstream f(e.path(), std::ios::binary);
+    const std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    INFO(e.path().string());
+    proppant::fuzz::dem_state(b.data(), b.size());
+    ++n;
+  }
+  CHECK(n > 10);
 }
