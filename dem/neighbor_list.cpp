@@ -76,17 +76,19 @@ std::vector<std::uint32_t> cell_sort_order(const ParticleData& pd, double cell, 
                                            int threads) {
   const std::size_t n = pd.size();
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  bool finite = true;
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) {
       lo[a] = std::min(lo[a], pd.pos[i][a]);
       hi[a] = std::max(hi[a], pd.pos[i][a]);
+      finite &= std::isfinite(pd.pos[i][a]);
     }
   if (n == 0) lo = hi = Vec3{};
-  // A non-finite position would make the coarsening below loop for ever (found by
-  // tests/fuzz/fuzz_dem_state): stop with a message instead.
-  for (int a = 0; a < 3; ++a)
-    if (!std::isfinite(hi[a] - lo[a]))
-      throw std::runtime_error("DEM: a particle position is not finite at a neighbour-list rebuild (the particles have blown up)");
+  // A non-finite position would make the coarsening below loop for ever, or (NaN, which min and
+  // max skip) give no cell at all (both found by tests/fuzz/fuzz_dem_state): stop with a message.
+  for (int a = 0; a < 3; ++a) finite &= std::isfinite(hi[a] - lo[a]);
+  if (!finite)
+    throw std::runtime_error("DEM: a particle position is not finite at a neighbour-list rebuild (the particles have blown up)");
   // Keep the number of cells O(N): a stray particle far away coarsens the grid, it cannot make
   // the grid explode.
   const double max_cells = 8.0 * static_cast<double>(n) + 4096;
