@@ -18,12 +18,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -92,22 +95,149 @@ void write_with(Writer* w, const std::string& path) {
   finish_atomic(tmp, path);
 }
 
-// VTK 9.1's XML reader dereferences a null pointer when an inline ASCII DataArray holds fewer
-// values than its piece's extent needs (found by tests/fuzz/fuzz_vti: a label file cut short
-// crashed `proppant check`). The values are counted here first, with VTK's own XML parser.
-void check_ascii_arrays(const std::string& path) {
+// VTK 9.1's XML image reader trusts the attributes of its DataArrays: it dereferences a null
+// pointer when an inline ASCII array holds fewer values than its piece's extent needs (a label
+// file cut short), and streams a null or unknown `format` or `type` string into its error
+// message, or reads through a null array, when one is missing or misspelt (tests/fuzz/fuzz_vti;
+// the inputs are in tests/data/fuzz/vti/). Every DataArray is therefore checked here first, with
+// VTK's own XML parser: a known numeric type, a known format (an appended one with an offset),
+// a name unique in its group, a sane component count, and for ASCII arrays as many numeric
+// values as the extent needs.
+namespace {
+
+bool one_of(const char* v, std::initializer_list<const char*> names) {
+  if (!v) return false;
+  for (const char* n : names)
+    if (std::strcmp(v, n) == 0) return true;
+  return false;
+}
+
+// Whether VTK's ASCII parser reads `tok` as one value of `type`: it streams each value with
+// operator>> and fails at a token it cannot take whole (".0" or "1e3" for an integer type, an
+// overflowing float; 80064 in a UInt8 array, found by the fuzzer), after which it crashes
+// formatting its message. Integers must also lie in the type's range: a label of 300 is an
+// error, not 44.
+template <class T>
+bool streams_as(const std::string& tok) {
+  std::istringstream in(tok);
+  T v{};
+  in >> v;
+  return !in.fail() && in.eof();
+}
+bool integer_in(const std::string& tok, long long lo, unsigned long long hi) {
+  if (tok.empty() || tok[0] == '-') return streams_as<long long>(tok) && std::stoll(tok) >= lo;
+  return streams_as<unsigned long long>(tok) && std::stoull(tok) <= hi;
+}
+bool reads_as(const char* type, const std::string& tok) {
+  const std::string t = type;
+  if (t == "Int8") return integer_in(tok, INT8_MIN, INT8_MAX);
+  if (t == "UInt8") return integer_in(tok, 0, UINT8_MAX);
+  if (t == "Int16") return integer_in(tok, INT16_MIN, INT16_MAX);
+  if (t == "UInt16") return integer_in(tok, 0, UINT16_MAX);
+  if (t == "Int32") return integer_in(tok, INT32_MIN, INT32_MAX);
+  if (t == "UInt32") return integer_in(tok, 0, UINT32_MAX);
+  if (t == "Int64") return integer_in(tok, INT64_MIN, INT64_MAX);
+  if (t == "UInt64") return integer_in(tok, 0, UINT64_MAX);
+  if (t == "Float32") return streams_as<float>(tok);
+  return streams_as<double>(tok);
+}
+
+void check_data_array(const std::string& path, const char* group, vtkXMLDataElement* arr) {
+  const char* name = arr->GetAttribute("Name");
+  const std::string what = path + ": " + group + " DataArray '" + (name ? name : "") + "'";
+  if (!name || !*name) throw std::runtime_error(path + ": a " + group + " DataArray has no Name attribute");
+  const char* type = arr->GetAttribute("type");
+  if (!one_of(type, {"Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Float32", "Float64"}))
+    throw std::runtime_error(what + ": type '" + (type ? type : "(none)") +
+                             "' is not one of Int8 UInt8 Int16 UInt16 Int32 UInt32 Int64 UInt64 Float32 Float64");
+  const char* format = arr->GetAttribute("format");
+  if (!one_of(format, {"ascii", "binary", "appended"}))
+    throw std::runtime_error(what + ": format '" + (format ? format : "(none)") + "' is not ascii, binary or appended");
+  if (std::strcmp(format, "appended") == 0) {
+    const char* off = arr->GetAttribute("offset");
+    char* end = nullptr;
+    const long long o = off ? std::strtoll(off, &end, 10) : -1;
+    if (!off || end == off || *end || o < 0)
+      throw std::runtime_error(what + ": an appended array needs a non-negative integer offset attribute");
+  }
+  if (const char* nc = arr->GetAttribute("NumberOfComponents")) {
+    char* end = nullptr;
+    const long c = std::strtol(nc, &end, 10);
+    if (end == nc || *end || c < 1 || c > 64)
+      throw std::runtime_error(what + ": NumberOfComponents '" + nc + "' is not an integer in [1, 64]");
+  }
+}
+
+// An attribute that must hold exactly `count` numbers of type T (VTK reads the first `count` and
+// goes on with whatever follows: a WholeExtent of "0 6 0 3 0 3.001 0.001" crashed its reader).
+template <class T>
+void check_numbers(const std::string& path, vtkXMLDataElement* e, const char* attr, std::size_t count, bool required) {
+  const char* v = e->GetAttribute(attr);
+  if (!v) {
+    if (required) throw std::runtime_error(path + ": " + e->GetName() + " has no " + attr + " attribute");
+    return;
+  }
+  std::istringstream in(v);
+  std::size_t n = 0;
+  for (std::string tok; in >> tok; ++n)
+    if (!streams_as<T>(tok))
+      throw std::runtime_error(path + ": " + e->GetName() + " " + attr + " '" + std::string(v).substr(0, 60) + "': '" +
+                               tok.substr(0, 20) + "' is not " + (std::is_integral_v<T> ? "an integer" : "a number"));
+  if (n != count)
+    throw std::runtime_error(path + ": " + e->GetName() + " " + attr + " '" + std::string(v).substr(0, 60) + "' has " +
+                             std::to_string(n) + " values, not " + std::to_string(count));
+}
+
+}  // namespace
+
+void check_arrays(const std::string& path) {
   vtkNew<vtkXMLDataParser> parser;
   parser->SetFileName(path.c_str());
   if (!parser->Parse()) throw std::runtime_error(path + ": not well-formed XML");
   vtkXMLDataElement* root = parser->GetRootElement();
   vtkXMLDataElement* img = root ? root->FindNestedElementWithName("ImageData") : nullptr;
   if (!img) return;  // VTK refuses it with its own message
+  auto check_choice = [&](const char* attr, std::initializer_list<const char*> names) {
+    const char* v = root->GetAttribute(attr);
+    if (v && !one_of(v, names)) throw std::runtime_error(path + ": VTKFile " + attr + " '" + std::string(v).substr(0, 40) + "' is not known");
+  };
+  check_choice("type", {"ImageData"});
+  check_choice("byte_order", {"LittleEndian", "BigEndian"});
+  check_choice("header_type", {"UInt32", "UInt64"});
+  check_choice("compressor", {"vtkZLibDataCompressor", "vtkLZ4DataCompressor", "vtkLZMADataCompressor"});
+  if (const char* v = root->GetAttribute("version")) {
+    const std::string ver = v;
+    const auto dot = ver.find('.');
+    const bool digits = dot != std::string::npos && dot > 0 && dot + 1 < ver.size() &&
+                        std::all_of(ver.begin(), ver.end(), [](char c) { return c == '.' || (c >= '0' && c <= '9'); }) &&
+                        ver.find('.', dot + 1) == std::string::npos;
+    if (!digits) throw std::runtime_error(path + ": VTKFile version '" + ver.substr(0, 40) + "' is not major.minor");
+  }
+  check_numbers<int>(path, img, "WholeExtent", 6, true);
+  check_numbers<double>(path, img, "Origin", 3, false);
+  check_numbers<double>(path, img, "Spacing", 3, false);
+  check_numbers<double>(path, img, "Direction", 9, false);
   // The parser keeps no inline array text, only where each element starts.
   std::ifstream in(path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // One Piece, and nothing but FieldData beside it (VTK's reader crashed on a CellData placed
+  // directly in ImageData with no Piece, found by the fuzzer).
+  int pieces = 0;
+  for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
+    const char* n = img->GetNestedElement(pc)->GetName();
+    if (n && std::strcmp(n, "Piece") == 0) ++pieces;
+    else if (!n || std::strcmp(n, "FieldData") != 0)
+      throw std::runtime_error(path + ": ImageData holds a <" + (n ? std::string(n).substr(0, 40) : std::string("?")) +
+                               "> element; only Piece and FieldData belong there");
+    else
+      for (int m = 0; m < img->GetNestedElement(pc)->GetNumberOfNestedElements(); ++m)
+        check_data_array(path, "FieldData", img->GetNestedElement(pc)->GetNestedElement(m));
+  }
+  if (pieces != 1) throw std::runtime_error(path + ": ImageData has " + std::to_string(pieces) + " Piece elements; one is read");
   for (int pc = 0; pc < img->GetNumberOfNestedElements(); ++pc) {
     vtkXMLDataElement* piece = img->GetNestedElement(pc);
     if (!piece->GetName() || std::strcmp(piece->GetName(), "Piece") != 0) continue;
+    check_numbers<int>(path, piece, "Extent", 6, true);
     int e[6], w[6];
     if (piece->GetVectorAttribute("Extent", 6, e) != 6) continue;
     if (img->GetVectorAttribute("WholeExtent", 6, w) == 6 && !std::equal(e, e + 6, w))
@@ -123,10 +253,17 @@ void check_ascii_arrays(const std::string& path) {
       const char* gname = group->GetName();
       if (!gname || (std::strcmp(gname, "CellData") != 0 && std::strcmp(gname, "PointData") != 0)) continue;
       const double tuples = std::strcmp(gname, "CellData") == 0 ? cells : points;
+      std::vector<std::string> names;
       for (int m = 0; m < group->GetNumberOfNestedElements(); ++m) {
         vtkXMLDataElement* arr = group->GetNestedElement(m);
+        if (!arr->GetName() || std::strcmp(arr->GetName(), "DataArray") != 0) continue;
+        check_data_array(path, gname, arr);
+        const char* name = arr->GetAttribute("Name");
+        if (std::find(names.begin(), names.end(), name) != names.end())
+          throw std::runtime_error(path + ": " + gname + " has two DataArrays named '" + name + "'");
+        names.emplace_back(name);
         const char* format = arr->GetAttribute("format");
-        if (!format || std::strcmp(format, "ascii") != 0) continue;
+        if (std::strcmp(format, "ascii") != 0) continue;
         int comps = 1;
         arr->GetScalarAttribute("NumberOfComponents", comps);
         std::size_t values = 0;
@@ -134,17 +271,15 @@ void check_ascii_arrays(const std::string& path) {
         const std::size_t open = std::min(text.find('>', std::min(at, text.size())), text.size());
         const std::size_t close = std::min(text.find('<', open), text.size());
         std::istringstream data(text.substr(std::min(open + 1, close), close - std::min(open + 1, close)));
+        const char* type = arr->GetAttribute("type");
         for (std::string tok; data >> tok;) {
-          char* end = nullptr;
-          std::strtod(tok.c_str(), &end);
-          if (end != tok.c_str() + tok.size())
-            throw std::runtime_error(path + ": " + gname + " array '" + (arr->GetAttribute("Name") ? arr->GetAttribute("Name") : "") +
-                                     "': value " + std::to_string(values + 1) + " is '" + tok.substr(0, 20) + "', not a number");
+          if (!reads_as(type, tok))
+            throw std::runtime_error(path + ": " + gname + " array '" + name + "': value " + std::to_string(values + 1) +
+                                     " is '" + tok.substr(0, 20) + "', not a " + type + " value");
           ++values;
         }
-        const char* name = arr->GetAttribute("Name");
         if (double(values) < tuples * std::max(comps, 1))
-          throw std::runtime_error(path + ": " + gname + " array '" + (name ? name : "") + "' has " + std::to_string(values) +
+          throw std::runtime_error(path + ": " + gname + " array '" + name + "' has " + std::to_string(values) +
                                    " values, the piece's extent needs " + std::to_string(static_cast<long long>(tuples * std::max(comps, 1))));
       }
     }
@@ -177,6 +312,8 @@ void probe_in_child(const std::string& path) {
                              std::string(WIFEXITED(status) && WEXITSTATUS(status) == 3 ? "could not read it" : "crashed on it") +
                              "; check that every DataArray has type, Name and format attributes and as many values as the extent needs");
 }
+
+bool g_child_probe = true;
 
 void require_readable(const std::string& path) {
   if (!fs::is_regular_file(path)) throw std::runtime_error(path + ": no such file");
@@ -220,12 +357,14 @@ void write_vtp(const std::string& path, const std::vector<double>& xyz,
   write_with(w.Get(), path);
 }
 
+void set_vti_child_probe(bool on) { g_child_probe = on; }
+
 ImageRead read_vti(const std::string& path) {
   require_readable(path);
   vtkNew<vtkXMLImageDataReader> r;
   if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a VTK XML image data (.vti) file");
-  check_ascii_arrays(path);
-  probe_in_child(path);
+  check_arrays(path);
+  if (g_child_probe) probe_in_child(path);
   r->SetFileName(path.c_str());
   r->Update();
   vtkImageData* img = r->GetOutput();
@@ -305,9 +444,19 @@ std::vector<std::pair<double, std::string>> PvdSeries::entries() const {
   return out;
 }
 
-void PvdSeries::restore(const std::vector<std::pair<double, std::string>>& entries) {
+std::vector<int> PvdSeries::parts() const {
+  std::vector<int> out;
+  for (const auto& e : entries_) out.push_back(e.part);
+  return out;
+}
+
+void PvdSeries::restore(const std::vector<std::pair<double, std::string>>& entries, const std::vector<int>& parts) {
+  if (!parts.empty() && parts.size() != entries.size())
+    throw std::runtime_error(path_ + ": " + std::to_string(parts.size()) + " parts for " + std::to_string(entries.size()) +
+                             " series entries");
   entries_.clear();
-  for (const auto& [t, f] : entries) entries_.push_back({t, 0, f});
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    entries_.push_back({entries[k].first, parts.empty() ? 0 : parts[k], entries[k].second});
   write();
 }
 

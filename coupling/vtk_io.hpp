@@ -33,6 +33,10 @@ struct ImageRead {
 // Reads cell data (and, if the file has none, point data treated as voxels) of a .vti file.
 // Throws std::runtime_error naming the file when it cannot be read.
 ImageRead read_vti(const std::string& path);
+// Whether read_vti first reads the file in a child process, so that a crash of VTK's reader
+// becomes an error message (on by default). The fuzz target and the corpus replay turn it off:
+// in-process, any input the checks before VTK let through and VTK crashes on is a finding.
+void set_vti_child_probe(bool on);
 
 struct PolyRead {
   std::vector<double> xyz;
@@ -49,11 +53,12 @@ class PvdSeries {
   // part 0 and the particle .vtp as part 1; ParaView opens them as one multiblock series).
   void add(double time, const std::string& file, int part = 0);
   const std::string& path() const { return path_; }
-  // For checkpoints of fluid-only runs (one part per time step): the entries so far (file
-  // relative to the .pvd), and a series restored from them as part 0 (rewrites the .pvd so it
-  // lists exactly these).
+  // For checkpoints: the entries so far (file relative to the .pvd) and their parts, and a
+  // series restored from them (rewrites the .pvd so it lists exactly these). Without parts every
+  // entry is part 0 (a fluid-only run).
   std::vector<std::pair<double, std::string>> entries() const;
-  void restore(const std::vector<std::pair<double, std::string>>& entries);
+  std::vector<int> parts() const;
+  void restore(const std::vector<std::pair<double, std::string>>& entries, const std::vector<int>& parts = {});
 
  private:
   void write() const;

@@ -60,8 +60,9 @@ std::string case_fingerprint(const Scene& s, const Units& u) {
       << " mu_r " << g(s.walls.rolling_friction) << " e " << g(s.walls.restitution) << "\n";
     f << "dem = fraction " << g(s.dem.timestep_fraction) << " dt " << opt(s.dem.timestep) << " v_impact "
       << opt(s.dem.max_impact_speed) << " skin " << g(s.dem.skin) << "\n";
-    f << "coupling = " << s.coupling.drag << " width " << g(s.coupling.kernel_width) << " " << s.coupling.slurry_viscosity
-      << " exchange " << s.coupling.exchange << "\n";
+    f << "coupling = " << s.coupling.mode << " " << s.coupling.drag << " width " << g(s.coupling.kernel_width)
+      << " substeps " << s.coupling.dem_substeps << " relinearize " << s.coupling.relinearize_every << " "
+      << s.coupling.slurry_viscosity << " exchange " << s.coupling.exchange << "\n";
     f << "run.seed = " << s.run.seed << "\n";
   }
   return f.str();
@@ -80,10 +81,24 @@ std::string checkpoint_path(const std::string& out_dir) {
   return (std::filesystem::path(out_dir) / kFileName).string();
 }
 
+namespace {
+// The populations are stored in the solver's cell order (lbm/fluid_graph.hpp CellOrder): a hash
+// of that order (FNV-1a over the grid index of every cell), so that a checkpoint written with
+// another numbering is refused instead of restored into the wrong cells.
+template <class Real>
+std::uint64_t cell_layout_hash(const lbm::Solver<Real>& solver) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const std::uint32_t g : solver.graph().grid_of_cell)
+    for (int b = 0; b < 4; ++b) h = (h ^ ((g >> (8 * b)) & 0xFFu)) * 1099511628211ull;
+  return h;
+}
+}  // namespace
+
 template <class Real>
 void save_solver(Writer& w, lbm::Solver<Real>& solver) {
   auto a = solver.state_arrays();
   w.add_value("lbm.real_bytes", std::uint32_t(sizeof(Real)));
+  w.add_value("lbm.cell_layout", cell_layout_hash(solver));
   w.add_value("lbm.step", std::int64_t(solver.time_step()));
   w.add("lbm.populations", a.populations.data(), a.populations.size_bytes());
   w.add("lbm.warm_start", a.warm_start.data(), a.warm_start.size_bytes());
@@ -108,6 +123,9 @@ void restore_solver(const Reader& r, lbm::Solver<Real>& solver) {
   if (bytes != sizeof(Real))
     throw CheckpointError(r.where() + ": populations stored in " + std::to_string(bytes * 8) + "-bit precision, the case runs " +
                           std::to_string(sizeof(Real) * 8) + "-bit");
+  if (r.value<std::uint64_t>("lbm.cell_layout") != cell_layout_hash(solver))
+    throw CheckpointError(r.where() + ": the populations are stored in another numbering of the fluid cells than this "
+                          "program uses (written by a build with another cell order); restart with the build that wrote it");
   auto a = solver.state_arrays();
   restore_into(r, "lbm.populations", a.populations);
   restore_into(r, "lbm.warm_start", a.warm_start);
@@ -132,6 +150,7 @@ void save_counters(Writer& w, const RunCounters& c) {
   std::string pvd;
   for (const auto& [t, f] : c.pvd) pvd += g(t) + "\t" + f + "\n";
   w.add_string("run.pvd", pvd);
+  if (!c.pvd_parts.empty()) w.add_vector("run.pvd_parts", std::vector<std::int32_t>(c.pvd_parts.begin(), c.pvd_parts.end()));
 }
 
 RunCounters restore_counters(const Reader& r) {
@@ -145,6 +164,10 @@ RunCounters restore_counters(const Reader& r) {
     const auto tab = line.find('\t');
     if (tab == std::string::npos) throw CheckpointError(r.where() + ": malformed .pvd entry in the checkpoint");
     c.pvd.emplace_back(std::strtod(line.substr(0, tab).c_str(), nullptr), line.substr(tab + 1));
+  }
+  if (r.has("run.pvd_parts")) {
+    const auto p = r.vector<std::int32_t>("run.pvd_parts", c.pvd.size());
+    c.pvd_parts.assign(p.begin(), p.end());
   }
   return c;
 }
