@@ -47,6 +47,7 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
   c.collision = s.lattice.collision == "bgk" ? lbm::Collision::BGK
               : s.lattice.collision == "regularized" ? lbm::Collision::Regularized
               : s.lattice.collision == "recursive_regularized" ? lbm::Collision::RecursiveRegularized
+              : s.lattice.collision == "central_moment" ? lbm::Collision::CentralMoment
                                                                : lbm::Collision::TRT;
   c.trt_magic = s.lattice.trt_magic;
   c.smagorinsky = s.lattice.smagorinsky;

@@ -33,7 +33,7 @@ struct FluidSpec {
 };
 
 struct LatticeSpec {
-  std::string collision = "trt";  // "bgk", "trt", "regularized", "recursive_regularized"
+  std::string collision = "trt";  // "bgk", "trt", "regularized", "recursive_regularized", "central_moment"
   double trt_magic = 3.0 / 16.0;
   double smagorinsky = 0;           // C_s of the sub-grid closure (lbm/smagorinsky.hpp); 0 = off
   double bulk_relaxation = 0;       // trace relaxation rate (lbm/collision.hpp bulk_correction); 0 = off

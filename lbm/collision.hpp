@@ -8,7 +8,7 @@
 
 namespace proppant::lbm {
 
-enum class Collision { BGK, TRT, Regularized, RecursiveRegularized };  // last: collision_recursive.hpp
+enum class Collision { BGK, TRT, Regularized, RecursiveRegularized, CentralMoment };  // last two: collision_recursive.hpp, collision_central.hpp
 
 template <class Real>
 struct alignas(64) LaneBlock {

@@ -15,11 +15,12 @@ struct CollisionRow {
   Collision op;
 };
 
-inline constexpr std::array<CollisionRow, 4> kCollisionTable{{
+inline constexpr std::array<CollisionRow, 5> kCollisionTable{{
     {"bgk", Collision::BGK},
     {"trt", Collision::TRT},
     {"regularized", Collision::Regularized},
     {"recursive_regularized", Collision::RecursiveRegularized},
+    {"central_moment", Collision::CentralMoment},
 }};
 
 constexpr std::string_view collision_name(Collision c) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lbm/boundary.hpp"
+#include "lbm/collision_central.hpp"
 #include "lbm/collision_recursive.hpp"
 #include "lbm/equilibrium.hpp"
 
@@ -97,6 +98,7 @@ void Solver<Real>::select_kernels() {
       case Collision::BGK: kernel_[odd] = select_kernel<Real, BGK>(v, fm, cfg_.epsilon_field, odd); break;
       case Collision::TRT: kernel_[odd] = select_kernel<Real, TRT>(v, fm, cfg_.epsilon_field, odd); break;
       case Collision::Regularized: kernel_[odd] = select_kernel<Real, Regularized>(v, fm, cfg_.epsilon_field, odd); break;
+      case Collision::CentralMoment: kernel_[odd] = select_kernel<Real, CentralMoment>(v, fm, cfg_.epsilon_field, odd); break;
       default: kernel_[odd] = select_kernel<Real, RecursiveRegularized>(v, fm, cfg_.epsilon_field, odd);
     }
   }

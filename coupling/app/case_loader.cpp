@@ -295,7 +295,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   }
 
   if (auto l = top.table("lattice")) {
-    s.lattice.collision = l->choice("collision", "trt", {"bgk", "trt", "regularized", "recursive_regularized"});
+    s.lattice.collision = l->choice("collision", "trt", {"bgk", "trt", "regularized", "recursive_regularized", "central_moment"});
     s.lattice.trt_magic = l->real("trt_magic", 3.0 / 16.0, 0, 10, "", true);
     s.lattice.smagorinsky = l->real("smagorinsky", 0.0, 0, 1, "");
     s.lattice.bulk_relaxation = l->real("bulk_relaxation", 0.0, 0, 1.9, "");

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "lbm/collision.hpp"
+#include "lbm/collision_central.hpp"
 #include "lbm/collision_recursive.hpp"
 
 using namespace proppant::lbm;
@@ -81,6 +82,8 @@ TEST_CASE("collision: BGK, TRT and regularized conserve mass and add F to moment
   check_conservation<Regularized, true>();
   check_conservation<RecursiveRegularized, false>();
   check_conservation<RecursiveRegularized, true>();
+  check_conservation<CentralMoment, false>();
+  check_conservation<CentralMoment, true>();
 }
 
 TEST_CASE("collision: TRT with omega- = omega+ is BGK") {
@@ -197,4 +200,49 @@ TEST_CASE("collision: trace relaxation relaxes only the trace of Pi^neq at omega
   };
   check(Regularized{});
   check(RecursiveRegularized{});
+  check(CentralMoment{});
+}
+
+TEST_CASE("collision: central moment keeps the regularized second moment and sets the third and fourth to the Maxwellian's about u") {
+  // With forcing and trace relaxation. Post-collision: sum f c_a c_b as the regularized
+  // operator; with K_ab = M_ab - rho u_a u_b, sum f c_a^2 c_b = 2 u_a K_ab + u_b K_aa + rho u_a^2 u_b
+  // and sum f c_a^2 c_b^2 = rho/9 + u_a^2 K_bb + u_b^2 K_aa + 4 u_a u_b K_ab + rho u_a^2 u_b^2
+  // (third central moments 0, fourth rho c_s^4). The second-order equilibrium alone gives
+  // M_xxyy = rho/9 + rho (ux^2 + uy^2)/3 - rho uz^2/6: the -rho uz^2/6 is what this removes.
+  LaneBlock<double> a = make_block(true, 19);
+  for (int l = 0; l < kLanes; ++l) a.omega_bulk[l] = 1.0;
+  LaneBlock<double> b = a;
+  Regularized::collide<double, true>(a);
+  CentralMoment::collide<double, true>(b);
+  for (int l = 0; l < kLanes; ++l) {
+    double M2a[3][3] = {}, M2b[3][3] = {}, M3[3][3] = {}, M4[3][3] = {}, j[3] = {}, rho = 0, f0 = 0;
+    for (int q = 0; q < kQ; ++q) {
+      const auto& c = kC[q];
+      rho += b.f[q][l];
+      for (int x = 0; x < 3; ++x) {
+        j[x] += c[x] * b.f[q][l];
+        for (int y = 0; y < 3; ++y) {
+          M2a[x][y] += c[x] * c[y] * a.f[q][l];
+          M2b[x][y] += c[x] * c[y] * b.f[q][l];
+          M3[x][y] += c[x] * c[x] * c[y] * b.f[q][l];
+          M4[x][y] += c[x] * c[x] * c[y] * c[y] * b.f[q][l];
+        }
+      }
+    }
+    (void)f0;
+    const double u[3] = {b.ux[l], b.uy[l], b.uz[l]}, r = b.rho[l];
+    double K[3][3];
+    for (int x = 0; x < 3; ++x)
+      for (int y = 0; y < 3; ++y) {
+        CHECK(M2b[x][y] == doctest::Approx(M2a[x][y]).epsilon(1e-13));
+        K[x][y] = M2b[x][y] - r * u[x] * u[y];
+      }
+    for (int x = 0; x < 3; ++x)
+      for (int y = 0; y < 3; ++y) {
+        if (x == y) continue;
+        CHECK(M3[x][y] == doctest::Approx(2 * u[x] * K[x][y] + u[y] * K[x][x] + r * u[x] * u[x] * u[y]).epsilon(1e-12));
+        CHECK(M4[x][y] == doctest::Approx(r / 9 + u[x] * u[x] * K[y][y] + u[y] * u[y] * K[x][x] + 4 * u[x] * u[y] * K[x][y] +
+                                          r * u[x] * u[x] * u[y] * u[y]).epsilon(1e-12));
+      }
+  }
 }

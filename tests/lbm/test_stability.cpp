@@ -2,8 +2,10 @@
 // wall-bounded channels near tau = 1/2 where one choice diverges and the other does not.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "bench/fluid/duct_reference.hpp"
 #include "verify/lbm/slot_flow.hpp"
 #include "lbm/solver.hpp"
 
@@ -185,4 +187,111 @@ TEST_CASE("stability: trace relaxation keeps the small thesis T alive where recu
   }
   CHECK(survived[0] < 1980);
   CHECK(survived[1] == 1980);
+}
+
+namespace {
+
+// Periodic duct of the thesis slot at 1 mm voxels: 8 cells across the aperture (y), 30 cells
+// from floor to ceiling (z, H = 0.03 m), 1 cell along the flow (x, periodic), walls on the four
+// sides; body force of the developed gradient of the finite-difference duct referee
+// (bench/fluid/duct_reference.hpp) for 0.33 m/s, started from the referee's profile and run
+// 20 000 steps (the mean then moves by < 1e-3 per 1e4 steps). Returns the mean velocity, the
+// relative L2 difference to the referee over the cross-section, the largest cross-flow speed
+// and the largest difference of u_x between mirror cells across the aperture, in m/s.
+struct DuctResult {
+  double mean, ref_mean, l2, cross, asym;
+};
+
+DuctResult thesis_duct(Collision c) {
+  const int ne = 8, nh = 30, m = 5;  // referee at 5 x 5 sub-cells per cell: its centres hit ours
+  const auto ref = proppant::bench::duct_reference(0.008, 0.03, 0.33, ne * m);
+  const double dx = 1e-3, dt = 0.1 * dx / 0.33, to_si = dx / dt;
+  LabelGrid g({1, ne + 2, nh + 2}, dx, kSolid);
+  g.periodic = {true, false, false};
+  for (int k = 1; k <= nh; ++k)
+    for (int j = 1; j <= ne; ++j) g.at(0, j, k) = kFluid;
+  auto uref = [&](int j, int k) { return ref.at((j - 1) * m + m / 2, (k - 1) * m + m / 2); };
+  SolverConfig cfg;
+  cfg.collision = c;
+  cfg.power_law = true;
+  cfg.power_law_params = thesis_fluid_lattice();
+  cfg.bulk_relaxation = 1.0;
+  cfg.body_force = {ref.G / 1000 * dt * dt / dx, 0, 0};
+  Solver<double> s(g, cfg);
+  s.initialize([&](int, int j, int k, double& rho, Vec3& u) { rho = 1; u = {uref(j, k) / to_si, 0, 0}; });
+  s.run(20000);
+  DuctResult r{0, 0, 0, 0, 0};
+  if (!s.check().ok) { r.mean = r.l2 = r.cross = r.asym = 1e30; return r; }
+  double num = 0, den = 0;
+  for (int k = 1; k <= nh; ++k)
+    for (int j = 1; j <= ne; ++j) {
+      const auto st = s.cell_state(s.cell_of(g.index(0, j, k)));
+      const double u = st.u[0] * to_si, ue = uref(j, k);
+      const double um = s.cell_state(s.cell_of(g.index(0, ne + 1 - j, k))).u[0] * to_si;
+      r.mean += u;
+      r.ref_mean += ue;
+      num += (u - ue) * (u - ue);
+      den += ue * ue;
+      r.cross = std::max(r.cross, std::hypot(st.u[1], st.u[2]) * to_si);
+      r.asym = std::max(r.asym, std::abs(u - um));
+    }
+  r.mean /= ne * nh;
+  r.ref_mean /= ne * nh;
+  r.l2 = std::sqrt(num / den);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("stability: central moment keeps the thesis duct at 8 cells symmetric and within 3.5 percent of the developed-duct referee, where recursive regularized loses its symmetry") {
+  // tau - 1/2 = 2.4e-3 at the walls, trace relaxation on. The D3Q19 second-order equilibrium
+  // (and the regularized operators built on it) carries a spurious -rho u_x^2 / 6 in the fourth
+  // moment M_yyzz; in a duct it drives a cross-flow at the edges, and the symmetric state is
+  // unstable (docs/lbm-central-moment.md). Measured: central moment -2.8 % in flow, 2.6 % L2
+  // (the half-way bounce-back wall error near tau = 1/2; the 2-D slot shows the same), cross-flow
+  // 1.6e-4 m/s, mirror difference at round-off; recursive regularized -17 % and an asymmetric
+  // cross-flow of 0.025 m/s after these 20 000 steps.
+  const DuctResult cm = thesis_duct(Collision::CentralMoment);
+  INFO("central moment: mean " << cm.mean << " m/s (referee " << cm.ref_mean << "), L2 " << cm.l2 << ", cross-flow "
+                               << cm.cross << " m/s, mirror difference " << cm.asym << " m/s");
+  CHECK(std::abs(cm.mean / cm.ref_mean - 1) < 0.035);
+  CHECK(cm.l2 < 0.03);
+  CHECK(cm.cross < 1e-3);
+  CHECK(cm.asym < 1e-6);
+  const DuctResult rr = thesis_duct(Collision::RecursiveRegularized);
+  INFO("recursive regularized: mean " << rr.mean << " m/s, L2 " << rr.l2 << ", cross-flow " << rr.cross
+                                      << " m/s, mirror difference " << rr.asym << " m/s");
+  CHECK(rr.mean / rr.ref_mean - 1 < -0.10);
+  CHECK(rr.asym > 1e-2);
+}
+
+TEST_CASE("stability: central moment leaves the laminar power-law slot at 8 cells within 3 percent L2 of the exact profile, with the trace relaxation on") {
+  // The slot of the test above (no floor or ceiling). The central-moment operator changes only
+  // the third and fourth moments, which a unidirectional u_x(y) does not excite: the profile is
+  // that of the regularized operators, 2.77 % (L2) off the exact one from the half-way
+  // bounce-back wall error at tau_wall - 1/2 = 2.4e-3. The issue's 1 % is NOT met.
+  const PowerLawParams p = thesis_fluid_lattice();
+  const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
+  LabelGrid g({1, 10, 1}, 1.0, kSolid);
+  g.periodic = {true, false, true};
+  for (int j = 1; j <= 8; ++j) g.at(0, j, 0) = kFluid;
+  const ClampedPoiseuille exact(p, G, 8.0);
+  SolverConfig cfg;
+  cfg.collision = Collision::CentralMoment;
+  cfg.power_law = true;
+  cfg.power_law_params = p;
+  cfg.bulk_relaxation = 1.0;
+  cfg.body_force = {G, 0, 0};
+  Solver<double> s(g, cfg);
+  s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {exact(j - 4.5), 0, 0}; });
+  s.run(40000);
+  REQUIRE(s.check().ok);
+  double num = 0, den = 0;
+  for (int j = 1; j <= 8; ++j) {
+    const double ue = exact(j - 4.5), u = s.cell_state(s.cell_of(g.index(0, j, 0))).u[0];
+    num += (u - ue) * (u - ue);
+    den += ue * ue;
+  }
+  INFO("L2 error: " << std::sqrt(num / den));
+  CHECK(std::sqrt(num / den) < 0.03);
 }

@@ -1,0 +1,104 @@
+#pragma once
+// Central-moment regularized collision (docs/lbm-central-moment.md). D3Q19 has 19 independent
+// raw moments: rho, j_a, M_ab (6), the six third moments M_aab = sum f c_a^2 c_b (a != b) and the
+// three fourth moments M_aabb = sum f c_a^2 c_b^2 (a < b). The populations are rebuilt every step
+// from post-collision values of all 19:
+//   rho and j = rho u + F/2 (Guo), M_ab relaxed as in the regularized operator (shear part at
+//   omega, trace at omega_bulk, Guo's second moment at (1 - omega/2) / (1 - omega_bulk/2)), and
+//   the third and fourth moments set to those of a Maxwellian about u whose second central
+//   moment is the relaxed K_ab = M_ab - rho u_a u_b (third central moments 0, fourth rho c_s^4):
+//     M_aab  = 2 u_a K_ab + u_b K_aa + rho u_a^2 u_b
+//     M_aabb = rho/9 + u_a^2 K_bb + u_b^2 K_aa + 4 u_a u_b K_ab + rho u_a^2 u_b^2.
+// The third moments are those of the recursive regularized operator up to its Hermite aliasing;
+// the fourth are the point: the second-order equilibrium of D3Q19 carries M_xxyy = rho/9 +
+// rho (u_x^2 + u_y^2)/3 - rho u_z^2/6, and that spurious -rho u_z^2/6 (and -Pi_zz/6 of the
+// regularized non-equilibrium) drives a secondary flow in a duct at tau near 1/2
+// (docs/lbm-central-moment.md, "why").
+// Populations from the moments (inverse of the moment matrix; primed = minus the rest-state
+// value rho/3 for M_aa, rho/9 for M_aabb):
+//   f_0          = rho/3 - sum_a M'_aa + sum_{a<b} M'_aabb
+//   f_(+-a)      = rho/18 + (M'_aa - sum_{b!=a} M'_aabb)/2 +- (j_a - sum_{b!=a} M_bba)/2
+//   f_(sa,sb)    = rho/36 + (M'_aabb + sa sb M_ab + sb M_aab + sa M_bba)/4   (sa, sb = +-1)
+#include "lbm/collision.hpp"
+
+namespace proppant::lbm {
+
+struct CentralMoment {
+  static constexpr bool kNeedsPi = true;
+  template <class Real, bool kForce>
+  [[gnu::always_inline]] static void collide(LaneBlock<Real>& b) {
+    // Per lane: j (3), M'_ab (6: xx yy zz xy xz yz), M_aab (index [a][b], a != b), M'_aabb (xy xz yz).
+    Real j[3][kLanes], m2[6][kLanes], m3[3][3][kLanes], m4[3][kLanes];
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+      const Real r = b.rho[l], om = b.omega[l], obk = b.omega_bulk[l], ie = b.ieps[l];
+      const Real u[3] = {b.ux[l], b.uy[l], b.uz[l]};
+      Real F[3] = {Real(0), Real(0), Real(0)};
+      if constexpr (kForce) { F[0] = b.fx[l]; F[1] = b.fy[l]; F[2] = b.fz[l]; }
+      const Real tr3 = (b.pi[0][l] + b.pi[1][l] + b.pi[2][l]) * Real(1.0 / 3);
+      const Real gtr3 = Real(2.0 / 3) * ie * (u[0] * F[0] + u[1] * F[1] + u[2] * F[2]);
+      const Real w1 = Real(1) - om, wb = Real(1) - obk, s1 = Real(1) - Real(0.5) * om, sb = Real(1) - Real(0.5) * obk;
+      Real K[3][3];
+      static_for<0, 6>([&](auto M) {
+        constexpr int a = kPiA[M], c = kPiB[M];
+        const Real guo = ie * (u[a] * F[c] + F[a] * u[c]);
+        Real v;
+        if constexpr (a == c)
+          v = w1 * (b.pi[M][l] - tr3) + wb * tr3 + s1 * (guo - gtr3) + sb * gtr3;
+        else
+          v = w1 * b.pi[M][l] + s1 * guo;
+        // M'_ab (minus rho/3 on the diagonal) and the central K'_ab = M'_ab - rho u_a u_b (1 - 1/eps).
+        const Real uu = r * u[a] * u[c];
+        m2[M][l] = uu * ie + v;
+        K[a][c] = uu * (ie - Real(1)) + v;  // K_ab - rho/3 delta_ab
+        if constexpr (a != c) K[c][a] = K[a][c];
+      });
+      static_for<0, 3>([&](auto A) { j[A][l] = r * u[A] + Real(0.5) * F[A]; });
+      // With K_ab = rho/3 delta_ab + K'_ab:
+      //   M_aab  = rho u_b/3 + 2 u_a K'_ab + u_b K'_aa + rho u_a^2 u_b
+      //   M'_aabb = rho (u_a^2 + u_b^2)/3 + u_a^2 K'_bb + u_b^2 K'_aa + 4 u_a u_b K'_ab + rho u_a^2 u_b^2
+      static_for<0, 3>([&](auto A) {
+        static_for<0, 3>([&](auto B) {
+          constexpr int a = A, c = B;
+          if constexpr (a != c)
+            m3[a][c][l] = u[c] * (r * (Real(1.0 / 3) + u[a] * u[a]) + K[a][a]) + Real(2) * u[a] * K[a][c];
+        });
+      });
+      static_for<0, 3>([&](auto P) {
+        constexpr int a = P == 2 ? 1 : 0, c = P == 0 ? 1 : 2;
+        const Real ua2 = u[a] * u[a], uc2 = u[c] * u[c];
+        m4[P][l] = r * (Real(1.0 / 3) * (ua2 + uc2) + ua2 * uc2) + ua2 * K[c][c] + uc2 * K[a][a] +
+                   Real(4) * u[a] * u[c] * K[a][c];
+      });
+    }
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l)
+      b.f[0][l] = b.rho[l] * Real(1.0 / 3) - (m2[0][l] + m2[1][l] + m2[2][l]) + (m4[0][l] + m4[1][l] + m4[2][l]);
+    static_for<1, kQ>([&](auto Q) {
+      constexpr int q = Q;
+      constexpr int cx = kC[q][0], cy = kC[q][1], cz = kC[q][2];
+      constexpr int nz = cx * cx + cy * cy + cz * cz;
+      if constexpr (nz == 1) {
+        constexpr int a = cx != 0 ? 0 : cy != 0 ? 1 : 2, s = cx + cy + cz;
+        constexpr int b1 = a == 0 ? 1 : 0, b2 = a == 2 ? 1 : 2;  // the other two axes
+        constexpr int p1 = a + b1 - 1, p2 = a + b2 - 1;             // plane index of (a, b): xy 0, xz 1, yz 2
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+          const Real even = b.rho[l] * Real(1.0 / 18) + Real(0.5) * (m2[a][l] - m4[p1][l] - m4[p2][l]);
+          const Real odd = Real(0.5) * (j[a][l] - m3[b1][a][l] - m3[b2][a][l]);
+          b.f[q][l] = s > 0 ? even + odd : even - odd;
+        }
+      } else {
+        constexpr int a = cx != 0 ? 0 : 1, c = cz != 0 ? 2 : 1;  // the plane (a, c), a < c
+        constexpr int sa = kC[q][a], sc = kC[q][c];
+        constexpr int p = a + c - 1, mo = a == 0 ? (c == 1 ? 3 : 4) : 5;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l)
+          b.f[q][l] = b.rho[l] * Real(1.0 / 36) +
+                      Real(0.25) * (m4[p][l] + Real(sa * sc) * m2[mo][l] + Real(sc) * m3[a][c][l] + Real(sa) * m3[c][a][l]);
+      }
+    });
+  }
+};
+
+}  // namespace proppant::lbm
