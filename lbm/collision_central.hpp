@@ -4,16 +4,17 @@
 // three fourth moments M_aabb = sum f c_a^2 c_b^2 (a < b). The populations are rebuilt every step
 // from post-collision values of all 19:
 //   rho and j = rho u + F/2 (Guo), M_ab relaxed as in the regularized operator (shear part at
-//   omega, trace at omega_bulk, Guo's second moment at (1 - omega/2) / (1 - omega_bulk/2)), and
-//   the third and fourth moments set to those of a Maxwellian about u whose second central
-//   moment is the relaxed K_ab = M_ab - rho u_a u_b (third central moments 0, fourth rho c_s^4):
+//   omega, trace at omega_bulk, Guo's second moment at (1 - omega/2) / (1 - omega_bulk/2)), the
+//   third moments those of a Maxwellian about u with the relaxed second central moment
+//   K_ab = M_ab - rho u_a u_b (third central moments 0), and the fourth moments those of the
+//   second-order Hermite expansion with the relaxed second moment:
 //     M_aab  = 2 u_a K_ab + u_b K_aa + rho u_a^2 u_b
-//     M_aabb = rho/9 + u_a^2 K_bb + u_b^2 K_aa + 4 u_a u_b K_ab + rho u_a^2 u_b^2.
-// The third moments are those of the recursive regularized operator up to its Hermite aliasing;
-// the fourth are the point: the second-order equilibrium of D3Q19 carries M_xxyy = rho/9 +
-// rho (u_x^2 + u_y^2)/3 - rho u_z^2/6, and that spurious -rho u_z^2/6 (and -Pi_zz/6 of the
-// regularized non-equilibrium) drives a secondary flow in a duct at tau near 1/2
-// (docs/lbm-central-moment.md, "why").
+//     M_aabb = (M_aa + M_bb)/3 - rho/9.
+// The point is the fourth moments: the second-order equilibrium of D3Q19 carries M_xxyy =
+// rho/9 + rho (u_x^2 + u_y^2)/3 - rho u_z^2/6 (the regularized non-equilibrium adds -Pi_zz/6),
+// and that spurious -M_zz/6 drives a secondary flow in a duct at tau near 1/2; the third moments
+// must then be the Maxwellian's too, not the recursive regularized Hermite terms, which alias on
+// D3Q19 (docs/lbm-central-moment.md, "why").
 // Populations from the moments (inverse of the moment matrix; primed = minus the rest-state
 // value rho/3 for M_aa, rho/9 for M_aabb):
 //   f_0          = rho/3 - sum_a M'_aa + sum_{a<b} M'_aabb
@@ -54,9 +55,7 @@ struct CentralMoment {
         if constexpr (a != c) K[c][a] = K[a][c];
       });
       static_for<0, 3>([&](auto A) { j[A][l] = r * u[A] + Real(0.5) * F[A]; });
-      // With K_ab = rho/3 delta_ab + K'_ab:
-      //   M_aab  = rho u_b/3 + 2 u_a K'_ab + u_b K'_aa + rho u_a^2 u_b
-      //   M'_aabb = rho (u_a^2 + u_b^2)/3 + u_a^2 K'_bb + u_b^2 K'_aa + 4 u_a u_b K'_ab + rho u_a^2 u_b^2
+      // With K_ab = rho/3 delta_ab + K'_ab: M_aab = rho u_b/3 + 2 u_a K'_ab + u_b K'_aa + rho u_a^2 u_b.
       static_for<0, 3>([&](auto A) {
         static_for<0, 3>([&](auto B) {
           constexpr int a = A, c = B;
@@ -64,12 +63,11 @@ struct CentralMoment {
             m3[a][c][l] = u[c] * (r * (Real(1.0 / 3) + u[a] * u[a]) + K[a][a]) + Real(2) * u[a] * K[a][c];
         });
       });
-      static_for<0, 3>([&](auto P) {
-        constexpr int a = P == 2 ? 1 : 0, c = P == 0 ? 1 : 2;
-        const Real ua2 = u[a] * u[a], uc2 = u[c] * u[c];
-        m4[P][l] = r * (Real(1.0 / 3) * (ua2 + uc2) + ua2 * uc2) + ua2 * K[c][c] + uc2 * K[a][a] +
-                   Real(4) * u[a] * u[c] * K[a][c];
-      });
+      // M'_aabb = (M'_aa + M'_bb)/3: the fourth moment of the second-order Hermite expansion with
+      // the relaxed second moment, c_s^2 (M_aa + M_bb) - c_s^4 rho, without D3Q19's -M_cc/6.
+      m4[0][l] = Real(1.0 / 3) * (m2[0][l] + m2[1][l]);
+      m4[1][l] = Real(1.0 / 3) * (m2[0][l] + m2[2][l]);
+      m4[2][l] = Real(1.0 / 3) * (m2[1][l] + m2[2][l]);
     }
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l)

@@ -203,19 +203,19 @@ TEST_CASE("collision: trace relaxation relaxes only the trace of Pi^neq at omega
   check(CentralMoment{});
 }
 
-TEST_CASE("collision: central moment keeps the regularized second moment and sets the third and fourth to the Maxwellian's about u") {
+TEST_CASE("collision: central moment keeps the regularized second moment, sets the third central moments to zero and the fourth moments free of the D3Q19 aliasing") {
   // With forcing and trace relaxation. Post-collision: sum f c_a c_b as the regularized
   // operator; with K_ab = M_ab - rho u_a u_b, sum f c_a^2 c_b = 2 u_a K_ab + u_b K_aa + rho u_a^2 u_b
-  // and sum f c_a^2 c_b^2 = rho/9 + u_a^2 K_bb + u_b^2 K_aa + 4 u_a u_b K_ab + rho u_a^2 u_b^2
-  // (third central moments 0, fourth rho c_s^4). The second-order equilibrium alone gives
-  // M_xxyy = rho/9 + rho (ux^2 + uy^2)/3 - rho uz^2/6: the -rho uz^2/6 is what this removes.
+  // (third central moments 0) and sum f c_a^2 c_b^2 = (M_aa + M_bb)/3 - rho/9. The second-order
+  // equilibrium alone gives M_xxyy = rho/9 + rho (ux^2 + uy^2)/3 - rho uz^2/6: the -rho uz^2/6
+  // (-M_zz/6 in general) is what this removes.
   LaneBlock<double> a = make_block(true, 19);
   for (int l = 0; l < kLanes; ++l) a.omega_bulk[l] = 1.0;
   LaneBlock<double> b = a;
   Regularized::collide<double, true>(a);
   CentralMoment::collide<double, true>(b);
   for (int l = 0; l < kLanes; ++l) {
-    double M2a[3][3] = {}, M2b[3][3] = {}, M3[3][3] = {}, M4[3][3] = {}, j[3] = {}, rho = 0, f0 = 0;
+    double M2a[3][3] = {}, M2b[3][3] = {}, M3[3][3] = {}, M4[3][3] = {}, j[3] = {}, rho = 0;
     for (int q = 0; q < kQ; ++q) {
       const auto& c = kC[q];
       rho += b.f[q][l];
@@ -229,8 +229,9 @@ TEST_CASE("collision: central moment keeps the regularized second moment and set
         }
       }
     }
-    (void)f0;
-    const double u[3] = {b.ux[l], b.uy[l], b.uz[l]}, r = b.rho[l];
+    const double u[3] = {b.ux[l], b.uy[l], b.uz[l]}, r = b.rho[l], F[3] = {b.fx[l], b.fy[l], b.fz[l]};
+    CHECK(rho == doctest::Approx(r).epsilon(1e-14));
+    for (int x = 0; x < 3; ++x) CHECK(j[x] == doctest::Approx(r * u[x] + 0.5 * F[x]).epsilon(1e-12));
     double K[3][3];
     for (int x = 0; x < 3; ++x)
       for (int y = 0; y < 3; ++y) {
@@ -241,8 +242,7 @@ TEST_CASE("collision: central moment keeps the regularized second moment and set
       for (int y = 0; y < 3; ++y) {
         if (x == y) continue;
         CHECK(M3[x][y] == doctest::Approx(2 * u[x] * K[x][y] + u[y] * K[x][x] + r * u[x] * u[x] * u[y]).epsilon(1e-12));
-        CHECK(M4[x][y] == doctest::Approx(r / 9 + u[x] * u[x] * K[y][y] + u[y] * u[y] * K[x][x] + 4 * u[x] * u[y] * K[x][y] +
-                                          r * u[x] * u[x] * u[y] * u[y]).epsilon(1e-12));
+        CHECK(M4[x][y] == doctest::Approx((M2b[x][x] + M2b[y][y]) / 3 - r / 9).epsilon(1e-12));
       }
   }
 }

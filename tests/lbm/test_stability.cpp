@@ -247,10 +247,10 @@ TEST_CASE("stability: central moment keeps the thesis duct at 8 cells symmetric 
   // tau - 1/2 = 2.4e-3 at the walls, trace relaxation on. The D3Q19 second-order equilibrium
   // (and the regularized operators built on it) carries a spurious -rho u_x^2 / 6 in the fourth
   // moment M_yyzz; in a duct it drives a cross-flow at the edges, and the symmetric state is
-  // unstable (docs/lbm-central-moment.md). Measured: central moment -2.8 % in flow, 2.6 % L2
-  // (the half-way bounce-back wall error near tau = 1/2; the 2-D slot shows the same), cross-flow
-  // 1.6e-4 m/s, mirror difference at round-off; recursive regularized -17 % and an asymmetric
-  // cross-flow of 0.025 m/s after these 20 000 steps.
+  // unstable (docs/lbm-central-moment.md). Measured after these 20 000 steps: central moment
+  // -2.7 % in flow, 2.7 % L2 (the half-way bounce-back wall error near tau = 1/2; the 2-D slot
+  // shows the same), cross-flow 1.9e-4 m/s, mirror difference at round-off; recursive
+  // regularized -16 %, L2 25 %, cross-flow 0.025 m/s, mirror difference 0.13 m/s.
   const DuctResult cm = thesis_duct(Collision::CentralMoment);
   INFO("central moment: mean " << cm.mean << " m/s (referee " << cm.ref_mean << "), L2 " << cm.l2 << ", cross-flow "
                                << cm.cross << " m/s, mirror difference " << cm.asym << " m/s");
@@ -268,7 +268,7 @@ TEST_CASE("stability: central moment keeps the thesis duct at 8 cells symmetric 
 TEST_CASE("stability: central moment leaves the laminar power-law slot at 8 cells within 3 percent L2 of the exact profile, with the trace relaxation on") {
   // The slot of the test above (no floor or ceiling). The central-moment operator changes only
   // the third and fourth moments, which a unidirectional u_x(y) does not excite: the profile is
-  // that of the regularized operators, 2.77 % (L2) off the exact one from the half-way
+  // that of the regularized operators, 2.75 % (L2) off the exact one from the half-way
   // bounce-back wall error at tau_wall - 1/2 = 2.4e-3. The issue's 1 % is NOT met.
   const PowerLawParams p = thesis_fluid_lattice();
   const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
