@@ -29,40 +29,42 @@ struct CentralMoment {
   template <class Real, bool kForce>
   [[gnu::always_inline]] static void collide(LaneBlock<Real>& b) {
     // Per lane: j (3), M'_ab (6: xx yy zz xy xz yz), M_aab (index [a][b], a != b), M'_aabb (xy xz yz).
+    // Written out with scalar locals so that the lane loop vectorizes.
     Real j[3][kLanes], m2[6][kLanes], m3[3][3][kLanes], m4[3][kLanes];
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
       const Real r = b.rho[l], om = b.omega[l], obk = b.omega_bulk[l], ie = b.ieps[l];
-      const Real u[3] = {b.ux[l], b.uy[l], b.uz[l]};
-      Real F[3] = {Real(0), Real(0), Real(0)};
-      if constexpr (kForce) { F[0] = b.fx[l]; F[1] = b.fy[l]; F[2] = b.fz[l]; }
+      const Real ux = b.ux[l], uy = b.uy[l], uz = b.uz[l];
+      Real fx = Real(0), fy = Real(0), fz = Real(0);
+      if constexpr (kForce) { fx = b.fx[l]; fy = b.fy[l]; fz = b.fz[l]; }
       const Real tr3 = (b.pi[0][l] + b.pi[1][l] + b.pi[2][l]) * Real(1.0 / 3);
-      const Real gtr3 = Real(2.0 / 3) * ie * (u[0] * F[0] + u[1] * F[1] + u[2] * F[2]);
-      const Real w1 = Real(1) - om, wb = Real(1) - obk, s1 = Real(1) - Real(0.5) * om, sb = Real(1) - Real(0.5) * obk;
-      Real K[3][3];
-      static_for<0, 6>([&](auto M) {
-        constexpr int a = kPiA[M], c = kPiB[M];
-        const Real guo = ie * (u[a] * F[c] + F[a] * u[c]);
-        Real v;
-        if constexpr (a == c)
-          v = w1 * (b.pi[M][l] - tr3) + wb * tr3 + s1 * (guo - gtr3) + sb * gtr3;
-        else
-          v = w1 * b.pi[M][l] + s1 * guo;
-        // M'_ab (minus rho/3 on the diagonal) and the central K'_ab = M'_ab - rho u_a u_b (1 - 1/eps).
-        const Real uu = r * u[a] * u[c];
-        m2[M][l] = uu * ie + v;
-        K[a][c] = uu * (ie - Real(1)) + v;  // K_ab - rho/3 delta_ab
-        if constexpr (a != c) K[c][a] = K[a][c];
-      });
-      static_for<0, 3>([&](auto A) { j[A][l] = r * u[A] + Real(0.5) * F[A]; });
-      // With K_ab = rho/3 delta_ab + K'_ab: M_aab = rho u_b/3 + 2 u_a K'_ab + u_b K'_aa + rho u_a^2 u_b.
-      static_for<0, 3>([&](auto A) {
-        static_for<0, 3>([&](auto B) {
-          constexpr int a = A, c = B;
-          if constexpr (a != c)
-            m3[a][c][l] = u[c] * (r * (Real(1.0 / 3) + u[a] * u[a]) + K[a][a]) + Real(2) * u[a] * K[a][c];
-        });
-      });
+      const Real gtr3 = Real(2.0 / 3) * ie * (ux * fx + uy * fy + uz * fz);
+      const Real w1 = Real(1) - om, s1 = Real(1) - Real(0.5) * om;
+      const Real iso = (Real(1) - obk) * tr3 + (Real(1) - Real(0.5) * obk) * gtr3 - w1 * tr3 - s1 * gtr3;
+      // Relaxed non-equilibrium second moment plus Guo's source part.
+      const Real vxx = w1 * b.pi[0][l] + s1 * Real(2) * ie * ux * fx + iso;
+      const Real vyy = w1 * b.pi[1][l] + s1 * Real(2) * ie * uy * fy + iso;
+      const Real vzz = w1 * b.pi[2][l] + s1 * Real(2) * ie * uz * fz + iso;
+      const Real vxy = w1 * b.pi[3][l] + s1 * ie * (ux * fy + fx * uy);
+      const Real vxz = w1 * b.pi[4][l] + s1 * ie * (ux * fz + fx * uz);
+      const Real vyz = w1 * b.pi[5][l] + s1 * ie * (uy * fz + fy * uz);
+      const Real rxx = r * ux * ux, ryy = r * uy * uy, rzz = r * uz * uz;
+      const Real rxy = r * ux * uy, rxz = r * ux * uz, ryz = r * uy * uz;
+      // M'_ab (minus rho/3 on the diagonal) and the central K'_ab = M'_ab - rho u_a u_b.
+      m2[0][l] = rxx * ie + vxx; m2[1][l] = ryy * ie + vyy; m2[2][l] = rzz * ie + vzz;
+      m2[3][l] = rxy * ie + vxy; m2[4][l] = rxz * ie + vxz; m2[5][l] = ryz * ie + vyz;
+      const Real em = ie - Real(1);
+      const Real kxx = rxx * em + vxx, kyy = ryy * em + vyy, kzz = rzz * em + vzz;
+      const Real kxy = rxy * em + vxy, kxz = rxz * em + vxz, kyz = ryz * em + vyz;
+      j[0][l] = r * ux + Real(0.5) * fx; j[1][l] = r * uy + Real(0.5) * fy; j[2][l] = r * uz + Real(0.5) * fz;
+      // With K_ab = rho/3 delta_ab + K'_ab: M_aab = u_b (rho/3 + rho u_a^2 + K'_aa) + 2 u_a K'_ab.
+      const Real dx = r * Real(1.0 / 3) + rxx + kxx, dy = r * Real(1.0 / 3) + ryy + kyy, dz = r * Real(1.0 / 3) + rzz + kzz;
+      m3[0][1][l] = uy * dx + Real(2) * ux * kxy;  // xxy
+      m3[0][2][l] = uz * dx + Real(2) * ux * kxz;  // xxz
+      m3[1][0][l] = ux * dy + Real(2) * uy * kxy;  // yyx
+      m3[1][2][l] = uz * dy + Real(2) * uy * kyz;  // yyz
+      m3[2][0][l] = ux * dz + Real(2) * uz * kxz;  // zzx
+      m3[2][1][l] = uy * dz + Real(2) * uz * kyz;  // zzy
       // M'_aabb = (M'_aa + M'_bb)/3: the fourth moment of the second-order Hermite expansion with
       // the relaxed second moment, c_s^2 (M_aa + M_bb) - c_s^4 rho, without D3Q19's -M_cc/6.
       m4[0][l] = Real(1.0 / 3) * (m2[0][l] + m2[1][l]);
