@@ -34,6 +34,8 @@ StabilityLimits stability_limits(const std::string& collision, double smagorinsk
   // tau = 0.6. The thesis floor (tau_min - 1/2 = 6.4e-4 at 8 cells) is below all three: such
   // scenes are refused unless --force.
   if (collision == "regularized" || collision == "recursive_regularized") return {6e-3, 0.3};
+  // central_moment is right in the developed duct but has not been seen to survive a T scene
+  // (docs/lbm-central-moment.md): it gets the conservative limit of BGK and TRT.
   return {0.1, 0.3};
 }
 
