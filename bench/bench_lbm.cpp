@@ -184,6 +184,8 @@ void run_bench(const BenchOpts& o) {
       {"trt-powerlaw-float", lbm::Collision::TRT, true, true},
       {"regularized-powerlaw-double", lbm::Collision::Regularized, true, false},
       {"regularized-powerlaw-float", lbm::Collision::Regularized, true, true},
+      {"recursive_regularized-powerlaw-double", lbm::Collision::RecursiveRegularized, true, false},
+      {"central_moment-powerlaw-double", lbm::Collision::CentralMoment, true, false},
   };
   std::vector<std::string> geos;
   if (o.geometry == "box" || o.geometry == "both") geos.push_back("box" + std::to_string(o.edge));
