@@ -31,13 +31,17 @@ struct CollisionRow {
 // Stability records: regularized ran the half-scale thesis T (power law, mu_min = 0.01 Pa s,
 // tau_min - 1/2 = 6.4e-3) for 1 s; recursive regularized with the closure at C = 0.1 ran the
 // thesis T for 20 s at 0.33 and 0.44 m/s (tau_min - 1/2 = 9.1e-4 and 6.8e-4); TRT and BGK
-// diverged in the T at every tau_min - 1/2 tried up to 1.3e-2.
-inline constexpr std::array<CollisionRow, 4> kCollisionTable{{
+// diverged in the T at every tau_min - 1/2 tried up to 1.3e-2; central_moment is right in the
+// developed duct but has not been seen to survive a T scene (docs/lbm-central-moment.md), so it
+// gets the conservative limit of BGK and TRT.
+inline constexpr std::array<CollisionRow, 5> kCollisionTable{{
     {"bgk", Collision::BGK, "single relaxation time", {0.1, 0.1, 0.3}},
     {"trt", Collision::TRT, "two relaxation times (lattice.trt_magic)", {0.1, 0.1, 0.3}},
     {"regularized", Collision::Regularized, "second-order regularized (projected Pi^neq)", {6e-3, 6e-3, 0.3}},
     {"recursive_regularized", Collision::RecursiveRegularized,
      "recursive regularized (third-order Hermite terms from Pi^neq)", {6e-3, 6.8e-4, 0.3}},
+    {"central_moment", Collision::CentralMoment,
+     "central-moment regularized (third and fourth central moments at their Maxwellian values)", {0.1, 0.1, 0.3}},
 }};
 
 constexpr const CollisionRow* find_collision(std::string_view name) {
