@@ -21,3 +21,19 @@ if(PROPPANT_SANITIZE)
   list(APPEND PROPPANT_KERNEL_OPTIONS -fno-sanitize=null,pointer-overflow ${PROPPANT_SANITIZE_KERNEL_OPT})
 endif()
 set_source_files_properties(${PROPPANT_LBM_KERNELS} PROPERTIES COMPILE_OPTIONS "${PROPPANT_KERNEL_OPTIONS}")
+
+# The sanitizer tree compiles only the kernel instances the test suite selects (kernels_sanitizer.txt,
+# made by tools/kernel_coverage.sh); any other stops the program with its name
+# (lbm/kernel_select.hpp). The instrumented kernels were most of that tree's compile time.
+option(PROPPANT_KERNEL_SUBSET "Compile only the LBM kernel instances in lbm/kernels_sanitizer.txt" ${PROPPANT_SANITIZE})
+if(PROPPANT_KERNEL_SUBSET)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels_sanitizer.txt)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/kernels_sanitizer.txt instances REGEX "^[^#]")
+  set(inc "// Generated from lbm/kernels_sanitizer.txt by lbm/CMakeLists.txt.\n")
+  foreach(instance IN LISTS instances)
+    string(APPEND inc "template <> inline constexpr bool kKernelBuilt<${instance}> = true;\n")
+  endforeach()
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/lbm/kernel_subset.inc CONTENT "${inc}")
+  target_include_directories(proppant_lbm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+  set_property(SOURCE ${PROPPANT_LBM_KERNELS} APPEND PROPERTY COMPILE_DEFINITIONS PROPPANT_KERNEL_SUBSET)
+endif()
