@@ -1,13 +1,25 @@
 # The fluid library: knows nothing of dem/ or coupling/.
+# The stream-collide instances (kernel_<operator>.cpp) are by far the slowest files of the build:
+# each is a target of its own, defined first, so that `make -j` starts them before anything else
+# and runs them side by side instead of leaving the last one to finish alone.
 file(GLOB PROPPANT_LBM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB PROPPANT_LBM_KERNELS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernel_*.cpp)
+list(REMOVE_ITEM PROPPANT_LBM_SOURCES ${PROPPANT_LBM_KERNELS})
+set(kernel_targets)
+foreach(kernel IN LISTS PROPPANT_LBM_KERNELS)
+  get_filename_component(name ${kernel} NAME_WE)
+  add_library(proppant_lbm_${name} OBJECT ${kernel})
+  target_include_directories(proppant_lbm_${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(proppant_lbm_${name} PRIVATE OpenMP::OpenMP_CXX Eigen3::Eigen)
+  list(APPEND kernel_targets proppant_lbm_${name})
+endforeach()
 add_library(proppant_lbm STATIC ${PROPPANT_LBM_SOURCES})
 target_include_directories(proppant_lbm PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(proppant_lbm PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+target_link_libraries(proppant_lbm PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen PRIVATE ${kernel_targets})
 # The kernels' only libm call in a lane loop is the Smagorinsky sqrt (lbm/smagorinsky.hpp): with
 # errno semantics GCC keeps a scalar call path and will not vectorize it, and `#pragma GCC
 # optimize` cannot lift that (the builtin's attributes come from the command line). No code here
 # reads errno.
-file(GLOB PROPPANT_LBM_KERNELS ${CMAKE_CURRENT_SOURCE_DIR}/kernel_*.cpp)
 set(PROPPANT_KERNEL_OPTIONS -fno-math-errno)
 # In the sanitizer tree, two UBSan checks on every load and address computation make up about
 # half of the instrumented kernels' compile time (288 instances): null (a null access) and
@@ -34,6 +46,8 @@ if(PROPPANT_KERNEL_SUBSET)
     string(APPEND inc "template <> inline constexpr bool kKernelBuilt<${instance}> = true;\n")
   endforeach()
   file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/lbm/kernel_subset.inc CONTENT "${inc}")
-  target_include_directories(proppant_lbm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+  foreach(t IN LISTS kernel_targets)
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+  endforeach()
   set_property(SOURCE ${PROPPANT_LBM_KERNELS} APPEND PROPERTY COMPILE_DEFINITIONS PROPPANT_KERNEL_SUBSET)
 endif()
