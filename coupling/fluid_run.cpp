@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "coupling/driver/patches.hpp"
 #include "coupling/vtk_io.hpp"
@@ -69,7 +70,7 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
 
 double ramp_factor(double t, double ramp_time) {
   if (t >= ramp_time) return 1.0;
-  return 0.5 * (1.0 - std::cos(3.14159265358979323846 * t / ramp_time));
+  return 0.5 * (1.0 - std::cos(std::numbers::pi * t / ramp_time));
 }
 
 template <class Real>
