@@ -8,10 +8,13 @@ set(PROPPANT_TEST_LIBS_lbm proppant_lbm)
 set(PROPPANT_TEST_LIBS_dem proppant_dem proppant_verify_dem)
 set(PROPPANT_TEST_LIBS_verify proppant_verify proppant_bench)
 set(PROPPANT_TEST_LIBS_coupling proppant_app)
+# doctest's main is compiled once for the four executables (20 s of CPU each in the sanitizer tree).
+add_library(proppant_test_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(proppant_test_main PRIVATE doctest::doctest)
 foreach(module lbm dem verify coupling)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
-  add_executable(test_${module} ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${sources})
-  target_link_libraries(test_${module} PRIVATE ${PROPPANT_TEST_LIBS_${module}} doctest::doctest)
+  add_executable(test_${module} ${sources})
+  target_link_libraries(test_${module} PRIVATE proppant_test_main ${PROPPANT_TEST_LIBS_${module}} doctest::doctest)
   target_compile_definitions(test_${module} PRIVATE
     PROPPANT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PROPPANT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
