@@ -16,6 +16,8 @@ endforeach()
 add_library(proppant_lbm STATIC ${PROPPANT_LBM_SOURCES})
 target_include_directories(proppant_lbm PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(proppant_lbm PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen PRIVATE ${kernel_targets})
+# The archive needs the kernels' objects: CMAKE_OPTIMIZE_DEPENDENCIES would drop that dependency.
+set_target_properties(proppant_lbm PROPERTIES OPTIMIZE_DEPENDENCIES OFF)
 # The kernels' only libm call in a lane loop is the Smagorinsky sqrt (lbm/smagorinsky.hpp): with
 # errno semantics GCC keeps a scalar call path and will not vectorize it, and `#pragma GCC
 # optimize` cannot lift that (the builtin's attributes come from the command line). No code here
