@@ -19,4 +19,4 @@ out=$top/lbm/kernels_sanitizer.txt
   echo "# instance per line, its template arguments <Real, Op, Viscosity, ForceMode, epsilon>, both parities."
   sort -u "$trace"
 } >"$out"
-echo "kernel_coverage.sh: $(grep -vc '^#' "$out") instances (of 144) -> $out"
+echo "kernel_coverage.sh: $(grep -vc '^#' "$out") instances -> $out"
