@@ -14,7 +14,8 @@
 
 #include "lbm/stream_collide.hpp"
 #ifdef PROPPANT_KERNEL_SUBSET
-#include "lbm/collision_recursive.hpp"  // the list names every operator
+#include "lbm/collision_central.hpp"  // the list names every operator
+#include "lbm/collision_recursive.hpp"
 #endif
 
 namespace proppant::lbm {
