@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "coupling/checkpoint/schedule.hpp"
 #include "coupling/driver/patches.hpp"
 #include "coupling/vtk_io.hpp"
 #include "lbm/d3q19.hpp"
@@ -221,11 +222,8 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
     mon << "," << p_in - p_out << "," << solver.total_mass() << "\n";
     if (!mon.flush()) throw std::runtime_error("cannot write " + mon_path + " (disk full?)");
   };
-  // Checkpoints: every run.checkpoint_interval simulated seconds and/or ctl.checkpoint_wall_s
-  // wall seconds, at the end, and on SIGINT/SIGTERM; only a state that passed check() is saved.
-  const bool checkpointing = s.run.checkpoint_interval > 0 || ctl.checkpoint_wall_s > 0;
-  const long long ckpt_every = s.run.checkpoint_interval > 0 ? std::max(1LL, std::llround(s.run.checkpoint_interval / u.dt())) : 0;
-  double last_ckpt_wall = progress.wall();
+  // Checkpoints when checkpoint/schedule.hpp says so; only a state that passed the checks is saved.
+  checkpoint::Schedule ckpt(s.run.checkpoint_interval, u.dt(), ctl.checkpoint_wall_s, steps, progress.wall());
   auto write_checkpoint = [&](long long t) {
     checkpoint::Writer w;
     checkpoint::save_solver(w, solver);
@@ -237,7 +235,7 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
     w.write(ckpt_path, checkpoint::make_header(s, u, t, double(t) * u.dt()));
     r.checkpoint = ckpt_path;
     r.checkpoint_time = double(t) * u.dt();
-    last_ckpt_wall = progress.wall();
+    ckpt.written(progress.wall());
   };
 
   if (!ctl.restart) write_output(0);
@@ -248,9 +246,7 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
     }
     solver.step();
     const int sig = checkpoint::stop_signal();
-    const bool ckpt_due = sig || (ckpt_every && t % ckpt_every == 0) ||
-                          (ctl.checkpoint_wall_s > 0 && progress.wall() - last_ckpt_wall >= ctl.checkpoint_wall_s) ||
-                          (checkpointing && t == steps);
+    const bool ckpt_due = ckpt.due(t, progress.wall(), sig != 0);
     if (t % check_every == 0 || t == steps || ckpt_due) {
       const auto d = solver.check();
       if (!d.ok) {

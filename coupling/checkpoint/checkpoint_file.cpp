@@ -73,6 +73,12 @@ std::string sys_error(const std::string& what, const std::string& path) {
 
 }  // namespace
 
+std::string round_trip_text(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
   static const auto table = make_table();
   const auto* p = static_cast<const std::uint8_t*>(data);

@@ -42,6 +42,9 @@ struct Header {
   double time = 0;
 };
 
+// A double as text that reads back to the same value (%.17g), for fingerprints and .pvd times.
+std::string round_trip_text(double v);
+
 // 64-bit FNV-1a, for the fingerprint's summary of large arrays (the label grid).
 std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 0xcbf29ce484222325ULL);
 

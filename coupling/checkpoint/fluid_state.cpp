@@ -9,11 +9,7 @@ namespace proppant::checkpoint {
 
 namespace {
 
-std::string g(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string g(double v) { return round_trip_text(v); }
 std::string opt(const std::optional<double>& v) { return v ? g(*v) : "auto"; }
 
 volatile std::sig_atomic_t g_signal = 0;
@@ -141,36 +137,6 @@ template void save_solver(Writer&, lbm::Solver<double>&);
 template void save_solver(Writer&, lbm::Solver<float>&);
 template void restore_solver(const Reader&, lbm::Solver<double>&);
 template void restore_solver(const Reader&, lbm::Solver<float>&);
-
-void save_counters(Writer& w, const RunCounters& c) {
-  w.add_value("run.step", c.step);
-  w.add_value("run.boundary_time", c.boundary_time);
-  w.add_value("run.outputs", std::int32_t(c.outputs));
-  w.add_value("run.monitor_bytes", c.monitor_bytes);
-  std::string pvd;
-  for (const auto& [t, f] : c.pvd) pvd += g(t) + "\t" + f + "\n";
-  w.add_string("run.pvd", pvd);
-  if (!c.pvd_parts.empty()) w.add_vector("run.pvd_parts", std::vector<std::int32_t>(c.pvd_parts.begin(), c.pvd_parts.end()));
-}
-
-RunCounters restore_counters(const Reader& r) {
-  RunCounters c;
-  c.step = r.value<std::int64_t>("run.step");
-  c.boundary_time = r.value<double>("run.boundary_time");
-  c.outputs = r.value<std::int32_t>("run.outputs");
-  c.monitor_bytes = r.value<std::uint64_t>("run.monitor_bytes");
-  std::istringstream s(r.string("run.pvd"));
-  for (std::string line; std::getline(s, line);) {
-    const auto tab = line.find('\t');
-    if (tab == std::string::npos) throw CheckpointError(r.where() + ": malformed .pvd entry in the checkpoint");
-    c.pvd.emplace_back(std::strtod(line.substr(0, tab).c_str(), nullptr), line.substr(tab + 1));
-  }
-  if (r.has("run.pvd_parts")) {
-    const auto p = r.vector<std::int32_t>("run.pvd_parts", c.pvd.size());
-    c.pvd_parts.assign(p.begin(), p.end());
-  }
-  return c;
-}
 
 void install_stop_handlers() {
   struct sigaction sa {};

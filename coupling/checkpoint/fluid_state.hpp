@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "coupling/checkpoint/checkpoint_file.hpp"
+#include "coupling/checkpoint/run_counters.hpp"
 #include "coupling/scene.hpp"
 #include "coupling/units.hpp"
 #include "lbm/solver.hpp"
@@ -34,17 +35,6 @@ void save_solver(Writer& w, lbm::Solver<Real>& solver);
 template <class Real>
 void restore_solver(const Reader& r, lbm::Solver<Real>& solver);
 
-// The fluid run's counters besides the solver.
-struct RunCounters {
-  std::int64_t step = 0;
-  double boundary_time = -1;  // simulated time of the last apply_boundaries (the inlet ramp state)
-  int outputs = 0;            // fluid_NNNNNN.vti files written
-  std::vector<std::pair<double, std::string>> pvd;  // the .pvd series' entries
-  std::vector<int> pvd_parts;       // their parts (empty: all part 0, a fluid-only run)
-  std::uint64_t monitor_bytes = 0;  // length of monitors.csv after the last row
-};
-void save_counters(Writer& w, const RunCounters& c);
-RunCounters restore_counters(const Reader& r);
 
 // Signals: SIGINT/SIGTERM set a flag the run loop polls after each step (finish the step, write a
 // checkpoint and the outputs, exit with kExitInterrupted). SIGXFSZ is ignored so that a file-size

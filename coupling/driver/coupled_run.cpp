@@ -7,7 +7,9 @@
 #include <memory>
 #include <optional>
 
+#include "coupling/checkpoint/coupled_state.hpp"
 #include "coupling/checkpoint/fluid_state.hpp"
+#include "coupling/checkpoint/schedule.hpp"
 #include "coupling/dem_materials.hpp"
 #include "coupling/monitors/monitor_set.hpp"
 #include "coupling/particle_output.hpp"
@@ -64,10 +66,6 @@ void writing(F&& f) {
   }
 }
 
-std::string section_name(const char* base, std::size_t k, const char* what) {
-  return std::string(base) + "." + std::to_string(k) + "." + what;
-}
-
 template <class Real>
 CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, const std::string& out_dir,
                        Progress& progress, const RunControl& ctl) {
@@ -105,32 +103,22 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
   if (ctl.restart) {
     rd = checkpoint::Reader::read(ckpt_path);
     rd->require_compatible(checkpoint::make_header(s, u, 0, 0));
-    if (!rd->has("dem.state"))
-      throw checkpoint::CheckpointError(ckpt_path + ": a checkpoint of a fluid-only run; the case has particles");
     checkpoint::restore_solver(*rd, solver);
     cnt = checkpoint::restore_counters(*rd);
     if (cnt.boundary_time >= 0) apply_boundaries(solver, s, u, cnt.boundary_time);
+    auto cs = checkpoint::restore_coupled(*rd, solver.num_fluid_cells());
     try {
       dem::restore_state(dem, rd->section("dem.state"));
     } catch (const std::runtime_error& e) {
       throw checkpoint::CheckpointError(ckpt_path + ": " + e.what());
     }
-    saved_alpha = rd->vector<double>("coupled.solid_fraction", solver.num_fluid_cells());
-    const auto mom = rd->value<std::array<double, 6>>("coupled.momentum");
-    for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] = mom[a], r.momentum_to_fluid[a] = mom[3 + a];
-    r.spinup_time = rd->value<double>("coupled.spinup_time");
+    saved_alpha = std::move(cs.solid_fraction);
+    for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] = cs.momentum[a], r.momentum_to_fluid[a] = cs.momentum[3 + a];
+    r.spinup_time = cs.spinup_time;
     monitors::MonitorResume mr;
     mr.csv_bytes = cnt.monitor_bytes;
-    mr.dune_bytes = rd->value<std::uint64_t>("monitors.dune_bytes");
-    const auto n_seg = rd->value<std::uint32_t>("monitors.segments");
-    for (std::uint32_t k = 0; k < n_seg; ++k) {
-      monitors::Equilibrium::State st;
-      st.t = rd->vector_any<double>(section_name("monitors.equilibrium", k, "t"));
-      st.h = rd->vector_any<double>(section_name("monitors.equilibrium", k, "h"));
-      st.next = rd->value<std::uint64_t>(section_name("monitors.equilibrium", k, "next"));
-      st.t_eq = rd->value<double>(section_name("monitors.equilibrium", k, "t_eq"));
-      mr.equilibrium.push_back(std::move(st));
-    }
+    mr.dune_bytes = cs.dune_bytes;
+    mr.equilibrium = std::move(cs.equilibrium);
     mon_resume = std::move(mr);
     r.outputs = cnt.outputs;
     r.restart_step = cnt.step;
@@ -230,11 +218,8 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.wall_s = progress.wall();
   };
 
-  // Checkpoints: every run.checkpoint_interval simulated seconds and/or ctl.checkpoint_wall_s
-  // wall seconds, at the end, and on SIGINT/SIGTERM; only a state that passed the checks.
-  const bool checkpointing = s.run.checkpoint_interval > 0 || ctl.checkpoint_wall_s > 0;
-  const long long ckpt_every = s.run.checkpoint_interval > 0 ? std::max(1LL, std::llround(s.run.checkpoint_interval / u.dt())) : 0;
-  double last_ckpt_wall = progress.wall();
+  // Checkpoints when checkpoint/schedule.hpp says so; only a state that passed the checks is saved.
+  checkpoint::Schedule ckpt(s.run.checkpoint_interval, u.dt(), ctl.checkpoint_wall_s, steps, progress.wall());
   auto write_checkpoint = [&](long long t) {
     checkpoint::Writer w;
     checkpoint::save_solver(w, solver);
@@ -246,25 +231,18 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     cnt.monitor_bytes = ms.csv_bytes;
     checkpoint::save_counters(w, cnt);
     w.add_vector("dem.state", dem::save_state(dem));
+    checkpoint::CoupledSections cs;
     const auto sf = stepper->solid_fraction();
-    w.add("coupled.solid_fraction", sf.data(), sf.size_bytes());
-    const std::array<double, 6> mom{r.momentum_to_particles[0], r.momentum_to_particles[1], r.momentum_to_particles[2],
-                                    r.momentum_to_fluid[0], r.momentum_to_fluid[1], r.momentum_to_fluid[2]};
-    w.add_value("coupled.momentum", mom);
-    w.add_value("coupled.spinup_time", r.spinup_time);
-    w.add_value("monitors.dune_bytes", ms.dune_bytes);
-    w.add_value("monitors.segments", std::uint32_t(ms.equilibrium.size()));
-    for (std::size_t k = 0; k < ms.equilibrium.size(); ++k) {
-      const auto& e = ms.equilibrium[k];
-      w.add_vector(section_name("monitors.equilibrium", k, "t"), e.t);
-      w.add_vector(section_name("monitors.equilibrium", k, "h"), e.h);
-      w.add_value(section_name("monitors.equilibrium", k, "next"), e.next);
-      w.add_value(section_name("monitors.equilibrium", k, "t_eq"), e.t_eq);
-    }
+    cs.solid_fraction.assign(sf.begin(), sf.end());
+    for (int k = 0; k < 3; ++k) cs.momentum[k] = r.momentum_to_particles[k], cs.momentum[3 + k] = r.momentum_to_fluid[k];
+    cs.spinup_time = r.spinup_time;
+    cs.dune_bytes = ms.dune_bytes;
+    cs.equilibrium = ms.equilibrium;
+    checkpoint::save_coupled(w, cs);
     w.write(ckpt_path, checkpoint::make_header(s, u, t, double(t) * u.dt()));
     r.checkpoint = ckpt_path;
     r.checkpoint_time = double(t) * u.dt();
-    last_ckpt_wall = progress.wall();
+    ckpt.written(progress.wall());
   };
 
   // One-way: the fluid alone, inlets ramped, until its velocity field changes by less than
@@ -339,9 +317,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.particle_steps += double(dem.inside()) * da.substeps;
     if (!stepper->fluid_frozen()) r.cell_updates += double(solver.num_fluid_cells());
     const int sig = checkpoint::stop_signal();
-    const bool ckpt_due = sig || (ckpt_every && t % ckpt_every == 0) ||
-                          (ctl.checkpoint_wall_s > 0 && progress.wall() - last_ckpt_wall >= ctl.checkpoint_wall_s) ||
-                          (checkpointing && t == steps);
+    const bool ckpt_due = ckpt.due(t, progress.wall(), sig != 0);
     // Grains every step (a runaway grain must be caught before the next list rebuild sees it),
     // the fluid every check interval and before a checkpoint.
     {

@@ -5,11 +5,17 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <span>
+#include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "coupling/app/case_loader.hpp"
 #include "coupling/app/errors.hpp"
 #include "coupling/checkpoint/checkpoint_file.hpp"
+#include "coupling/checkpoint/coupled_state.hpp"
+#include "coupling/checkpoint/run_counters.hpp"
+#include "coupling/monitors/equilibrium.hpp"
 #include "coupling/geometry.hpp"
 #include "coupling/vtk_io.hpp"
 
@@ -80,9 +86,46 @@ void raw(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+namespace {
+// Sections mode of the checkpoint target: the bytes after the mode byte are records (name
+// length: 1 byte, name, payload length: 2 bytes little-endian, payload); a truncated record ends
+// the list. checkpoint::Writer serializes them with valid checksums, so that mutations reach the
+// section readers behind the CRCs instead of stopping at them.
+std::vector<std::uint8_t> checkpoint_from_records(const std::uint8_t* p, std::size_t n) {
+  checkpoint::Writer w;
+  std::size_t i = 0;
+  while (i < n) {
+    const std::size_t len = p[i++];
+    if (i + len + 2 > n) break;
+    const std::string name(reinterpret_cast<const char*>(p + i), len);
+    i += len;
+    const std::size_t bytes = std::size_t(p[i]) | std::size_t(p[i + 1]) << 8;
+    i += 2;
+    if (i + bytes > n) break;
+    w.add(name, p + i, bytes);
+    i += bytes;
+  }
+  checkpoint::Header h;
+  h.program_version = "fuzz";
+  h.fingerprint = "grid = 4 x 3 x 3\n";
+  return w.serialize(h);
+}
+}  // namespace
+
 void checkpoint(const std::uint8_t* data, std::size_t size) {
+  // First byte odd: sections mode (above); otherwise the bytes are a checkpoint file as written
+  // (header, section table, CRCs). Then the sections a restart reads, in its order, for the
+  // 4 x 3 x 3 grid of the seeds (36 fluid cells): the fluid arrays' sizes, the run counters, the
+  // coupled sections and the equilibrium monitors they restore. The DEM state has its own target.
+  constexpr std::size_t cells = 36;
+  std::vector<std::uint8_t> built;
+  std::span<const std::uint8_t> file(data, size);
+  if (size && (data[0] & 1)) {
+    built = checkpoint_from_records(data + 1, size - 1);
+    file = built;
+  }
   try {
-    auto r = checkpoint::Reader::parse({data, size}, "fuzz.ckpt");
+    auto r = checkpoint::Reader::parse(file, "fuzz.ckpt");
     checkpoint::Header h;
     h.program_version = "fuzz";
     h.fingerprint = "grid = 4 x 3 x 3\n";
@@ -90,8 +133,13 @@ void checkpoint(const std::uint8_t* data, std::size_t size) {
       r.require_compatible(h);
     } catch (const checkpoint::CheckpointError&) {
     }
-    for (const char* s : {"populations", "step", "time"})
+    for (const char* s : {"lbm.populations", "lbm.warm_start", "lbm.epsilon", "lbm.force"})
       if (r.has(s)) (void)r.vector_any<double>(s);
+    if (r.has("lbm.populations")) (void)r.vector<double>("lbm.populations", 19 * cells);
+    const auto counters = checkpoint::restore_counters(r);
+    (void)counters;
+    auto cs = checkpoint::restore_coupled(r, cells);
+    for (auto& st : cs.equilibrium) monitors::Equilibrium(0.5, 0.05, 1e-3).restore(std::move(st));
   } catch (const checkpoint::CheckpointError&) {
   }
 }

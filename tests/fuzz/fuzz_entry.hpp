@@ -20,7 +20,8 @@ void vti(const std::uint8_t* data, std::size_t size);
 // First 6 bytes: three little-endian 16-bit dimensions (each taken modulo 64, plus 1); the rest
 // is the raw voxel body -> geom::read_label_raw.
 void raw(const std::uint8_t* data, std::size_t size);
-// Checkpoint file bytes -> checkpoint::read_checkpoint (header, section table, checksums).
+// Checkpoint file bytes -> checkpoint::Reader (header, section table, checksums), then the
+// sections a coupled restart reads (run counters, coupled sections, equilibrium monitors).
 void checkpoint(const std::uint8_t* data, std::size_t size);
 
 }  // namespace proppant::fuzz
