@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <span>
 #include <string>
 #include <unistd.h>
@@ -89,10 +90,12 @@ void raw(const std::uint8_t* data, std::size_t size) {
 namespace {
 // Sections mode of the checkpoint target: the bytes after the mode byte are records (name
 // length: 1 byte, name, payload length: 2 bytes little-endian, payload); a truncated record ends
-// the list. checkpoint::Writer serializes them with valid checksums, so that mutations reach the
-// section readers behind the CRCs instead of stopping at them.
+// the list; a repeated name is skipped (the Writer refuses it, as a programming error). The
+// Writer serializes them with valid checksums, so that mutations reach the section readers
+// behind the CRCs instead of stopping at them.
 std::vector<std::uint8_t> checkpoint_from_records(const std::uint8_t* p, std::size_t n) {
   checkpoint::Writer w;
+  std::set<std::string> names;
   std::size_t i = 0;
   while (i < n) {
     const std::size_t len = p[i++];
@@ -102,7 +105,7 @@ std::vector<std::uint8_t> checkpoint_from_records(const std::uint8_t* p, std::si
     const std::size_t bytes = std::size_t(p[i]) | std::size_t(p[i + 1]) << 8;
     i += 2;
     if (i + bytes > n) break;
-    w.add(name, p + i, bytes);
+    if (names.insert(name).second) w.add(name, p + i, bytes);
     i += bytes;
   }
   checkpoint::Header h;
