@@ -149,16 +149,26 @@ void FluidParticleCoupler<Real>::update_stencils() {
   half_width_.resize(n);
   volume_.resize(n);
   skip_.resize(n);
+  const auto& imp = dem_.drag_impulse();
   for (std::size_t i = 0; i < n; ++i) {
     pos_[i] = {pd.pos[i].x, pd.pos[i].y, pd.pos[i].z};
+    // A grain removed at an outlet during the last DEM segment still owes the fluid the reaction
+    // of the drag it received before it left (docs/coupling.md 5.2). Its centre is past the
+    // outlet plane, at or beyond the grid's face; its stencil for that reaction is taken at the
+    // nearest centre of the grid's boundary layer of cells, and it no longer counts as solid.
+    const bool owes_reaction = pd.parked[i] && (imp[i].x != 0 || imp[i].y != 0 || imp[i].z != 0);
+    if (owes_reaction)
+      for (int a = 0; a < 3; ++a)
+        if (!fc_.periodic[a])
+          pos_[i][a] = std::clamp(pos_[i][a], fc_.origin[a] + 0.5 * fc_.dx, fc_.origin[a] + (fc_.n[a] - 0.5) * fc_.dx);
     // The kernel's width follows the parcel's diameter: its volume is cg^3 grains'.
     half_width_[i] = half_width_cells(2 * pd.radius[i], fc_.dx, cfg_.kernel_width, cfg_.min_half_width_cells);
     if (separable_ && cfg_.half_width_steps_per_octave > 0) {
       const double n = cfg_.half_width_steps_per_octave;
       half_width_[i] = std::max(cfg_.min_half_width_cells, std::exp2(std::round(n * std::log2(half_width_[i])) / n));
     }
-    volume_[i] = sphere_volume(pd.radius[i]);
-    skip_[i] = pd.parked[i];
+    volume_[i] = pd.parked[i] ? 0.0 : sphere_volume(pd.radius[i]);
+    skip_[i] = pd.parked[i] && !owes_reaction;
   }
   if (separable_) sep_.set_particles(pos_, half_width_, skip_);
   else build_stencils(fc_, pos_, half_width_, skip_, stencils_);
