@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <unistd.h>
 #include <ostream>
 
@@ -125,6 +126,20 @@ Setup make_setup(const Scene& s) {
       st.dem_dt.limited_by = "dem.timestep";
     }
     st.dem_substeps = s.coupling.dem_substeps > 0 ? s.coupling.dem_substeps : std::ceil(st.units.dt() / st.dem_dt.dt);
+    // A settled bed (docs/coupling.md 5.4): the stiffness beta dt / (eps rho_f) of the explicit
+    // reaction at alpha_s = 0.6, for the smallest grain (the largest beta) at the viscosity
+    // clamp's ends; beta = c alpha_s / V_p (eq. 3.1) from the case's own drag law, at a slip of
+    // 1e-4 m/s (the viscous limit that dominates in a bed).
+    if (const auto* law = coupling::drag::find_drag_law(s.coupling.drag)) {
+      constexpr double alpha = 0.6, eps = 0.4;
+      const double d = st.min_diameter, vp = std::numbers::pi / 6 * d * d * d;
+      auto stiffness = [&](double mu) {
+        const double c = law->fn({d, 1e-4, eps, mu, F.density});
+        return c * alpha / vp * U.dt() / (eps * F.density);
+      };
+      st.bed_stiffness_mu_min = stiffness(mu_lo);
+      st.bed_stiffness_mu_max = stiffness(mu_hi);
+    }
     st.particles_estimate = st.particle_rate / (cg * cg * cg) * s.run.end_time;
     st.dem_bytes = st.particles_estimate * 1024.0;
   }
@@ -219,6 +234,18 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
          st.dem_dt.dt, st.dem_dt.limited_by, st.dem_dt.rayleigh_time, s.dem.timestep_fraction, st.dem_dt.dt_rayleigh,
          st.dem_dt.contact_time, st.dem_dt.dt_contact);
     line("                %.0f DEM sub-steps per LBM step; coarse graining %.3g", st.dem_substeps, s.particles.coarse_graining);
+    const double mu_lo = s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity;
+    const double mu_hi = s.fluid.power_law ? s.fluid.mu_max : s.fluid.viscosity;
+    line("bed drag        explicit reaction of a settled bed (alpha_s = 0.6): beta dt / (eps rho_f) = %.3g at mu = %.4g Pa s, "
+         "%.3g at %.4g Pa s (unstable above 2, docs/coupling.md 5.4)",
+         st.bed_stiffness_mu_min, mu_lo, st.bed_stiffness_mu_max, mu_hi);
+    // Ergun's viscous term: the stiffness grows in proportion to the viscosity. The warning starts
+    // at 1: the kernel concentrates a bed's drag, so the measured stiffness can be a few times the
+    // estimate (docs/stability.md "Stiff and extreme scenes").
+    if (st.bed_stiffness_mu_max > 1)
+      line("WARNING         a settled bed whose viscosity exceeds %.3g Pa s may stop the run with the drag-stiffness "
+           "diagnosis (docs/stability.md \"Stiff and extreme scenes\"; the fluid-side drag is explicit)",
+           mu_lo / std::max(st.bed_stiffness_mu_min, 1e-300));
     line("memory          LBM %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
          st.lbm_bytes / 1048576.0, st.dem_bytes / 1048576.0, st.particles_estimate);
   } else {

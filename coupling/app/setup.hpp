@@ -40,6 +40,8 @@ struct Setup {
   double wall_shear_rate = 0;
   dem::TimestepInfo dem_dt;      // automatic DEM step (or the fixed one in dem_dt.dt)
   double dem_substeps = 0;       // DEM steps per LBM step
+  // Explicit-reaction stiffness of a settled bed at the viscosity clamp's ends (docs/coupling.md 5.4).
+  double bed_stiffness_mu_min = 0, bed_stiffness_mu_max = 0;
   double particles_estimate = 0; // upper bound of particles inside: rate x end_time
   double dem_bytes = 0;          // at 1 KiB per particle (issue 4's bound)
   std::vector<Group> groups;          // at mu_groups

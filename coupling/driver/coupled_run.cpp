@@ -347,17 +347,16 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     {
       std::string why = grain_diagnosis(dem, s.grid, vmax);
       if (why.empty() && (t % check_every == 0 || t == steps || ckpt_due))
-        if (const auto d = solver.check(); !d.ok) {
-          why = "fluid: " + d.message();
-          // The explicit fluid-side drag is unstable above a stiffness of 2 (docs/coupling.md 5.4).
-          const auto& ex = stepper->coupler().last_exchange();
-          if (ex.drag_stiffness_cell >= 0) {
-            const auto ijk = solver.ijk_of(std::size_t(ex.drag_stiffness_cell));
-            why += fmt("; largest drag stiffness of the last step %.3g (unstable above 2) in cell (%d, %d, %d)",
-                       ex.max_drag_stiffness, ijk[0], ijk[1], ijk[2]);
-          }
-        }
+        if (const auto d = solver.check(); !d.ok) why = "fluid: " + d.message();
       if (!why.empty()) {
+        // The explicit fluid-side drag is unstable above a stiffness of 2 (docs/coupling.md 5.4); a
+        // fluid made unstable by it may first show as a grain it accelerates.
+        const auto& ex = stepper->coupler().last_exchange();
+        if (ex.drag_stiffness_cell >= 0) {
+          const auto ijk = solver.ijk_of(std::size_t(ex.drag_stiffness_cell));
+          why += fmt("; largest drag stiffness of the last step %.3g (unstable above 2) in cell (%d, %d, %d)",
+                     ex.max_drag_stiffness, ijk[0], ijk[1], ijk[2]);
+        }
         r.diverged = true;
         r.diagnosis = why + fmt(" at t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s, dx = %.4g m)",
                                 double(t) * u.dt(), t, u.dt(), da.substeps, dem.dt(), u.dx());
