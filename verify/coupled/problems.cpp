@@ -323,6 +323,7 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   };
   double worst = 0, worst_vol = 0;
   const int steps = o.quick ? 10 : 50;
+  const double mass0 = b.fluid->total_mass();
   const double wall = time_call([&] {
     for (int s = 0; s < steps; ++s) {
       const auto j0 = momentum();
@@ -345,6 +346,10 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   // |rho u|) sets the floor of the measured imbalance.
   out.push_back(rec("exchange_conservation", set, "max_rel_momentum_imbalance", worst, 1e-10, wall));
   out.push_back(rec("exchange_conservation", set, "max_rel_volume_error", worst_vol, 1e-12, 0));
+  // The box is closed (periodic): the fluid's mass stays what it was while the grains move and
+  // the fluid fraction changes under it.
+  out.push_back(rec("exchange_conservation", set, "rel_fluid_mass_change", std::abs(b.fluid->total_mass() / mass0 - 1),
+                    1e-12, 0));
   }
   return out;
 }
