@@ -65,20 +65,6 @@ void check_accounting(const std::string& csv) {
   CHECK(rows > 0);
 }
 
-// "momentum ... to particles (a, b, c) N s, to fluid (d, e, f) N s": each component cancels to
-// round-off of what was exchanged.
-void check_momentum(const std::string& out) {
-  std::smatch m;
-  const std::string num = "([-+0-9.e]+)";
-  REQUIRE_MESSAGE(std::regex_search(out, m, std::regex("to particles \\(" + num + ", " + num + ", " + num + "\\) N s, to fluid \\(" +
-                                                           num + ", " + num + ", " + num + "\\)")),
-                  out);
-  double scale = 0;
-  for (int a = 0; a < 3; ++a) scale = std::max(scale, std::abs(std::stod(m[1 + a])));
-  CHECK(scale > 0);
-  for (int a = 0; a < 3; ++a) CHECK(std::abs(std::stod(m[1 + a]) + std::stod(m[4 + a])) <= 1e-4 * scale);  // printed to 4 digits
-}
-
 long long stopped_step(const std::string& out) {
   std::smatch m;
   REQUIRE_MESSAGE(std::regex_search(out, m, std::regex("after step ([0-9]+)")), out);
@@ -94,7 +80,7 @@ void straight_vs_restarted(int threads) {
   auto a = run_cli("run " + kCase + th + " --out " + straight);
   REQUIRE_MESSAGE(a.code == 0, a.out);
   CHECK(a.out.find("accounting exact") != std::string::npos);
-  check_momentum(a.out);
+  check_momentum_balance(a.out);
   // Stop at t = 0.01 s (LBM step 20 of 80, inside the 40-step inlet ramp, grains entering).
   auto b = run_cli("run " + kCase + th + " --out " + split + " --set run.end_time=0.01");
   REQUIRE_MESSAGE(b.code == 0, b.out);

@@ -68,6 +68,7 @@ TEST_CASE("coupled run: one .pvd with fluid and particle parts per output, reada
   INFO(r.out);
   REQUIRE(r.code == 0);
   CHECK(r.out.find("accounting exact") != std::string::npos);
+  check_momentum_balance(r.out);
   const auto entries = pvd_entries(out / "run.pvd");
   int fluid = 0, grains = 0;
   for (const auto& [part, file] : entries) {

@@ -19,25 +19,12 @@ namespace {
 
 const std::string stiff = std::string(PROPPANT_CASES_DIR) + "/stiff/";
 
-// The three numbers after `label (` on the line starting with `line`.
-bool triple(const std::string& out, const std::string& line, const std::string& label, double v[3]) {
-  const auto l = out.find("\n" + line);
-  if (l == std::string::npos) return false;
-  const auto p = out.find(label + " (", l);
-  return p != std::string::npos && std::sscanf(out.c_str() + p + label.size() + 2, "%lf, %lf, %lf", &v[0], &v[1], &v[2]) == 3;
-}
-
 // A finished coupled run: exit 0, exact accounting, momentum to the fluid = - to the particles.
 void check_finished(const CliResult& r) {
   INFO(r.out);
   CHECK(r.code == 0);
   CHECK(r.out.find("(accounting exact)") != std::string::npos);
-  double to_p[3], sum[3];
-  REQUIRE(triple(r.out, "momentum", "to particles", to_p));
-  REQUIRE(triple(r.out, "momentum", "sum", sum));
-  const double scale = std::max({std::abs(to_p[0]), std::abs(to_p[1]), std::abs(to_p[2])});
-  CHECK(scale > 0);
-  for (int a = 0; a < 3; ++a) CHECK(std::abs(sum[a]) <= 1e-12 * scale);
+  check_momentum_balance(r.out);
 }
 
 CliResult run_scene(const std::string& file, const std::string& name, const std::string& sets) {
