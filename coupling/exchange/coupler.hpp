@@ -121,6 +121,9 @@ class FluidParticleCoupler {
 
   int substeps() const { return substeps_; }
   const CouplerConfig& config() const { return cfg_; }
+  // A periodic flow driven at a prescribed flow rate changes the imposed mean pressure gradient
+  // between steps (fluidization verification); SI, Pa/m, as CouplerConfig's.
+  void set_imposed_pressure_gradient(const std::array<double, 3>& g) { cfg_.imposed_pressure_gradient = g; }
   // Per fluid cell (solver order), unfloored, after the last deposition.
   std::span<const double> solid_fraction() const { return alpha_s_; }
   const ExchangeTotals& last_exchange() const { return last_; }

@@ -17,6 +17,8 @@
 #include <random>
 #include <string>
 
+#include "verify/coupled/common.hpp"
+#include "verify/coupled/problems.hpp"
 #include "verify/report.hpp"
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/coupler.hpp"
@@ -34,79 +36,9 @@ using coupling::exchange::ExchangeScheme;
 using coupling::exchange::exchange_scheme_name;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
+using namespace coupled_problems;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRhoS = 2660, kRhoF = 1000, kG = 9.81;
-
-std::string fmt(const char* f, double v) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
-VerifyRecord rec(std::string problem, std::string setting, std::string metric, double value,
-                 double tol, double wall) {
-  return {std::move(problem), std::move(setting), std::move(metric), value, tol,
-          std::isfinite(value) && value <= tol, wall};
-}
-
-VerifyRecord info(std::string problem, std::string setting, std::string metric, double value) {
-  VerifyRecord r{std::move(problem), std::move(setting), "info:" + metric, value, NAN, true, 0};
-  return r;
-}
-
-// A periodic box of n^3 cells, fluid at rest, DEM without walls.
-struct PeriodicBox {
-  Units units{1, 1, 1};
-  std::unique_ptr<lbm::Solver<double>> fluid;
-  std::unique_ptr<dem::DemSystem> dem;
-};
-
-struct FluidChoice {
-  bool power_law = false;
-  double mu = 0.01;                   // Newtonian viscosity, Pa s
-  double k = 0.0122, n = 0.727;       // power law (the thesis fluid)
-  double mu_min = 1e-3, mu_max = 0.6;
-};
-
-PeriodicBox make_box(int n, double dx, double dt, const FluidChoice& fl, int substeps, dem::Vec3 g) {
-  PeriodicBox b;
-  b.units = Units(dx, dt, kRhoF);
-  lbm::LabelGrid grid({n, n, n}, dx, lbm::kFluid);
-  grid.periodic = {true, true, true};
-  lbm::SolverConfig sc;
-  sc.collision = lbm::Collision::TRT;
-  sc.epsilon_field = true;
-  sc.force_field = true;
-  if (fl.power_law) {
-    sc.power_law = true;
-    sc.power_law_params = {b.units.consistency_to_lattice(fl.k, fl.n), fl.n,
-                           b.units.dynamic_viscosity_to_lattice(fl.mu_min),
-                           b.units.dynamic_viscosity_to_lattice(fl.mu_max)};
-  } else {
-    sc.tau = b.units.tau_of_viscosity(fl.mu);
-  }
-  b.fluid = std::make_unique<lbm::Solver<double>>(grid, sc);
-  dem::DemConfig dc;
-  dc.gravity = g;
-  dc.dt = dt / substeps;
-  dc.threads = 1;
-  b.dem = std::make_unique<dem::DemSystem>(dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall()),
-                                           dem::WallSet{}, dc);
-  return b;
-}
-
-// Terminal velocity of the drag law: (rho_s - rho_f) V g = c(w) w, by bisection on w.
-double law_terminal_velocity(drag::DragLaw law, double d, double eps, double mu) {
-  const double W = (kRhoS - kRhoF) * kPi * d * d * d / 6 * kG;
-  double lo = 0, hi = 10;
-  for (int it = 0; it < 200; ++it) {
-    const double w = 0.5 * (lo + hi);
-    drag::DragInput in{d, w, eps, mu, kRhoF};
-    (law(in) * w > W ? hi : lo) = w;
-  }
-  return 0.5 * (lo + hi);
-}
 
 struct SettleResult {
   double v = 0, v_law = 0, eps = 1, mu = 0, re = 0, h_cells = 0;
@@ -419,6 +351,12 @@ void add_coupled_verify_problems(std::vector<VerifyProblem>& out) {
   out.push_back({"packed_bed_ergun", "coupled: flow through a frozen bed vs Ergun's pressure drop (5 %)", packed_bed_ergun});
   out.push_back({"exchange_conservation", "coupled: fluid momentum gain = -particle momentum gain, deposited volume",
                  exchange_conservation});
+  out.push_back({"hindered_settling",
+                 "coupled: periodic suspension, alpha_s 0.05-0.3, settling velocity vs the drag law's own and Richardson-Zaki",
+                 coupled_problems::hindered_settling});
+  out.push_back({"fluidization",
+                 "coupled: bed on a wall with upward flow: pressure drop vs Ergun below u_mf, vs the buoyant weight above",
+                 coupled_problems::fluidization});
   out.push_back({"drag_relinearization", "coupled: drag re-linearized once per LBM step vs every DEM step (settling from rest)",
                  drag_relinearization});
 }

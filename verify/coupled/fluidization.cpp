@@ -1,0 +1,197 @@
+// fluidization: a bed of grains resting on a bottom wall with upward flow through it, at
+// superficial velocities below and above minimum fluidization (docs/verification_coupled.md,
+// "fluidization").
+//
+// Flow-through conditions as in packed_bed_ergun: the fluid is periodic on every axis and driven
+// by an imposed mean pressure gradient (CouplerConfig::imposed_pressure_gradient); the bottom wall
+// is a DEM plane only (a distributor the fluid passes freely), two cells above the bottom of the
+// lattice so that the bed's kernel does not wrap to the top. The gradient is adjusted after every
+// step so that the mean superficial velocity is the prescribed U (a flow-rate control): from the
+// momentum the grains received and the velocity error, |dp/dz| = F_grains / V_box + rho_f (U -
+// <U>) / (10 dt). In a periodic column all the resistance is the bed's, so the bed's pressure
+// drop is dp = |dp/dz| H_box (time-averaged over the last third of each level).
+// References: below u_mf, Ergun's equation over the bed's height at its packing fraction
+// (measured in the core of the settled bed); above u_mf, the bed's buoyant weight per area,
+// N (rho_s - rho_f) V g / A. u_mf is where Ergun's drop equals the weight.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "coupling/exchange/coupler.hpp"
+#include "dem/timestep.hpp"
+#include "verify/coupled/common.hpp"
+#include "verify/coupled/problems.hpp"
+
+namespace proppant::app::coupled_problems {
+
+namespace {
+
+using coupling::exchange::CouplerConfig;
+using coupling::exchange::FluidParticleCoupler;
+namespace drag = coupling::drag;
+constexpr double kPi = std::numbers::pi;
+constexpr const char* kProblem = "fluidization";
+
+// Ergun's pressure gradient of a bed at solid fraction a for superficial velocity U.
+double ergun_gradient(double a, double mu, double d, double U) {
+  const double e = 1 - a;
+  return 150 * a * a * mu * U / (e * e * e * d * d) + 1.75 * a * kRhoF * U * U / (e * e * e * d);
+}
+
+struct Level {
+  double u_over_umf = 0, U = 0, dp = 0, dp_ergun = 0, dp_weight = 0, U_measured = 0;
+  double bed_top = 0;  // highest grain centre above the wall, in d, at the end of the level
+};
+
+struct FluidizationResult {
+  double alpha_bed = 0, u_mf = 0, re_mf = 0, bed_height = 0, weight_per_area = 0;
+  std::size_t grains = 0;
+  int substeps = 0;
+  std::vector<Level> levels;
+};
+
+FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool quick) {
+  const double d = 0.65e-3, mu = 1e-3, ratio = 1.5, dx = ratio * d;
+  const double V = kPi * d * d * d / 6, drho = kRhoS - kRhoF;
+  const int nxy = quick ? 6 : 8, nz = quick ? 22 : 30;
+  const double Lxy = nxy * dx, A = Lxy * Lxy, Lz = nz * dx, z_wall = 2 * dx;
+  // The explicit fluid-side drag of a resting bed (docs/coupling.md 5.4): the LBM step keeps
+  // beta dt / (eps rho_f) at 0.3 for a bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6).
+  const double a_max = 0.64, e_max = 1 - a_max;
+  const double u_est = drho * kG * d * d * std::pow(0.4, 3) / (150 * 0.6 * mu);
+  const double beta = 150 * a_max * a_max * mu / (e_max * d * d) + 1.75 * a_max * kRhoF * 3 * u_est / d;
+  const double dt = 0.3 * e_max * kRhoF / beta;
+  dem::Material grain = dem::thesis_sand();
+  grain.name = "soft sand";
+  grain.youngs = 2.5e5;  // softer than the thesis sand (2.5e7): ~10 DEM steps per LBM step
+  const dem::MaterialTable table({grain}, dem::thesis_wall());
+  FluidizationResult r;
+  r.substeps = std::max(1, static_cast<int>(std::ceil(dt / dem::auto_timestep(table, d / 2, 0.05).dt)));
+  dem::WallSet walls;
+  walls.add_plane({0, 0, z_wall}, {0, 0, 1});
+  FluidChoice fl;
+  fl.mu = mu;
+  auto b = make_box({nxy, nxy, nz}, dx, dt, fl, r.substeps, {0, 0, -kG}, grain, std::move(walls));
+  // A loose jittered lattice above the wall, settled under gravity with the flow held at zero.
+  const double bed_d = quick ? 8 : 10;  // settled height aimed at, in d
+  const int per_row = static_cast<int>(std::floor(Lxy / (1.1 * d)));
+  const double s = Lxy / per_row;
+  const auto n = static_cast<std::size_t>(std::lround(0.6 * A * bed_d * d / V));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> J(-0.04 * d, 0.04 * d);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t layer = i / (per_row * per_row), k = i % (per_row * per_row);
+    b.dem->add_particle({(k % per_row + 0.5) * s + J(rng), (k / per_row + 0.5) * s + J(rng),
+                         z_wall + 0.6 * d + layer * 1.1 * d + J(rng)},
+                        {0, 0, 0}, d / 2);
+  }
+  r.grains = n;
+  r.weight_per_area = n * drho * V * kG / A;
+  CouplerConfig cc;
+  cc.drag = &drag::gidaspow;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  const double V_box = A * Lz;
+  double G = 0;  // |dp/dz|, Pa/m
+  const auto mean_U = [&] {
+    double U = 0;
+    for (std::size_t c = 0; c < b.fluid->num_fluid_cells(); ++c) U += b.fluid->cell_state(c).u[2];
+    return b.units.velocity_to_si(U / static_cast<double>(b.fluid->num_fluid_cells()));
+  };
+  const auto advance = [&](double U_target, int steps, double& G_avg, double& U_avg) {
+    G_avg = 0;
+    U_avg = 0;
+    int m = 0;
+    for (int t = 0; t < steps; ++t) {
+      cp.set_imposed_pressure_gradient({0, 0, -G});
+      cp.step();
+      const double Um = mean_U();
+      const double F = cp.last_exchange().to_particles[2] / dt;
+      G = F / V_box + kRhoF * (U_target - Um) / (10 * dt);
+      if (!std::isfinite(G)) { G_avg = NAN; return; }
+      if (3 * t >= 2 * steps) {
+        G_avg += G;
+        U_avg += Um;
+        ++m;
+      }
+    }
+    G_avg /= m;
+    U_avg /= m;
+  };
+  const auto bed_state = [&](double& top, double& alpha_core) {
+    const auto& pd = b.dem->particles();
+    top = 0;
+    for (std::size_t i = 0; i < pd.size(); ++i) top = std::max(top, pd.pos[i].z - z_wall);
+    // Core of the bed: centres between 2 d above the wall and 2 d below the top.
+    const double lo = 2 * d, hi = top - 2 * d;
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < pd.size(); ++i) c += pd.pos[i].z - z_wall >= lo && pd.pos[i].z - z_wall < hi;
+    alpha_core = hi > lo ? c * V / (A * (hi - lo)) : NAN;
+  };
+  double g0, u0;
+  const int settle_steps = quick ? 400 : 800;
+  advance(0, settle_steps, g0, u0);
+  double top = 0;
+  bed_state(top, r.alpha_bed);
+  r.bed_height = n * V / (A * r.alpha_bed);
+  // u_mf: Ergun's drop over the bed equals its buoyant weight per area.
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 200; ++it) {
+    const double u = 0.5 * (lo + hi);
+    (ergun_gradient(r.alpha_bed, mu, d, u) * r.bed_height > r.weight_per_area ? hi : lo) = u;
+  }
+  r.u_mf = 0.5 * (lo + hi);
+  r.re_mf = kRhoF * r.u_mf * d / mu;
+  const int level_steps = quick ? 500 : 1500;
+  for (double f : u_over_umf) {
+    Level L;
+    L.u_over_umf = f;
+    L.U = f * r.u_mf;
+    double Gm = 0;
+    advance(L.U, level_steps, Gm, L.U_measured);
+    L.dp = Gm * Lz;
+    L.dp_ergun = ergun_gradient(r.alpha_bed, mu, d, L.U) * r.bed_height;
+    L.dp_weight = r.weight_per_area;
+    double a_unused = 0;
+    bed_state(L.bed_top, a_unused);
+    L.bed_top /= d;
+    r.levels.push_back(L);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<VerifyRecord> fluidization(const VerifyOptions& o) {
+  std::vector<VerifyRecord> out;
+  const std::vector<double> levels =
+      o.quick ? std::vector<double>{0.5, 2.0} : std::vector<double>{0.25, 0.5, 0.75, 1.5, 2.0, 3.0};
+  FluidizationResult r;
+  const double wall = time_call([&] { r = fluidization_run(levels, o.quick); });
+  const std::string base = "gidaspow water d=0.65mm grains=" + std::to_string(r.grains) +
+                           fmt(" alpha_bed=%.3g", r.alpha_bed) + fmt(" H=%.3gd", r.bed_height / 0.65e-3) +
+                           fmt(" u_mf=%.3gmm/s", r.u_mf * 1e3) + fmt(" Re_mf=%.3g", r.re_mf);
+  bool first = true;
+  for (const auto& L : r.levels) {
+    const std::string set = base + fmt(" U/u_mf=%.3g", L.u_over_umf);
+    if (L.u_over_umf < 1)
+      out.push_back(rec(kProblem, set, "rel_err_dp_vs_ergun", std::abs(L.dp / L.dp_ergun - 1), 0.05, first ? wall : 0));
+    else
+      out.push_back(rec(kProblem, set, "rel_err_dp_vs_buoyant_weight", std::abs(L.dp / L.dp_weight - 1), 0.03,
+                        first ? wall : 0));
+    first = false;
+    out.push_back(info(kProblem, set, "dp_over_weight", L.dp / L.dp_weight));
+    out.push_back(info(kProblem, set, "ergun_over_weight", L.dp_ergun / L.dp_weight));
+    out.push_back(info(kProblem, set, "U_measured_over_U", L.U_measured / L.U));
+    out.push_back(info(kProblem, set, "bed_top_over_d", L.bed_top));
+    std::fprintf(stderr, "  %s: %s: dp/weight = %.4f, Ergun/weight = %.4f, <U>/U = %.4f, top = %.2f d\n", kProblem,
+                 set.c_str(), L.dp / L.dp_weight, L.dp_ergun / L.dp_weight, L.U_measured / L.U, L.bed_top);
+  }
+  std::fprintf(stderr, "  %s: %d DEM sub-steps per LBM step, %.1f s\n", kProblem, r.substeps, wall);
+  return out;
+}
+
+}  // namespace proppant::app::coupled_problems
