@@ -11,6 +11,7 @@
 #include "coupling/app/case_loader.hpp"
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/scheme.hpp"
+#include "coupling/exchange/self_response.hpp"
 #include "coupling/app/toml_reader.hpp"
 #include "coupling/driver/patches.hpp"
 #include "dem/size_distribution.hpp"
@@ -388,6 +389,9 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
     s.coupling.dem_substeps = int(c->integer("dem_substeps", 0, 0, 100000));
     s.coupling.relinearize_every = int(c->integer("relinearize_every", 0, 0, 100000));
+    std::vector<std::string> selfv;  // the table of self-velocity corrections (exchange/self_response.hpp)
+    for (const auto& m : coupling::exchange::self_velocity_models()) selfv.emplace_back(m.name);
+    s.coupling.self_velocity = c->choice("self_velocity", "none", selfv);
     s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
     c->finish();
   }

@@ -1,5 +1,6 @@
 // The coupled step (docs/coupling.md section 5).
 #include "coupling/exchange/coupler.hpp"
+#include "coupling/exchange/self_response.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -200,6 +201,10 @@ void FluidParticleCoupler<Real>::linearize_drag() {
                                     interp_[4], interp_[5], interp_[6], interp_[7]};
     sep_.interpolate(f, o);
   }
+  if (cfg_.self_velocity == SelfVelocity::LatticeResponse) {
+    kappa_at_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) kappa_at_[i] = kappa_of(half_width_[i]);
+  }
 #pragma omp parallel for schedule(static) if (n > 2048)
   for (std::size_t i = 0; i < n; ++i) {
     ParticleFluid& pf = at_particle_[i];
@@ -236,13 +241,20 @@ void FluidParticleCoupler<Real>::linearize_drag() {
     in.mu = pf.mu;
     in.rho_f = rho_f;
     pf.drag_coefficient = cg3 * cfg_.drag(in);
-    if (cfg_.self_velocity_correction) {
-      // Steady Stokes velocity at the centre of a Gaussian force blob, seen through the same
-      // blob: u = F / (mu sigma_e) * (2/3) / (2 pi^2) * sqrt(pi/2), sigma_e = sqrt(2) sigma_b
-      // (deposit and interpolation), sigma_b = h dx sqrt(1/3 - 2/pi^2) the bell's standard
-      // deviation. Capped at k c = 1/2.
-      const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (kPi * kPi));
-      const double k = (2.0 / 3.0) / (2 * kPi * kPi) * std::sqrt(kPi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
+    if (cfg_.self_velocity != SelfVelocity::None) {
+      double k = 0;
+      if (cfg_.self_velocity == SelfVelocity::StokesGaussian) {
+        // Steady Stokes velocity at the centre of a Gaussian force blob, seen through the same
+        // blob: u = F / (mu sigma_e) * (2/3) / (2 pi^2) * sqrt(pi/2), sigma_e = sqrt(2) sigma_b
+        // (deposit and interpolation), sigma_b = h dx sqrt(1/3 - 2/pi^2) the bell's standard
+        // deviation (docs/coupling.md 5.5).
+        const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (kPi * kPi));
+        k = (2.0 / 3.0) / (2 * kPi * kPi) * std::sqrt(kPi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
+      } else {
+        // The lattice's measured response, u = kappa F / (mu dx) (docs/coupling.md 5.6).
+        k = kappa_at_[i] / (pf.mu * fc_.dx);
+      }
+      // Capped at k c = 1/2.
       for (int it = 0; it < 3; ++it) {
         const double kc = std::min(k * pf.drag_coefficient, 0.5);
         in.slip = std::sqrt(sx * sx + sy * sy + sz * sz) / (1 - kc);
@@ -268,6 +280,23 @@ void FluidParticleCoupler<Real>::linearize_drag() {
       fext[i] = fp + fb;
     }
   }
+}
+
+template <class Real>
+double FluidParticleCoupler<Real>::kappa_of(double h) {
+  for (const auto& [hw, k] : kappa_)
+    if (std::abs(hw - h) <= 1e-9 * h) return k;
+  SelfResponseQuery q;
+  q.half_width = h;
+  q.scheme = cfg_.scheme;
+  q.collision = fluid_.config().collision;
+  q.trt_magic = fluid_.config().trt_magic;
+  // A periodic cube keeps its images: the calibration is done in a cube of the same side.
+  if (fc_.periodic[0] && fc_.periodic[1] && fc_.periodic[2] && fc_.n[0] == fc_.n[1] && fc_.n[1] == fc_.n[2])
+    q.period = fc_.n[0];
+  const double k = lattice_self_response(q).kappa;
+  kappa_.emplace_back(h, k);
+  return k;
 }
 
 template <class Real>

@@ -46,6 +46,7 @@
 namespace proppant::coupling::exchange {
 
 enum class CouplingMode { OneWay, TwoWay };
+enum class SelfVelocity { None, StokesGaussian, LatticeResponse };  // table: exchange/self_response.hpp
 
 struct CouplerConfig {
   drag::DragLaw drag = &drag::gidaspow;
@@ -75,12 +76,14 @@ struct CouplerConfig {
   // bottom (settling verification). The fluid then gets zero net momentum from the particles;
   // ExchangeTotals::to_fluid reports the reaction before the subtraction.
   bool remove_mean_reaction = false;
-  // Self-induced velocity correction (docs/coupling.md 5.5): the fluid velocity interpolated at
-  // a particle contains the disturbance of the particle's own reaction force; with the steady
-  // Stokes response of the kernel-regularized force, u_interp = u_undisturbed + k F_fluid,
-  // k = C / (mu sigma), the drag c (u_undisturbed - v) equals c / (1 - k c) (u_interp - v).
-  // Off by default: in the settling verification it over-corrects (docs/verification_coupled.md).
-  bool self_velocity_correction = false;
+  // Self-induced velocity correction (docs/coupling.md 5.5, 5.6): the fluid velocity interpolated
+  // at a particle contains the disturbance of the particle's own reaction force,
+  // u_interp = u_undisturbed + k F_fluid, and the drag c (u_undisturbed - v) equals
+  // c / (1 - k c) (u_interp - v). k from the steady Stokes response of a Gaussian blob in
+  // unbounded fluid (StokesGaussian: over-corrects in the settling verification), or measured
+  // on the run's own lattice and scheme once per half-width (LatticeResponse,
+  // exchange/self_response.hpp). Off by default (docs/verification_coupled.md).
+  SelfVelocity self_velocity = SelfVelocity::None;
 };
 
 // Momentum exchanged during one step() (SI, N s), volumes, and particles the kernel missed.
@@ -204,6 +207,9 @@ class FluidParticleCoupler {
   std::vector<double> drag_sum_;                       // per cell: sum_p c_p w_p(c), kg/s
   ExchangeTotals last_, total_;
   CouplerTimes times_;
+  std::vector<std::pair<double, double>> kappa_;       // LatticeResponse: (half-width, kappa), measured once each
+  std::vector<double> kappa_at_;                       // per particle, this linearization
+  double kappa_of(double half_width);
 };
 
 }  // namespace proppant::coupling::exchange

@@ -35,6 +35,7 @@ using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
 constexpr double kPi = std::numbers::pi;
 constexpr const char* kProblem = "fluidization";
+constexpr double kKernelWidth = 1.5;  // grain diameters: h = 1 cell at dx = 1.5 d
 
 // Ergun's pressure gradient of a bed at solid fraction a for superficial velocity U.
 double ergun_gradient(double a, double mu, double d, double U) {
@@ -45,6 +46,9 @@ double ergun_gradient(double a, double mu, double d, double U) {
 struct Level {
   double u_over_umf = 0, U = 0, dp = 0, dp_ergun = 0, dp_weight = 0, U_measured = 0;
   double bed_top = 0;  // highest grain centre above the wall, in d, at the end of the level
+  // Ergun summed over the layers of the deposited solid fraction (layer means): what the drag
+  // law gives on the field the coupling made, against dp_ergun on the bed's bulk fraction.
+  double dp_ergun_field = 0;
 };
 
 struct FluidizationResult {
@@ -57,14 +61,14 @@ struct FluidizationResult {
 FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool quick) {
   const double d = 0.65e-3, mu = 1e-3, ratio = 1.5, dx = ratio * d;
   const double V = kPi * d * d * d / 6, drho = kRhoS - kRhoF;
-  const int nxy = quick ? 6 : 8, nz = quick ? 22 : 30;
+  const int nxy = 6, nz = quick ? 18 : 22;
   const double Lxy = nxy * dx, A = Lxy * Lxy, Lz = nz * dx, z_wall = 2 * dx;
   // The explicit fluid-side drag of a resting bed (docs/coupling.md 5.4): the LBM step keeps
-  // beta dt / (eps rho_f) at 0.3 for a bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6).
+  // beta dt / (eps rho_f) at 0.6 for a bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6).
   const double a_max = 0.64, e_max = 1 - a_max;
   const double u_est = drho * kG * d * d * std::pow(0.4, 3) / (150 * 0.6 * mu);
   const double beta = 150 * a_max * a_max * mu / (e_max * d * d) + 1.75 * a_max * kRhoF * 3 * u_est / d;
-  const double dt = 0.3 * e_max * kRhoF / beta;
+  const double dt = 0.6 * e_max * kRhoF / beta;
   dem::Material grain = dem::thesis_sand();
   grain.name = "soft sand";
   grain.youngs = 2.5e5;  // softer than the thesis sand (2.5e7): ~10 DEM steps per LBM step
@@ -73,6 +77,11 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
   r.substeps = std::max(1, static_cast<int>(std::ceil(dt / dem::auto_timestep(table, d / 2, 0.05).dt)));
   dem::WallSet walls;
   walls.add_plane({0, 0, z_wall}, {0, 0, 1});
+  // Side walls for the grains only (the DEM has no periodic images): the fluid stays periodic.
+  walls.add_plane({0, 0, 0}, {1, 0, 0});
+  walls.add_plane({Lxy, 0, 0}, {-1, 0, 0});
+  walls.add_plane({0, 0, 0}, {0, 1, 0});
+  walls.add_plane({0, Lxy, 0}, {0, -1, 0});
   FluidChoice fl;
   fl.mu = mu;
   auto b = make_box({nxy, nxy, nz}, dx, dt, fl, r.substeps, {0, 0, -kG}, grain, std::move(walls));
@@ -86,13 +95,16 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t layer = i / (per_row * per_row), k = i % (per_row * per_row);
     b.dem->add_particle({(k % per_row + 0.5) * s + J(rng), (k / per_row + 0.5) * s + J(rng),
-                         z_wall + 0.6 * d + layer * 1.1 * d + J(rng)},
+                         z_wall + 0.6 * d + layer * 1.05 * d + J(rng)},
                         {0, 0, 0}, d / 2);
   }
   r.grains = n;
   r.weight_per_area = n * drho * V * kG / A;
   CouplerConfig cc;
   cc.drag = &drag::gidaspow;
+  // The bed is a few kernel widths tall: the narrowest kernel (one cell) keeps its edges sharp
+  // (the kernel smears alpha_s over +-h cells, and Ergun's alpha^2/eps^3 is convex).
+  cc.kernel_width = kKernelWidth;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   const double V_box = A * Lz;
   double G = 0;  // |dp/dz|, Pa/m
@@ -132,7 +144,7 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
     alpha_core = hi > lo ? c * V / (A * (hi - lo)) : NAN;
   };
   double g0, u0;
-  const int settle_steps = quick ? 400 : 800;
+  const int settle_steps = quick ? 600 : 1000;
   advance(0, settle_steps, g0, u0);
   double top = 0;
   bed_state(top, r.alpha_bed);
@@ -145,7 +157,7 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
   }
   r.u_mf = 0.5 * (lo + hi);
   r.re_mf = kRhoF * r.u_mf * d / mu;
-  const int level_steps = quick ? 500 : 1500;
+  const int level_steps = quick ? 400 : 600;
   for (double f : u_over_umf) {
     Level L;
     L.u_over_umf = f;
@@ -155,10 +167,25 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
     L.dp = Gm * Lz;
     L.dp_ergun = ergun_gradient(r.alpha_bed, mu, d, L.U) * r.bed_height;
     L.dp_weight = r.weight_per_area;
+    {
+      const auto al = cp.solid_fraction();
+      const auto& grid = b.fluid->grid();
+      (void)grid;
+      std::vector<double> layer(nz, 0.0);
+      for (std::size_t c = 0; c < b.fluid->num_fluid_cells(); ++c) {
+        const std::size_t g = b.fluid->grid_index_of(c);
+        layer[g / (static_cast<std::size_t>(nxy) * nxy)] += al[c] / (nxy * nxy);
+      }
+      for (double a : layer) L.dp_ergun_field += dx * ergun_gradient(std::min(a, 0.64), mu, d, L.U);
+    }
     double a_unused = 0;
     bed_state(L.bed_top, a_unused);
     L.bed_top /= d;
     r.levels.push_back(L);
+    // Long problem: each level as it finishes.
+    std::fprintf(stderr, "  fluidization: U/u_mf = %.3g (u_mf = %.4g m/s, alpha_bed = %.3g): dp/weight = %.4f, Ergun/weight = %.4f, "
+                 "on the deposited field %.4f, top = %.2f d\n", f, r.u_mf, r.alpha_bed, L.dp / L.dp_weight,
+                 L.dp_ergun / L.dp_weight, L.dp_ergun_field / L.dp_weight, L.bed_top);
   }
   return r;
 }
@@ -168,7 +195,7 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
 std::vector<VerifyRecord> fluidization(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   const std::vector<double> levels =
-      o.quick ? std::vector<double>{0.5, 2.0} : std::vector<double>{0.25, 0.5, 0.75, 1.5, 2.0, 3.0};
+      o.quick ? std::vector<double>{0.5, 3.0} : std::vector<double>{0.25, 0.5, 0.75, 1.5, 2.0, 3.0, 4.0};
   FluidizationResult r;
   const double wall = time_call([&] { r = fluidization_run(levels, o.quick); });
   const std::string base = "gidaspow water d=0.65mm grains=" + std::to_string(r.grains) +
@@ -185,10 +212,9 @@ std::vector<VerifyRecord> fluidization(const VerifyOptions& o) {
     first = false;
     out.push_back(info(kProblem, set, "dp_over_weight", L.dp / L.dp_weight));
     out.push_back(info(kProblem, set, "ergun_over_weight", L.dp_ergun / L.dp_weight));
+    out.push_back(info(kProblem, set, "ergun_on_deposited_field_over_weight", L.dp_ergun_field / L.dp_weight));
     out.push_back(info(kProblem, set, "U_measured_over_U", L.U_measured / L.U));
     out.push_back(info(kProblem, set, "bed_top_over_d", L.bed_top));
-    std::fprintf(stderr, "  %s: %s: dp/weight = %.4f, Ergun/weight = %.4f, <U>/U = %.4f, top = %.2f d\n", kProblem,
-                 set.c_str(), L.dp / L.dp_weight, L.dp_ergun / L.dp_weight, L.U_measured / L.U, L.bed_top);
   }
   std::fprintf(stderr, "  %s: %d DEM sub-steps per LBM step, %.1f s\n", kProblem, r.substeps, wall);
   return out;

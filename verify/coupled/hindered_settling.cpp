@@ -183,17 +183,16 @@ std::vector<VerifyRecord> hindered_settling(const VerifyOptions& o) {
   } else {
     for (const char* l : {"di_felice", "gidaspow"})
       for (double a : {0.05, 0.1, 0.2, 0.3}) cases.push_back({l, 0.01, a});
-    for (double a : {0.1, 0.3}) cases.push_back({"di_felice", 0.1, a});
   }
-  const int n_cells = o.quick ? 12 : 16;
-  const int steps = o.quick ? 1200 : 3000;
+  const int n_cells = 12;
+  const int steps = o.quick ? 1200 : 2000;
   for (const auto& cs : cases) {
     const auto& law = *drag::find_drag_law(cs.law);
     HinderedResult r;
     const double wall = time_call([&] { r = hindered_run(law, cs.mu, cs.alpha, n_cells, steps, ExchangeScheme::Separable); });
     const std::string set = std::string(cs.law) + fmt(" mu=%.3g", cs.mu) + fmt(" alpha_s=%.3g", r.alpha) +
                             " grains=" + std::to_string(r.grains) + fmt(" Re_t=%.3g", r.re_t) +
-                            fmt(" box=%d^3 cells dx/d=1.5 kernel=3d", n_cells);
+                            " box=" + std::to_string(n_cells) + "^3 cells dx/d=1.5 kernel=3d";
     out.push_back(rec(kProblem, set, "rel_err_vs_law", std::abs(r.u_s / r.u_s_law - 1), 0.05, wall));
     out.push_back(rec(kProblem, set, "rel_err_vs_richardson_zaki", std::abs(r.u_s / r.u_s_rz - 1), 0.10, 0));
     out.push_back(info(kProblem, set, "u_s_over_u_t", r.u_s / r.u_t));

@@ -50,7 +50,7 @@ struct SettleResult {
 // no bottom). dx = ratio * d; the LBM step is chosen so that the law's terminal velocity
 // (estimated at eps = 1 and the Newtonian or mean viscosity) is 0.03 in lattice units.
 SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double d, double ratio,
-                    double kernel_width, bool quick, bool correction, ExchangeScheme scheme) {
+                    double kernel_width, bool quick, coupling::exchange::SelfVelocity correction, ExchangeScheme scheme) {
   const double dx = ratio * d;
   const double mu_est = fl.power_law ? 0.01 : fl.mu;
   const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
@@ -71,7 +71,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   cc.kernel_width = kernel_width;
   cc.scheme = scheme;
   cc.remove_mean_reaction = true;
-  cc.self_velocity_correction = correction;
+  cc.self_velocity = correction;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   SettleResult r;
   r.h_cells = h_cells;
@@ -102,36 +102,36 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
 std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   const char* P = "settling_sphere";
-  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; bool correction; ExchangeScheme scheme = ExchangeScheme::Pair; };
+  using coupling::exchange::SelfVelocity;
+  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; SelfVelocity sv; ExchangeScheme scheme = ExchangeScheme::Pair; };
+  constexpr auto kNone = SelfVelocity::None, kLattice = SelfVelocity::LatticeResponse;
+  constexpr auto kSep = ExchangeScheme::Separable;
   FluidChoice viscous;  viscous.mu = 0.1;
   FluidChoice water_ish; water_ish.mu = 0.01;
   FluidChoice thesis;   thesis.power_law = true;
   std::vector<Case> cases;
   if (o.quick) {
-    cases = {{"mu=0.01", water_ish, 1.5, 3.0, false}};
+    cases = {{"mu=0.01", water_ish, 1.5, 3.0, kLattice, kSep}};
   } else {
-    for (double ratio : {0.7, 1.5, 4.0}) cases.push_back({"mu=0.01", water_ish, ratio, 3.0, false});
-    for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, false});
-    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, true});
-    cases.push_back({"mu=0.1", viscous, 1.5, 3.0, false});
-    cases.push_back({"power_law", thesis, 1.5, 3.0, false});
-    // The separable scheme on the same settings (without the self-velocity correction, whose
-    // sigma is the pair kernel's).
-    const std::size_t pair_cases = cases.size();
-    for (std::size_t i = 0; i < pair_cases; ++i)
-      if (!cases[i].correction) {
-        Case c = cases[i];
-        c.scheme = ExchangeScheme::Separable;
-        cases.push_back(c);
-      }
+    // The lattice-response correction (docs/coupling.md 5.6) on every setting with the default
+    // scheme; the base setting also without it, with the pair scheme, and with the Gaussian
+    // Stokes correction (docs/verification_coupled.md has the uncorrected table of both schemes).
+    cases.push_back({"mu=0.1", viscous, 1.5, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kLattice, ExchangeScheme::Pair});
+    for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, kLattice, kSep});
+    cases.push_back({"power_law", thesis, 1.5, 3.0, kLattice, kSep});
+    for (double ratio : {4.0, 0.7}) cases.push_back({"mu=0.01", water_ish, ratio, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kNone, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, SelfVelocity::StokesGaussian, ExchangeScheme::Pair});
   }
   const auto& law = *drag::find_drag_law("gidaspow");
   for (const auto& cs : cases) {
     SettleResult r;
-    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.correction, cs.scheme); });
+    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.sv, cs.scheme); });
     const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + cs.fluid + " d=0.65mm" + fmt(" dx/d=%.2g", cs.ratio) +
                             fmt(" kernel=%.2gd", cs.kw) + fmt(" (h=%.2g cells)", r.h_cells) +
-                            fmt(" Re=%.3g", r.re) + (cs.correction ? " self-velocity correction" : "") +
+                            fmt(" Re=%.3g", r.re) + (cs.sv == SelfVelocity::StokesGaussian ? " self_velocity=stokes_gaussian" : cs.sv == SelfVelocity::LatticeResponse ? " self_velocity=lattice_response" : "") +
                             (r.steady ? "" : " NOT STEADY");
     out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
     out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));

@@ -1,0 +1,50 @@
+// The lattice self-response of the exchange kernel (coupling/exchange/self_response.hpp,
+// docs/coupling.md 5.6).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "coupling/exchange/self_response.hpp"
+
+using namespace proppant::coupling::exchange;
+
+TEST_CASE("self response: kappa does not depend on the calibration's viscosity (steady TRT at fixed Lambda)") {
+  SelfResponseQuery q;
+  q.half_width = 2;
+  q.period = 16;
+  const auto a = lattice_self_response(q);
+  q.tau = 0.7;
+  const auto b = lattice_self_response(q);
+  MESSAGE("kappa(tau=1) = " << a.kappa << " (" << a.steps << " steps), kappa(tau=0.7) = " << b.kappa << " (" << b.steps << ")");
+  CHECK(a.kappa > 0);
+  CHECK(std::abs(b.kappa / a.kappa - 1) < 1e-3);
+}
+
+TEST_CASE("self response: the periodic images' share follows Hasimoto's 1/L between two boxes") {
+  // Measured in boxes of 16 and 24 cells and brought to unbounded, kappa agrees: the 1/L
+  // correction is the whole box dependence at these sizes.
+  SelfResponseQuery q;
+  q.half_width = 2;
+  q.period = 16;
+  const auto a = lattice_self_response(q);
+  q.period = 24;
+  const auto b = lattice_self_response(q);
+  const double ua = a.kappa_box + 2.837 / (6 * M_PI * 16), ub = b.kappa_box + 2.837 / (6 * M_PI * 24);
+  MESSAGE("kappa_box(16) = " << a.kappa_box << ", kappa_box(24) = " << b.kappa_box << ", unbounded " << ua << " / " << ub);
+  CHECK(b.kappa_box > a.kappa_box);
+  CHECK(std::abs(ub / ua - 1) < 0.02);
+}
+
+TEST_CASE("self response: wider kernels respond less, roughly as 1/h (the Stokes response of a blob of width h)") {
+  SelfResponseQuery q;
+  q.period = 0;
+  q.half_width = 2;
+  const double k2 = lattice_self_response(q).kappa;
+  q.half_width = 4;
+  const double k4 = lattice_self_response(q).kappa;
+  MESSAGE("kappa(h=2) = " << k2 << ", kappa(h=4) = " << k4);
+  CHECK(k4 < k2);
+  CHECK(k2 / k4 > 1.6);
+  CHECK(k2 / k4 < 2.4);
+}
