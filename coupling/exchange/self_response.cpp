@@ -55,7 +55,10 @@ SelfResponse lattice_self_response(const SelfResponseQuery& q) {
   cc.remove_mean_reaction = true;
   FluidParticleCoupler<double> cp(fluid, dem, Units(1, 1, 1), cc);
   double prev = 0, k = 0;
-  for (int s = 1; s <= 20000; ++s) {
+  // The slowest mode of the cube decays in n^2 / (4 pi^2 nu) steps: 3 n^2 steps are 20 of
+  // those (the steady state to ~1e-9); the grain drifts by 3e-5 n^2 cells meanwhile.
+  const int max_steps = 3 * n * n;
+  for (int s = 1; s <= max_steps; ++s) {
     cp.step();
     r.steps = s;
     if (s % 100 != 0) continue;

@@ -1,7 +1,12 @@
-// The quick sizes of the coupled verification problems (verify/coupled/problems.cpp) that
-// meet their targets must pass. settling_sphere does not meet its 2 % target
-// (docs/verification_coupled.md) and is not asserted here.
+// The quick sizes of the coupled verification problems (verify/coupled/) that meet their
+// targets must pass. settling_sphere does not meet its 2 % target (docs/verification_coupled.md)
+// and is not asserted here; hindered_settling and fluidization, which do not meet theirs either,
+// are held to their measured state (below).
 #include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
 
 #include "tests/verify_quick.hpp"
 
@@ -18,3 +23,46 @@ void run_quick(const std::string& name) {
 TEST_CASE("verify quick: exchange_conservation") { run_quick("exchange_conservation"); }
 TEST_CASE("verify quick: packed_bed_ergun") { run_quick("packed_bed_ergun"); }
 TEST_CASE("verify quick: drag_relinearization") { run_quick("drag_relinearization"); }
+
+namespace {
+// The quick records of one problem, by metric.
+std::vector<VerifyRecord> quick_records(const std::string& name) {
+  std::vector<VerifyProblem> all;
+  add_coupled_verify_problems(all);
+  for (const auto& p : all)
+    if (p.name == name) return p.run(VerifyOptions{true, 1});
+  return {};
+}
+double metric(const std::vector<VerifyRecord>& recs, const std::string& m, const std::string& in_setting = "") {
+  for (const auto& r : recs)
+    if (r.metric == m && r.setting.find(in_setting) != std::string::npos) return r.value;
+  return NAN;
+}
+}  // namespace
+
+// hindered_settling and fluidization do not meet their targets (docs/verification_coupled.md);
+// these guard the measured state so that a change that makes them worse fails. The bounds are
+// the documented figures with a margin, not the targets.
+TEST_CASE("verify quick: hindered_settling within 8 % of the drag law's own settling velocity (measured 5.6 %, target 5 %)") {
+  const auto recs = quick_records("hindered_settling");
+  const double e_law = metric(recs, "rel_err_vs_law");
+  const double hindered = metric(recs, "info:u_s_over_u_t");
+  INFO("rel_err_vs_law = " << e_law << ", u_s/u_t = " << hindered);
+  CHECK(e_law < 0.08);
+  // Hindering is there: the suspension at alpha_s = 0.1 settles well below a single grain.
+  CHECK(hindered < 0.8);
+  CHECK(hindered > 0.5);
+}
+
+TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the bed's buoyant weight (measured 6.3 %, target 3 %)") {
+  const auto recs = quick_records("fluidization");
+  const double above = metric(recs, "info:dp_over_weight", "U/u_mf=3");
+  const double below = metric(recs, "info:dp_over_weight", "U/u_mf=0.5");
+  const double ergun_field = metric(recs, "info:ergun_on_deposited_field_over_weight", "U/u_mf=0.5");
+  INFO("dp/weight at 3 u_mf = " << above << ", at 0.5 u_mf = " << below << " (Ergun on the deposited field " << ergun_field << ")");
+  CHECK(std::abs(above - 1) < 0.10);
+  // Below u_mf the bed rests: its drop is below the weight and within 25 % of Ergun on the field
+  // the coupling deposited (measured 16 %).
+  CHECK(below < 0.6);
+  CHECK(std::abs(below / ergun_field - 1) < 0.25);
+}

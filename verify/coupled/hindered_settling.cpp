@@ -110,7 +110,7 @@ struct HinderedResult {
 };
 
 HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alpha_target, int n_cells, int steps,
-                            ExchangeScheme scheme) {
+                            ExchangeScheme scheme, coupling::exchange::SelfVelocity sv) {
   const double d = 0.65e-3, ratio = 1.5, dx = ratio * d, L = n_cells * dx;
   const double V = kPi * d * d * d / 6, drho = kRhoS - kRhoF;
   HinderedResult r;
@@ -138,6 +138,7 @@ HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alph
   CouplerConfig cc;
   cc.drag = law.fn;
   cc.scheme = scheme;
+  cc.self_velocity = sv;
   cc.imposed_pressure_gradient = {0, 0, -r.alpha * drho * kG};
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   // The law's own prediction: slip w with c(w, eps) w = eps (rho_s - rho_f) V g.
@@ -176,23 +177,27 @@ HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alph
 
 std::vector<VerifyRecord> hindered_settling(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
-  struct Case { const char* law; double mu, alpha; };
+  using coupling::exchange::SelfVelocity;
+  struct Case { const char* law; double mu, alpha; SelfVelocity sv = SelfVelocity::None; };
   std::vector<Case> cases;
   if (o.quick) {
     cases = {{"di_felice", 0.01, 0.1}};
   } else {
     for (const char* l : {"di_felice", "gidaspow"})
       for (double a : {0.05, 0.1, 0.2, 0.3}) cases.push_back({l, 0.01, a});
+    // With the lattice-response self-velocity correction (docs/coupling.md 5.6).
+    for (double a : {0.1, 0.3}) cases.push_back({"di_felice", 0.01, a, SelfVelocity::LatticeResponse});
   }
   const int n_cells = 12;
   const int steps = o.quick ? 1200 : 2000;
   for (const auto& cs : cases) {
     const auto& law = *drag::find_drag_law(cs.law);
     HinderedResult r;
-    const double wall = time_call([&] { r = hindered_run(law, cs.mu, cs.alpha, n_cells, steps, ExchangeScheme::Separable); });
+    const double wall = time_call([&] { r = hindered_run(law, cs.mu, cs.alpha, n_cells, steps, ExchangeScheme::Separable, cs.sv); });
     const std::string set = std::string(cs.law) + fmt(" mu=%.3g", cs.mu) + fmt(" alpha_s=%.3g", r.alpha) +
                             " grains=" + std::to_string(r.grains) + fmt(" Re_t=%.3g", r.re_t) +
-                            " box=" + std::to_string(n_cells) + "^3 cells dx/d=1.5 kernel=3d";
+                            " box=" + std::to_string(n_cells) + "^3 cells dx/d=1.5 kernel=3d" +
+                            (cs.sv == SelfVelocity::LatticeResponse ? " self_velocity=lattice_response" : "");
     out.push_back(rec(kProblem, set, "rel_err_vs_law", std::abs(r.u_s / r.u_s_law - 1), 0.05, wall));
     out.push_back(rec(kProblem, set, "rel_err_vs_richardson_zaki", std::abs(r.u_s / r.u_s_rz - 1), 0.10, 0));
     out.push_back(info(kProblem, set, "u_s_over_u_t", r.u_s / r.u_t));
