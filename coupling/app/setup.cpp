@@ -9,6 +9,7 @@
 
 #include "coupling/dem_materials.hpp"
 #include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/self_response.hpp"
 #include "dem/insertion.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
@@ -46,6 +47,10 @@ std::string selectable_models_text() {
   for (const auto& l : coupling::drag::drag_laws())
     t += "  " + std::string(l.name) + std::string(l.name.size() < 22 ? 22 - l.name.size() : 1, ' ') +
          std::string(l.summary) + "\n";
+  t += "Self-velocity corrections (coupling.self_velocity):\n";
+  for (const auto& m : coupling::exchange::self_velocity_models())
+    t += "  " + std::string(m.name) + std::string(m.name.size() < 22 ? 22 - m.name.size() : 1, ' ') +
+         std::string(m.summary) + "\n";
   return t;
 }
 

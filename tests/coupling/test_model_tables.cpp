@@ -7,6 +7,7 @@
 
 #include "coupling/app/setup.hpp"
 #include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/self_response.hpp"
 #include "lbm/collision_table.hpp"
 #include "run_cli.hpp"
 
@@ -19,6 +20,7 @@ TEST_CASE("model tables: --help lists every collision operator and drag law with
     CHECK(t.find(std::string(r.summary)) != std::string::npos);
   }
   for (const auto& l : coupling::drag::drag_laws()) CHECK(t.find(std::string(l.summary)) != std::string::npos);
+  for (const auto& m : coupling::exchange::self_velocity_models()) CHECK(t.find(std::string(m.summary)) != std::string::npos);
   const auto help = run_cli("check --help");
   CHECK(help.code == 0);
   CHECK(help.out.find("recursive_regularized") != std::string::npos);
