@@ -31,10 +31,11 @@ struct SelfResponse {
 };
 
 // Measures kappa in a periodic cube (the run's own period when given and <= 64 cells, else
-// max(16, 8h) cells) with the mean force removed, at tau = 1, from a force of 1e-8 lattice units
-// on a point at (0.3, 0.2, 0.1) cells from a cell centre; to steady state (relative change
-// < 1e-5 per 100 steps, at most 3 n^2 steps: kappa to about 1 %). The periodic images' share, -2.837 / (6 pi L) of kappa for a cube of
-// side L (Hasimoto 1959), is added back for an unbounded run or exchanged for the run's period.
+// max(16, 8h) cells) with the mean force removed, at q.tau, from a force of about 1e-8 lattice
+// units on a point at (0.3, 0.2, 0.1) cells from a cell centre, to steady state (relative
+// change < 1e-5 per 100 steps, at most 3 n^2 steps: kappa to about 1 %). The periodic images'
+// share, -2.837 / (6 pi L) of kappa for a cube of side L (Hasimoto 1959), is added back for an
+// unbounded run or exchanged for the run's period.
 SelfResponse lattice_self_response(const SelfResponseQuery& q);
 
 // The selectable self-velocity corrections (CouplerConfig::self_velocity; case key
