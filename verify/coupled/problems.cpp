@@ -17,6 +17,8 @@
 #include <random>
 #include <string>
 
+#include "verify/coupled/common.hpp"
+#include "verify/coupled/problems.hpp"
 #include "verify/report.hpp"
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/coupler.hpp"
@@ -34,79 +36,9 @@ using coupling::exchange::ExchangeScheme;
 using coupling::exchange::exchange_scheme_name;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
+using namespace coupled_problems;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kRhoS = 2660, kRhoF = 1000, kG = 9.81;
-
-std::string fmt(const char* f, double v) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
-VerifyRecord rec(std::string problem, std::string setting, std::string metric, double value,
-                 double tol, double wall) {
-  return {std::move(problem), std::move(setting), std::move(metric), value, tol,
-          std::isfinite(value) && value <= tol, wall};
-}
-
-VerifyRecord info(std::string problem, std::string setting, std::string metric, double value) {
-  VerifyRecord r{std::move(problem), std::move(setting), "info:" + metric, value, NAN, true, 0};
-  return r;
-}
-
-// A periodic box of n^3 cells, fluid at rest, DEM without walls.
-struct PeriodicBox {
-  Units units{1, 1, 1};
-  std::unique_ptr<lbm::Solver<double>> fluid;
-  std::unique_ptr<dem::DemSystem> dem;
-};
-
-struct FluidChoice {
-  bool power_law = false;
-  double mu = 0.01;                   // Newtonian viscosity, Pa s
-  double k = 0.0122, n = 0.727;       // power law (the thesis fluid)
-  double mu_min = 1e-3, mu_max = 0.6;
-};
-
-PeriodicBox make_box(int n, double dx, double dt, const FluidChoice& fl, int substeps, dem::Vec3 g) {
-  PeriodicBox b;
-  b.units = Units(dx, dt, kRhoF);
-  lbm::LabelGrid grid({n, n, n}, dx, lbm::kFluid);
-  grid.periodic = {true, true, true};
-  lbm::SolverConfig sc;
-  sc.collision = lbm::Collision::TRT;
-  sc.epsilon_field = true;
-  sc.force_field = true;
-  if (fl.power_law) {
-    sc.power_law = true;
-    sc.power_law_params = {b.units.consistency_to_lattice(fl.k, fl.n), fl.n,
-                           b.units.dynamic_viscosity_to_lattice(fl.mu_min),
-                           b.units.dynamic_viscosity_to_lattice(fl.mu_max)};
-  } else {
-    sc.tau = b.units.tau_of_viscosity(fl.mu);
-  }
-  b.fluid = std::make_unique<lbm::Solver<double>>(grid, sc);
-  dem::DemConfig dc;
-  dc.gravity = g;
-  dc.dt = dt / substeps;
-  dc.threads = 1;
-  b.dem = std::make_unique<dem::DemSystem>(dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall()),
-                                           dem::WallSet{}, dc);
-  return b;
-}
-
-// Terminal velocity of the drag law: (rho_s - rho_f) V g = c(w) w, by bisection on w.
-double law_terminal_velocity(drag::DragLaw law, double d, double eps, double mu) {
-  const double W = (kRhoS - kRhoF) * kPi * d * d * d / 6 * kG;
-  double lo = 0, hi = 10;
-  for (int it = 0; it < 200; ++it) {
-    const double w = 0.5 * (lo + hi);
-    drag::DragInput in{d, w, eps, mu, kRhoF};
-    (law(in) * w > W ? hi : lo) = w;
-  }
-  return 0.5 * (lo + hi);
-}
 
 struct SettleResult {
   double v = 0, v_law = 0, eps = 1, mu = 0, re = 0, h_cells = 0;
@@ -118,7 +50,7 @@ struct SettleResult {
 // no bottom). dx = ratio * d; the LBM step is chosen so that the law's terminal velocity
 // (estimated at eps = 1 and the Newtonian or mean viscosity) is 0.03 in lattice units.
 SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double d, double ratio,
-                    double kernel_width, bool quick, bool correction, ExchangeScheme scheme) {
+                    double kernel_width, bool quick, coupling::exchange::SelfVelocity correction, ExchangeScheme scheme) {
   const double dx = ratio * d;
   const double mu_est = fl.power_law ? 0.01 : fl.mu;
   const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
@@ -139,7 +71,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   cc.kernel_width = kernel_width;
   cc.scheme = scheme;
   cc.remove_mean_reaction = true;
-  cc.self_velocity_correction = correction;
+  cc.self_velocity = correction;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   SettleResult r;
   r.h_cells = h_cells;
@@ -170,36 +102,36 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
 std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
   const char* P = "settling_sphere";
-  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; bool correction; ExchangeScheme scheme = ExchangeScheme::Pair; };
+  using coupling::exchange::SelfVelocity;
+  struct Case { const char* fluid; FluidChoice fl; double ratio, kw; SelfVelocity sv; ExchangeScheme scheme = ExchangeScheme::Pair; };
+  constexpr auto kNone = SelfVelocity::None, kLattice = SelfVelocity::LatticeResponse;
+  constexpr auto kSep = ExchangeScheme::Separable;
   FluidChoice viscous;  viscous.mu = 0.1;
   FluidChoice water_ish; water_ish.mu = 0.01;
   FluidChoice thesis;   thesis.power_law = true;
   std::vector<Case> cases;
   if (o.quick) {
-    cases = {{"mu=0.01", water_ish, 1.5, 3.0, false}};
+    cases = {{"mu=0.01", water_ish, 1.5, 3.0, kLattice, kSep}};
   } else {
-    for (double ratio : {0.7, 1.5, 4.0}) cases.push_back({"mu=0.01", water_ish, ratio, 3.0, false});
-    for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, false});
-    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, true});
-    cases.push_back({"mu=0.1", viscous, 1.5, 3.0, false});
-    cases.push_back({"power_law", thesis, 1.5, 3.0, false});
-    // The separable scheme on the same settings (without the self-velocity correction, whose
-    // sigma is the pair kernel's).
-    const std::size_t pair_cases = cases.size();
-    for (std::size_t i = 0; i < pair_cases; ++i)
-      if (!cases[i].correction) {
-        Case c = cases[i];
-        c.scheme = ExchangeScheme::Separable;
-        cases.push_back(c);
-      }
+    // The lattice-response correction (docs/coupling.md 5.6) on every setting with the default
+    // scheme; the base setting also without it, with the pair scheme, and with the Gaussian
+    // Stokes correction (docs/verification_coupled.md has the uncorrected table of both schemes).
+    cases.push_back({"mu=0.1", viscous, 1.5, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kLattice, ExchangeScheme::Pair});
+    for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, kLattice, kSep});
+    cases.push_back({"power_law", thesis, 1.5, 3.0, kLattice, kSep});
+    for (double ratio : {4.0, 0.7}) cases.push_back({"mu=0.01", water_ish, ratio, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kNone, kSep});
+    cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, SelfVelocity::StokesGaussian, ExchangeScheme::Pair});
   }
   const auto& law = *drag::find_drag_law("gidaspow");
   for (const auto& cs : cases) {
     SettleResult r;
-    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.correction, cs.scheme); });
+    const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.sv, cs.scheme); });
     const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + cs.fluid + " d=0.65mm" + fmt(" dx/d=%.2g", cs.ratio) +
                             fmt(" kernel=%.2gd", cs.kw) + fmt(" (h=%.2g cells)", r.h_cells) +
-                            fmt(" Re=%.3g", r.re) + (cs.correction ? " self-velocity correction" : "") +
+                            fmt(" Re=%.3g", r.re) + (cs.sv == SelfVelocity::StokesGaussian ? " self_velocity=stokes_gaussian" : cs.sv == SelfVelocity::LatticeResponse ? " self_velocity=lattice_response" : "") +
                             (r.steady ? "" : " NOT STEADY");
     out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
     out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
@@ -424,6 +356,12 @@ void add_coupled_verify_problems(std::vector<VerifyProblem>& out) {
   out.push_back({"packed_bed_ergun", "coupled: flow through a frozen bed vs Ergun's pressure drop (5 %)", packed_bed_ergun});
   out.push_back({"exchange_conservation", "coupled: fluid momentum gain = -particle momentum gain, deposited volume",
                  exchange_conservation});
+  out.push_back({"hindered_settling",
+                 "coupled: periodic suspension, alpha_s 0.05-0.3, settling velocity vs the drag law's own and Richardson-Zaki",
+                 coupled_problems::hindered_settling});
+  out.push_back({"fluidization",
+                 "coupled: bed on a wall with upward flow: pressure drop vs Ergun below u_mf, vs the buoyant weight above",
+                 coupled_problems::fluidization});
   out.push_back({"drag_relinearization", "coupled: drag re-linearized once per LBM step vs every DEM step (settling from rest)",
                  drag_relinearization});
 }
