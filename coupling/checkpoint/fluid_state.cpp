@@ -58,7 +58,8 @@ std::string case_fingerprint(const Scene& s, const Units& u) {
       << opt(s.dem.max_impact_speed) << " skin " << g(s.dem.skin) << "\n";
     f << "coupling = " << s.coupling.mode << " " << s.coupling.drag << " width " << g(s.coupling.kernel_width)
       << " substeps " << s.coupling.dem_substeps << " relinearize " << s.coupling.relinearize_every << " "
-      << s.coupling.slurry_viscosity << " exchange " << s.coupling.exchange << "\n";
+      << s.coupling.slurry_viscosity << " exchange " << s.coupling.exchange << " self_velocity "
+      << s.coupling.self_velocity << "\n";
     f << "run.seed = " << s.run.seed << "\n";
   }
   return f.str();
