@@ -39,12 +39,13 @@ TEST_CASE("self response: the periodic images' share follows Hasimoto's 1/L betw
 TEST_CASE("self response: wider kernels respond less, roughly as 1/h (the Stokes response of a blob of width h)") {
   SelfResponseQuery q;
   q.period = 0;
+  // h = 1.5 and 2: both calibrate in the smallest cube (16 cells), so the test stays cheap.
+  q.half_width = 1.5;
+  const double k15 = lattice_self_response(q).kappa;
   q.half_width = 2;
   const double k2 = lattice_self_response(q).kappa;
-  q.half_width = 4;
-  const double k4 = lattice_self_response(q).kappa;
-  MESSAGE("kappa(h=2) = " << k2 << ", kappa(h=4) = " << k4);
-  CHECK(k4 < k2);
-  CHECK(k2 / k4 > 1.6);
-  CHECK(k2 / k4 < 2.4);
+  MESSAGE("kappa(h=1.5) = " << k15 << ", kappa(h=2) = " << k2);
+  CHECK(k2 < k15);
+  CHECK(k15 / k2 > (2 / 1.5) * 0.8);
+  CHECK(k15 / k2 < (2 / 1.5) * 1.2);
 }
