@@ -7,6 +7,13 @@ target_link_libraries(proppant_app PUBLIC proppant_coupling proppant_verify prop
   CLI11::CLI11 tomlplusplus::tomlplusplus)
 target_compile_definitions(proppant_app PRIVATE PROPPANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(proppant main.cpp)
-target_link_libraries(proppant PRIVATE proppant_app)
+target_compile_options(proppant_app PRIVATE ${PROPPANT_CLI_OPT})
+# main.cpp (CLI11's parser, one of the slowest files) as an object library: it then compiles
+# while the libraries do, instead of after them with one core idle (an executable's own files
+# wait for every library it links).
+add_library(proppant_main OBJECT main.cpp)
+target_link_libraries(proppant_main PRIVATE proppant_app)
+target_compile_options(proppant_main PRIVATE ${PROPPANT_CLI_OPT})
+add_executable(proppant)
+target_link_libraries(proppant PRIVATE proppant_main proppant_app)
 set_target_properties(proppant PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
