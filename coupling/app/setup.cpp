@@ -12,17 +12,9 @@
 #include "dem/insertion.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
+#include "verify/report.hpp"  // format_value
 
 namespace proppant::app {
-
-namespace {
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-}  // namespace
 
 StabilityLimits stability_limits(const std::string& collision, double smagorinsky) {
   // The operator's row of the one collision table (lbm/collision_table.hpp); the loader has
@@ -37,9 +29,9 @@ std::string selectable_models_text() {
   std::string t = "Collision operators (lattice.collision):\n";
   for (const auto& r : lbm::kCollisionTable) {
     t += "  " + std::string(r.name) + std::string(r.name.size() < 22 ? 22 - r.name.size() : 1, ' ') +
-         std::string(r.summary) + "; refused below tau - 1/2 = " + fmt("%.2g", r.stability.tau_minus_half_min);
+         std::string(r.summary) + "; refused below tau - 1/2 = " + format_value("%.2g", r.stability.tau_minus_half_min);
     if (r.stability.tau_minus_half_min_closure != r.stability.tau_minus_half_min)
-      t += " (" + fmt("%.2g", r.stability.tau_minus_half_min_closure) + " with lattice.smagorinsky >= 0.1)";
+      t += " (" + format_value("%.2g", r.stability.tau_minus_half_min_closure) + " with lattice.smagorinsky >= 0.1)";
     t += "\n";
   }
   t += "Drag laws (coupling.drag):\n";
@@ -146,37 +138,37 @@ Setup make_setup(const Scene& s) {
   st.machine_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   const double need = st.lbm_bytes + st.dem_bytes;
   if (need > 0.8 * st.machine_bytes)
-    st.impossible.push_back("the run needs about " + fmt("%.3g", need / 1073741824.0) + " GiB (LBM " +
-                            fmt("%.3g", st.lbm_bytes / 1073741824.0) + " GiB, DEM " + fmt("%.3g", st.dem_bytes / 1073741824.0) +
-                            " GiB at 1 KiB per particle), this machine has " + fmt("%.3g", st.machine_bytes / 1073741824.0) +
+    st.impossible.push_back("the run needs about " + format_value("%.3g", need / 1073741824.0) + " GiB (LBM " +
+                            format_value("%.3g", st.lbm_bytes / 1073741824.0) + " GiB, DEM " + format_value("%.3g", st.dem_bytes / 1073741824.0) +
+                            " GiB at 1 KiB per particle), this machine has " + format_value("%.3g", st.machine_bytes / 1073741824.0) +
                             " GiB: use a larger voxel_size, fewer particles (rate, end_time) or coarse_graining");
   if (!(steps_d < 9e18))
-    st.impossible.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) +
-                            " LBM steps of " + fmt("%.3g", U.dt()) + " s, more than a 64-bit step counter holds");
+    st.impossible.push_back("end_time = " + format_value("%.4g", s.run.end_time) + " s is " + format_value("%.3g", steps_d) +
+                            " LBM steps of " + format_value("%.3g", U.dt()) + " s, more than a 64-bit step counter holds");
   else if (st.wall_estimate_s > 30 * 86400.0)  // a month of the fluid alone: more likely a unit slip than a plan
-    st.refusals.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) + " LBM steps, about " +
-                          fmt("%.3g", st.wall_estimate_s / 86400) + " days of wall time for the fluid alone at " +
-                          fmt("%.3g", st.lbm_updates_per_s / 1e6) + " MLUPS: shorten run.end_time");
+    st.refusals.push_back("end_time = " + format_value("%.4g", s.run.end_time) + " s is " + format_value("%.3g", steps_d) + " LBM steps, about " +
+                          format_value("%.3g", st.wall_estimate_s / 86400) + " days of wall time for the fluid alone at " +
+                          format_value("%.3g", st.lbm_updates_per_s / 1e6) + " MLUPS: shorten run.end_time");
   if (P.enabled && !P.sizes.empty() && st.max_diameter * P.coarse_graining >= st.aperture)
-    st.refusals.push_back("the largest particle (" + fmt("%.4g", st.max_diameter * P.coarse_graining * 1e3) +
+    st.refusals.push_back("the largest particle (" + format_value("%.4g", st.max_diameter * P.coarse_graining * 1e3) +
                           " mm" + (P.coarse_graining > 1 ? " as a coarse-grained parcel" : "") +
-                          ") does not fit the aperture e = " + fmt("%.4g", st.aperture * 1e3) +
+                          ") does not fit the aperture e = " + format_value("%.4g", st.aperture * 1e3) +
                           " mm: no particle can enter the fracture; use smaller particles or a wider fracture");
   const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky);
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
-    st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
-                          fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
+    st.refusals.push_back("tau_min - 1/2 = " + format_value("%.3g", st.tau_min - 0.5) + " is below " +
+                          format_value("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
                           " operator has been seen to survive (docs/stability.md); use lattice.collision = \"recursive_regularized\" "
                           "with lattice.smagorinsky = 0.1 (down to 6.8e-4, at a cost in accuracy), a smaller voxel_size, "
                           "a larger lattice.dt, or a larger fluid.mu_min, or --force to try");
   if (st.u_max_lattice > lim.u_lattice_max)
-    st.refusals.push_back("the largest lattice speed " + fmt("%.3g", st.u_max_lattice) + " (Mach " + fmt("%.3g", st.mach) +
-                          ") exceeds " + fmt("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");
+    st.refusals.push_back("the largest lattice speed " + format_value("%.3g", st.u_max_lattice) + " (Mach " + format_value("%.3g", st.mach) +
+                          ") exceeds " + format_value("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");
   if (P.enabled && s.coupling.dem_substeps > 0 && st.units.dt() / s.coupling.dem_substeps > st.dem_dt.dt * (1 + 1e-9))
     st.refusals.push_back("coupling.dem_substeps = " + std::to_string(s.coupling.dem_substeps) + " gives a DEM step of " +
-                          fmt("%.3g", st.units.dt() / s.coupling.dem_substeps) + " s, above the stable " +
-                          fmt("%.3g", st.dem_dt.dt) + " s (" + st.dem_dt.limited_by + "); use at least " +
-                          fmt("%.0f", std::ceil(st.units.dt() / st.dem_dt.dt)) + " or leave it out");
+                          format_value("%.3g", st.units.dt() / s.coupling.dem_substeps) + " s, above the stable " +
+                          format_value("%.3g", st.dem_dt.dt) + " s (" + st.dem_dt.limited_by + "); use at least " +
+                          format_value("%.0f", std::ceil(st.units.dt() / st.dem_dt.dt)) + " or leave it out");
   return st;
 }
 

@@ -38,12 +38,6 @@ namespace drag = coupling::drag;
 constexpr double kPi = std::numbers::pi;
 constexpr double kRhoS = 2660, kRhoF = 1000, kG = 9.81;
 
-std::string fmt(const char* f, double v) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 VerifyRecord rec(std::string problem, std::string setting, std::string metric, double value,
                  double tol, double wall) {
   return {std::move(problem), std::move(setting), std::move(metric), value, tol,
@@ -197,9 +191,9 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   for (const auto& cs : cases) {
     SettleResult r;
     const double wall = time_call([&] { r = settle(law, cs.fl, 0.65e-3, cs.ratio, cs.kw, o.quick, cs.correction, cs.scheme); });
-    const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + cs.fluid + " d=0.65mm" + fmt(" dx/d=%.2g", cs.ratio) +
-                            fmt(" kernel=%.2gd", cs.kw) + fmt(" (h=%.2g cells)", r.h_cells) +
-                            fmt(" Re=%.3g", r.re) + (cs.correction ? " self-velocity correction" : "") +
+    const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + cs.fluid + " d=0.65mm" + format_value(" dx/d=%.2g", cs.ratio) +
+                            format_value(" kernel=%.2gd", cs.kw) + format_value(" (h=%.2g cells)", r.h_cells) +
+                            format_value(" Re=%.3g", r.re) + (cs.correction ? " self-velocity correction" : "") +
                             (r.steady ? "" : " NOT STEADY");
     out.push_back(rec(P, set, "rel_err_v_terminal", std::abs(r.v / r.v_law - 1), 0.02, wall));
     out.push_back(info(P, set, "v_over_v_law-1", r.v / r.v_law - 1));
@@ -282,8 +276,8 @@ std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
   for (const auto& cs : cases) {
     BedResult r;
     const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick, cs.jitter, cs.scheme); });
-    const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + fmt("alpha_s=%.2g", cs.alpha) + fmt(" mu=%.3g", cs.mu) + fmt(" Re_s=%.3g", r.re) +
-                            fmt(" jitter=%.2g cells", cs.jitter) + " gidaspow" + (r.steady ? "" : " NOT STEADY");
+    const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + format_value("alpha_s=%.2g", cs.alpha) + format_value(" mu=%.3g", cs.mu) + format_value(" Re_s=%.3g", r.re) +
+                            format_value(" jitter=%.2g cells", cs.jitter) + " gidaspow" + (r.steady ? "" : " NOT STEADY");
     out.push_back(rec("packed_bed_ergun", set, "rel_err_superficial_velocity", std::abs(r.U / r.U_ergun - 1), 0.05, wall));
   }
   return out;
@@ -388,7 +382,7 @@ std::vector<VerifyRecord> drag_relinearization_case(const VerifyOptions& o, doub
     e_each = std::max(e_each, std::abs(each[s] - ref[s]) / v_t);
   }
   const double re = kRhoF * v_t * d / fl.mu;
-  const std::string set = fmt("d=%.2gmm", d * 1e3) + fmt(" Re_t=%.3g", re) + fmt(" tau_p/dt_LBM=%.3g", tau_p / dt) +
+  const std::string set = format_value("d=%.2gmm", d * 1e3) + format_value(" Re_t=%.3g", re) + format_value(" tau_p/dt_LBM=%.3g", tau_p / dt) +
                           " N=" + std::to_string(N);
   out.push_back(rec("drag_relinearization", set + " once per LBM step", "max_err_over_v_t", e_once, 0.02, wall));
   out.push_back(rec("drag_relinearization", set + " every DEM step", "max_err_over_v_t", e_each, 0.02, 0));
