@@ -218,25 +218,9 @@ void read_patch(TableReader& p, bool inlet, bool with_box, std::vector<geom::Pat
   patches.push_back(pa);
 }
 
-}  // namespace
-
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  CaseSource src;
-  if (!fs::is_regular_file(path)) throw InputError(path + ": no such case file");
-  const toml::table root = parse_case(path, overrides, src);
-  TableReader top(root, "", src);
-  Scene s;
-  s.file = path;
-  const fs::path case_dir = fs::path(path).parent_path();
-
-  if (auto c = top.table("case")) {
-    s.name = c->string("name", fs::path(path).stem().string());
-    s.description = c->string("description", "");
-    c->finish();
-  } else {
-    s.name = fs::path(path).stem().string();
-  }
-
+// [boundaries] inlets and outlets, then [geometry] (a box with the patches on its faces, or a voxel
+// file whose patch labels the boundaries name).
+void read_boundaries_and_geometry(TableReader& top, Scene& s, const fs::path& case_dir) {
   // Boundaries first: the geometry needs the patches.
   auto geometry = top.table("geometry");
   if (!geometry) top.fail("", "missing required table [geometry]");
@@ -273,7 +257,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     top.fail("boundaries", "at most " + std::to_string(lbm::kMaxPatches) + " inlets and outlets each");
   read_geometry(*geometry, s, patches, inlet_r, outlet_r, case_dir);
   if (with_box) s.patches = patches;
+}
 
+// [fluid]: density and the rheology (clamped power law or Newtonian).
+void read_fluid(TableReader& top, Scene& s) {
   if (auto f = top.table("fluid")) {
     s.fluid.density = f->real("density", 1000.0, 0, 1e5, "kg/m^3", true);
     const std::string rheo = f->choice("rheology", "power_law", {"power_law", "newtonian"});
@@ -295,7 +282,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       f->finish(pl);
     }
   }
+}
 
+// [lattice]: collision operator and its parameters, outlet scheme, time step or velocity scale.
+void read_lattice(TableReader& top, Scene& s) {
   if (auto l = top.table("lattice")) {
     std::vector<std::string> ops;  // the one table of collision operators (lbm/collision_table.hpp)
     for (const auto& r : lbm::kCollisionTable) ops.emplace_back(r.name);
@@ -312,7 +302,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   }
   if (s.inlets.empty() && !s.lattice.dt && !s.lattice.velocity_scale)
     top.fail("lattice", "no inlet sets the velocity scale: give lattice.velocity_scale (m/s) or lattice.dt (s)");
+}
 
+// [particles]: material, size classes, injection rate or loading through an inlet.
+void read_particles(TableReader& top, Scene& s) {
   if (auto p = top.table("particles")) {
     auto& P = s.particles;
     P.enabled = p->boolean("enabled", true);
@@ -355,7 +348,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     p->finish({"diameter", "mesh", "inlet"});
     if (P.enabled) check_particles_fit(*p, s, has_rate || has_load);
   }
+}
 
+// [walls]: contact properties of the walls (friction and restitution default to the particles').
+void read_walls(TableReader& top, Scene& s) {
   if (auto w = top.table("walls")) {
     s.walls.shear_modulus = w->real("shear_modulus", 1e10, 0, 1e13, "Pa", true);
     s.walls.poisson_ratio = w->real("poisson_ratio", 0.25, -1, 0.5, "", true);
@@ -368,7 +364,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.walls.rolling_friction = s.particles.material.rolling_friction;
     s.walls.restitution = s.particles.material.restitution;
   }
+}
 
+// [dem]: time step and neighbour-list skin.
+void read_dem(TableReader& top, Scene& s) {
   if (auto d = top.table("dem")) {
     s.dem.timestep_fraction = d->real("timestep_fraction", 0.2, 0, 1, "", true);
     s.dem.timestep = d->opt_real("timestep", 0, 1, "s", true);
@@ -376,7 +375,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.dem.skin = d->real("skin", 0.3, 0, 10, "diameters", true);
     d->finish();
   }
+}
 
+// [coupling]: drag law, exchange scheme and kernel, one- or two-way, DEM substeps.
+void read_coupling(TableReader& top, Scene& s) {
   if (auto c = top.table("coupling")) {
     std::vector<std::string> drags;  // the one table of drag laws (coupling/drag/drag_laws.hpp)
     for (const auto& l : coupling::drag::drag_laws()) drags.emplace_back(l.name);
@@ -391,7 +393,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
     c->finish();
   }
+}
 
+// [run] (required): end time, output, monitor and checkpoint intervals, seed, threads.
+void read_run(TableReader& top, Scene& s) {
   auto run = top.table("run");
   if (!run) top.fail("", "missing required table [run] (at least run.end_time)");
   s.run.end_time = run->real("end_time", std::nullopt, 0, 1e12, "s", true);
@@ -401,7 +406,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   s.run.threads = int(run->integer("threads", 0, 0, 1024));
   s.run.checkpoint_interval = run->real("checkpoint_interval", 0.0, 0, inf, "s");
   run->finish();
+}
 
+// [output]: directory (runs/<case name> by default) and what is written.
+void read_output(TableReader& top, Scene& s) {
   s.output.dir = "runs/" + s.name;
   if (auto o = top.table("output")) {
     s.output.dir = o->string("dir", s.output.dir);
@@ -411,6 +419,36 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.output.geometry = o->boolean("geometry", true);
     o->finish();
   }
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  CaseSource src;
+  if (!fs::is_regular_file(path)) throw InputError(path + ": no such case file");
+  const toml::table root = parse_case(path, overrides, src);
+  TableReader top(root, "", src);
+  Scene s;
+  s.file = path;
+  const fs::path case_dir = fs::path(path).parent_path();
+
+  if (auto c = top.table("case")) {
+    s.name = c->string("name", fs::path(path).stem().string());
+    s.description = c->string("description", "");
+    c->finish();
+  } else {
+    s.name = fs::path(path).stem().string();
+  }
+
+  read_boundaries_and_geometry(top, s, case_dir);
+  read_fluid(top, s);
+  read_lattice(top, s);
+  read_particles(top, s);
+  read_walls(top, s);
+  read_dem(top, s);
+  read_coupling(top, s);
+  read_run(top, s);
+  read_output(top, s);
   top.finish();
   return s;
 }
