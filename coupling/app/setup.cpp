@@ -41,10 +41,11 @@ std::string selectable_models_text() {
   return t;
 }
 
-Setup make_setup(const Scene& s) {
-  Setup st;
-  const auto& F = s.fluid;
-  // Primary fracture: the first box, aperture its smallest extent, height its z extent.
+namespace {
+
+// Fracture scales from the first box (or the whole grid): aperture its smallest extent, height its
+// z extent, length its largest horizontal one.
+void fracture_scales(const Scene& s, Setup& st) {
   std::array<double, 3> ext{};
   if (!s.boxes.empty())
     for (int a = 0; a < 3; ++a) ext[a] = s.boxes.front().hi[a] - s.boxes.front().lo[a];
@@ -53,10 +54,11 @@ Setup make_setup(const Scene& s) {
   st.aperture = std::min({ext[0], ext[1], ext[2]});
   st.height = ext[2];
   st.length = std::max(ext[0], ext[1]);
+}
 
-  double v_in = 0;
-  for (const auto& in : s.inlets) v_in = std::max(v_in, in.velocity);
-  const double n = F.power_law ? F.flow_index : 1.0;
+// Lattice units, Mach number, relaxation times, cells, memory and step count.
+void lattice_scales(const Scene& s, double v_in, double n, Setup& st) {
+  const auto& F = s.fluid;
   // Largest expected speed: the peak of the developed slot profile, u_max = v (2n+1)/(n+1).
   st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : v_in * (2 * n + 1) / (n + 1);
   if (s.lattice.dt) st.units = Units(s.voxel_size, *s.lattice.dt, F.density);
@@ -80,7 +82,12 @@ Setup make_setup(const Scene& s) {
   st.lbm_bytes = double(st.fluid_cells) * per_cell + double(st.grid_cells);
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   st.lbm_steps = steps_d < 9e18 ? std::llround(steps_d) : std::numeric_limits<long long>::max();
+}
 
+// Wall shear rate and viscosity of the groups, particle sizes and rates, the DEM time step and
+// the particle count; returns the flow scales of the dimensionless groups.
+FlowScales particle_scales(const Scene& s, double v_in, double n, Setup& st) {
+  const auto& F = s.fluid;
   st.wall_shear_rate = slot_wall_shear_rate(std::max(v_in, 1e-12), st.aperture, n);
   st.mu_groups = F.power_law ? power_law_viscosity(F.consistency, n, st.wall_shear_rate, F.mu_min, F.mu_max)
                              : F.viscosity;
@@ -120,18 +127,14 @@ Setup make_setup(const Scene& s) {
     st.particles_estimate = st.particle_rate / (cg * cg * cg) * s.run.end_time;
     st.dem_bytes = st.particles_estimate * 1024.0;
   }
-  st.groups = dimensionless_groups(fs);
-  FlowScales fs_min = fs;
-  fs_min.mu = mu_lo;
-  st.groups_mu_min = dimensionless_groups(fs_min);
-  if (!P.enabled) {
-    auto drop = [](std::vector<Group>& g) {
-      std::erase_if(g, [](const Group& x) { return x.name == "Re_p" || x.name == "Shields" || x.name == "St/Fr"; });
-    };
-    drop(st.groups);
-    drop(st.groups_mu_min);
-  }
+  return fs;
+}
 
+// The run's cost, and what cannot run (impossible) or is refused unless forced.
+void cost_and_refusals(const Scene& s, Setup& st) {
+  const Units& U = st.units;
+  const auto& P = s.particles;
+  const double steps_d = std::ceil(s.run.end_time / U.dt());
   // Cost. Update rates on 2 cores from docs/verification_lbm.md (BGK ~150 MLUPS, the others ~70).
   st.lbm_updates_per_s = (s.lattice.collision == "bgk" ? 150e6 : 70e6);
   st.wall_estimate_s = steps_d * double(st.fluid_cells) / st.lbm_updates_per_s;
@@ -169,6 +172,31 @@ Setup make_setup(const Scene& s) {
                           format_value("%.3g", st.units.dt() / s.coupling.dem_substeps) + " s, above the stable " +
                           format_value("%.3g", st.dem_dt.dt) + " s (" + st.dem_dt.limited_by + "); use at least " +
                           format_value("%.0f", std::ceil(st.units.dt() / st.dem_dt.dt)) + " or leave it out");
+}
+
+}  // namespace
+
+Setup make_setup(const Scene& s) {
+  Setup st;
+  const auto& F = s.fluid;
+  fracture_scales(s, st);
+  double v_in = 0;
+  for (const auto& in : s.inlets) v_in = std::max(v_in, in.velocity);
+  const double n = F.power_law ? F.flow_index : 1.0;
+  lattice_scales(s, v_in, n, st);
+  const FlowScales fs = particle_scales(s, v_in, n, st);
+  st.groups = dimensionless_groups(fs);
+  FlowScales fs_min = fs;
+  fs_min.mu = F.power_law ? F.mu_min : F.viscosity;
+  st.groups_mu_min = dimensionless_groups(fs_min);
+  if (!s.particles.enabled) {
+    auto drop = [](std::vector<Group>& g) {
+      std::erase_if(g, [](const Group& x) { return x.name == "Re_p" || x.name == "Shields" || x.name == "St/Fr"; });
+    };
+    drop(st.groups);
+    drop(st.groups_mu_min);
+  }
+  cost_and_refusals(s, st);
   return st;
 }
 
