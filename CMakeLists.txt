@@ -46,7 +46,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(PROPPANT_SANITIZE)
   # The sanitizer tree is for the checks, not the speed: -O1 halves the compile time of the
   # instrumented kernels against -O3 (without -march=native the results are the same at any
-  # level: see PROPPANT_TEST_OPT below).
+  # level: see PROPPANT_CLI_OPT below).
   set(CMAKE_CXX_FLAGS_RELEASE "-O1 -DNDEBUG")
 elseif(CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-O3)
@@ -58,21 +58,17 @@ if(PROPPANT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# Optimisation level of code that holds no hot loop of its own: the test files
-# (PROPPANT_TEST_OPT) and, in the sanitizer tree, the command line (coupling/app/) and the
-# benchmark drivers (bench/) (PROPPANT_CLI_OPT). Only compile time depends on it there: the
-# libraries and kernels they call keep their level, and the product (Release tree) keeps -O3
-# everywhere. Lowered only where the level cannot change a result: without -march=native there is
-# no FMA for g++ to contract a*b+c into (it does at -O2 and above, -std=c++20 or not), there is no
-# -ffast-math, and SSE2 has no excess precision. In the sanitizer tree -O0 also keeps every
-# access for AddressSanitizer to check.
-set(PROPPANT_TEST_OPT "")
+# In the sanitizer tree the command line (coupling/app/) and the benchmark drivers (bench/)
+# compile at -O0: about 40 % less compile time for those 15 CLI11-heavy files, and the runs the
+# tests start spend their time in the libraries and kernels, which keep their level. Results
+# cannot change with the level there: without -march=native there is no FMA for g++ to contract
+# a*b+c into (it does at -O2 and above, -std=c++20 or not), there is no -ffast-math, and SSE2 has
+# no excess precision. The test files keep the tree's level: their callbacks run per cell and
+# step (one test ran 2.8 times slower with them at -O0), and the inline functions they emit can
+# be the copies the linker keeps for the libraries too.
 set(PROPPANT_CLI_OPT "")
-if(NOT PROPPANT_NATIVE AND PROPPANT_SANITIZE)
-  set(PROPPANT_TEST_OPT -O0)
+if(PROPPANT_SANITIZE AND NOT PROPPANT_NATIVE)
   set(PROPPANT_CLI_OPT -O0)
-elseif(NOT PROPPANT_NATIVE AND NOT PROPPANT_TSAN AND CMAKE_BUILD_TYPE STREQUAL "Release")
-  set(PROPPANT_TEST_OPT -O1)
 endif()
 if(PROPPANT_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)

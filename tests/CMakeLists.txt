@@ -11,7 +11,6 @@ set(PROPPANT_TEST_LIBS_coupling proppant_app)
 # doctest's main is compiled once for the four executables (20 s of CPU each in the sanitizer tree).
 add_library(proppant_test_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(proppant_test_main PRIVATE doctest::doctest)
-target_compile_options(proppant_test_main PRIVATE ${PROPPANT_TEST_OPT})
 # The test files of a module are an object library: they compile while the libraries do (an
 # executable's own files would wait for every library it links and for the proppant program the
 # tests run); only the link of test_<module> waits.
@@ -19,7 +18,6 @@ foreach(module lbm dem verify coupling)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   add_library(test_${module}_objects OBJECT ${sources})
   target_link_libraries(test_${module}_objects PRIVATE ${PROPPANT_TEST_LIBS_${module}} doctest::doctest)
-  target_compile_options(test_${module}_objects PRIVATE ${PROPPANT_TEST_OPT})
   target_compile_definitions(test_${module}_objects PRIVATE
     PROPPANT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PROPPANT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
