@@ -14,17 +14,9 @@
 #include "dem/insertion.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
+#include "verify/report.hpp"  // format_value
 
 namespace proppant::app {
-
-namespace {
-
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-}  // namespace
 
 StabilityLimits stability_limits(const std::string& collision, double smagorinsky) {
   // The operator's row of the one collision table (lbm/collision_table.hpp); the loader has
@@ -39,9 +31,9 @@ std::string selectable_models_text() {
   std::string t = "Collision operators (lattice.collision):\n";
   for (const auto& r : lbm::kCollisionTable) {
     t += "  " + std::string(r.name) + std::string(r.name.size() < 22 ? 22 - r.name.size() : 1, ' ') +
-         std::string(r.summary) + "; refused below tau - 1/2 = " + fmt("%.2g", r.stability.tau_minus_half_min);
+         std::string(r.summary) + "; refused below tau - 1/2 = " + format_value("%.2g", r.stability.tau_minus_half_min);
     if (r.stability.tau_minus_half_min_closure != r.stability.tau_minus_half_min)
-      t += " (" + fmt("%.2g", r.stability.tau_minus_half_min_closure) + " with lattice.smagorinsky >= 0.1)";
+      t += " (" + format_value("%.2g", r.stability.tau_minus_half_min_closure) + " with lattice.smagorinsky >= 0.1)";
     t += "\n";
   }
   t += "Drag laws (coupling.drag):\n";
@@ -55,10 +47,11 @@ std::string selectable_models_text() {
   return t;
 }
 
-Setup make_setup(const Scene& s) {
-  Setup st;
-  const auto& F = s.fluid;
-  // Primary fracture: the first box, aperture its smallest extent, height its z extent.
+namespace {
+
+// Fracture scales from the first box (or the whole grid): aperture its smallest extent, height its
+// z extent, length its largest horizontal one.
+void fracture_scales(const Scene& s, Setup& st) {
   std::array<double, 3> ext{};
   if (!s.boxes.empty())
     for (int a = 0; a < 3; ++a) ext[a] = s.boxes.front().hi[a] - s.boxes.front().lo[a];
@@ -67,10 +60,11 @@ Setup make_setup(const Scene& s) {
   st.aperture = std::min({ext[0], ext[1], ext[2]});
   st.height = ext[2];
   st.length = std::max(ext[0], ext[1]);
+}
 
-  double v_in = 0;
-  for (const auto& in : s.inlets) v_in = std::max(v_in, in.velocity);
-  const double n = F.power_law ? F.flow_index : 1.0;
+// Lattice units, Mach number, relaxation times, cells, memory and step count.
+void lattice_scales(const Scene& s, double v_in, double n, Setup& st) {
+  const auto& F = s.fluid;
   // Largest expected speed: the peak of the developed slot profile, u_max = v (2n+1)/(n+1).
   st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : v_in * (2 * n + 1) / (n + 1);
   if (s.lattice.dt) st.units = Units(s.voxel_size, *s.lattice.dt, F.density);
@@ -94,7 +88,12 @@ Setup make_setup(const Scene& s) {
   st.lbm_bytes = double(st.fluid_cells) * per_cell + double(st.grid_cells);
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   st.lbm_steps = steps_d < 9e18 ? std::llround(steps_d) : std::numeric_limits<long long>::max();
+}
 
+// Wall shear rate and viscosity of the groups, particle sizes and rates, the DEM time step and
+// the particle count; returns the flow scales of the dimensionless groups.
+FlowScales particle_scales(const Scene& s, double v_in, double n, Setup& st) {
+  const auto& F = s.fluid;
   st.wall_shear_rate = slot_wall_shear_rate(std::max(v_in, 1e-12), st.aperture, n);
   st.mu_groups = F.power_law ? power_law_viscosity(F.consistency, n, st.wall_shear_rate, F.mu_min, F.mu_max)
                              : F.viscosity;
@@ -140,63 +139,84 @@ Setup make_setup(const Scene& s) {
       const double d = st.min_diameter, vp = std::numbers::pi / 6 * d * d * d;
       auto stiffness = [&](double mu) {
         const double c = law->fn({d, 1e-4, eps, mu, F.density});
-        return c * alpha / vp * U.dt() / (eps * F.density);
+        return c * alpha / vp * st.units.dt() / (eps * F.density);
       };
-      st.bed_stiffness_mu_min = stiffness(mu_lo);
-      st.bed_stiffness_mu_max = stiffness(mu_hi);
+      st.bed_stiffness_mu_min = stiffness(F.power_law ? F.mu_min : F.viscosity);
+      st.bed_stiffness_mu_max = stiffness(F.power_law ? F.mu_max : F.viscosity);
     }
     st.particles_estimate = st.particle_rate / (cg * cg * cg) * s.run.end_time;
     st.dem_bytes = st.particles_estimate * 1024.0;
   }
-  st.groups = dimensionless_groups(fs);
-  FlowScales fs_min = fs;
-  fs_min.mu = mu_lo;
-  st.groups_mu_min = dimensionless_groups(fs_min);
-  if (!P.enabled) {
-    auto drop = [](std::vector<Group>& g) {
-      std::erase_if(g, [](const Group& x) { return x.name == "Re_p" || x.name == "Shields" || x.name == "St/Fr"; });
-    };
-    drop(st.groups);
-    drop(st.groups_mu_min);
-  }
+  return fs;
+}
 
+// The run's cost, and what cannot run (impossible) or is refused unless forced.
+void cost_and_refusals(const Scene& s, Setup& st) {
+  const Units& U = st.units;
+  const auto& P = s.particles;
+  const double steps_d = std::ceil(s.run.end_time / U.dt());
   // Cost. Update rates on 2 cores from docs/verification_lbm.md (BGK ~150 MLUPS, the others ~70).
   st.lbm_updates_per_s = (s.lattice.collision == "bgk" ? 150e6 : 70e6);
   st.wall_estimate_s = steps_d * double(st.fluid_cells) / st.lbm_updates_per_s;
   st.machine_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   const double need = st.lbm_bytes + st.dem_bytes;
   if (need > 0.8 * st.machine_bytes)
-    st.impossible.push_back("the run needs about " + fmt("%.3g", need / 1073741824.0) + " GiB (LBM " +
-                            fmt("%.3g", st.lbm_bytes / 1073741824.0) + " GiB, DEM " + fmt("%.3g", st.dem_bytes / 1073741824.0) +
-                            " GiB at 1 KiB per particle), this machine has " + fmt("%.3g", st.machine_bytes / 1073741824.0) +
+    st.impossible.push_back("the run needs about " + format_value("%.3g", need / 1073741824.0) + " GiB (LBM " +
+                            format_value("%.3g", st.lbm_bytes / 1073741824.0) + " GiB, DEM " + format_value("%.3g", st.dem_bytes / 1073741824.0) +
+                            " GiB at 1 KiB per particle), this machine has " + format_value("%.3g", st.machine_bytes / 1073741824.0) +
                             " GiB: use a larger voxel_size, fewer particles (rate, end_time) or coarse_graining");
   if (!(steps_d < 9e18))
-    st.impossible.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) +
-                            " LBM steps of " + fmt("%.3g", U.dt()) + " s, more than a 64-bit step counter holds");
+    st.impossible.push_back("end_time = " + format_value("%.4g", s.run.end_time) + " s is " + format_value("%.3g", steps_d) +
+                            " LBM steps of " + format_value("%.3g", U.dt()) + " s, more than a 64-bit step counter holds");
   else if (st.wall_estimate_s > 30 * 86400.0)  // a month of the fluid alone: more likely a unit slip than a plan
-    st.refusals.push_back("end_time = " + fmt("%.4g", s.run.end_time) + " s is " + fmt("%.3g", steps_d) + " LBM steps, about " +
-                          fmt("%.3g", st.wall_estimate_s / 86400) + " days of wall time for the fluid alone at " +
-                          fmt("%.3g", st.lbm_updates_per_s / 1e6) + " MLUPS: shorten run.end_time");
+    st.refusals.push_back("end_time = " + format_value("%.4g", s.run.end_time) + " s is " + format_value("%.3g", steps_d) + " LBM steps, about " +
+                          format_value("%.3g", st.wall_estimate_s / 86400) + " days of wall time for the fluid alone at " +
+                          format_value("%.3g", st.lbm_updates_per_s / 1e6) + " MLUPS: shorten run.end_time");
   if (P.enabled && !P.sizes.empty() && st.max_diameter * P.coarse_graining >= st.aperture)
-    st.refusals.push_back("the largest particle (" + fmt("%.4g", st.max_diameter * P.coarse_graining * 1e3) +
+    st.refusals.push_back("the largest particle (" + format_value("%.4g", st.max_diameter * P.coarse_graining * 1e3) +
                           " mm" + (P.coarse_graining > 1 ? " as a coarse-grained parcel" : "") +
-                          ") does not fit the aperture e = " + fmt("%.4g", st.aperture * 1e3) +
+                          ") does not fit the aperture e = " + format_value("%.4g", st.aperture * 1e3) +
                           " mm: no particle can enter the fracture; use smaller particles or a wider fracture");
   const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky);
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
-    st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
-                          fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
+    st.refusals.push_back("tau_min - 1/2 = " + format_value("%.3g", st.tau_min - 0.5) + " is below " +
+                          format_value("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
                           " operator has been seen to survive (docs/stability.md); use lattice.collision = \"recursive_regularized\" "
                           "with lattice.smagorinsky = 0.1 (down to 6.8e-4, at a cost in accuracy), a smaller voxel_size, "
                           "a larger lattice.dt, or a larger fluid.mu_min, or --force to try");
   if (st.u_max_lattice > lim.u_lattice_max)
-    st.refusals.push_back("the largest lattice speed " + fmt("%.3g", st.u_max_lattice) + " (Mach " + fmt("%.3g", st.mach) +
-                          ") exceeds " + fmt("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");
+    st.refusals.push_back("the largest lattice speed " + format_value("%.3g", st.u_max_lattice) + " (Mach " + format_value("%.3g", st.mach) +
+                          ") exceeds " + format_value("%.3g", lim.u_lattice_max) + "; lower lattice.u_lattice_max or lattice.dt");
   if (P.enabled && s.coupling.dem_substeps > 0 && st.units.dt() / s.coupling.dem_substeps > st.dem_dt.dt * (1 + 1e-9))
     st.refusals.push_back("coupling.dem_substeps = " + std::to_string(s.coupling.dem_substeps) + " gives a DEM step of " +
-                          fmt("%.3g", st.units.dt() / s.coupling.dem_substeps) + " s, above the stable " +
-                          fmt("%.3g", st.dem_dt.dt) + " s (" + st.dem_dt.limited_by + "); use at least " +
-                          fmt("%.0f", std::ceil(st.units.dt() / st.dem_dt.dt)) + " or leave it out");
+                          format_value("%.3g", st.units.dt() / s.coupling.dem_substeps) + " s, above the stable " +
+                          format_value("%.3g", st.dem_dt.dt) + " s (" + st.dem_dt.limited_by + "); use at least " +
+                          format_value("%.0f", std::ceil(st.units.dt() / st.dem_dt.dt)) + " or leave it out");
+}
+
+}  // namespace
+
+Setup make_setup(const Scene& s) {
+  Setup st;
+  const auto& F = s.fluid;
+  fracture_scales(s, st);
+  double v_in = 0;
+  for (const auto& in : s.inlets) v_in = std::max(v_in, in.velocity);
+  const double n = F.power_law ? F.flow_index : 1.0;
+  lattice_scales(s, v_in, n, st);
+  const FlowScales fs = particle_scales(s, v_in, n, st);
+  st.groups = dimensionless_groups(fs);
+  FlowScales fs_min = fs;
+  fs_min.mu = F.power_law ? F.mu_min : F.viscosity;
+  st.groups_mu_min = dimensionless_groups(fs_min);
+  if (!s.particles.enabled) {
+    auto drop = [](std::vector<Group>& g) {
+      std::erase_if(g, [](const Group& x) { return x.name == "Re_p" || x.name == "Shields" || x.name == "St/Fr"; });
+    };
+    drop(st.groups);
+    drop(st.groups_mu_min);
+  }
+  cost_and_refusals(s, st);
   return st;
 }
 

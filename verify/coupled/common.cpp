@@ -7,12 +7,6 @@
 
 namespace proppant::app::coupled_problems {
 
-std::string fmt(const char* f, double v) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 VerifyRecord rec(std::string problem, std::string setting, std::string metric, double value, double tol, double wall) {
   return {std::move(problem), std::move(setting), std::move(metric), value, tol, std::isfinite(value) && value <= tol, wall};
 }

@@ -15,7 +15,6 @@ namespace proppant::app::coupled_problems {
 
 constexpr double kRhoS = 2660, kRhoF = 1000, kG = 9.81;
 
-std::string fmt(const char* f, double v);
 VerifyRecord rec(std::string problem, std::string setting, std::string metric, double value, double tol, double wall);
 // A record that reports a figure and cannot fail (metric prefixed "info:").
 VerifyRecord info(std::string problem, std::string setting, std::string metric, double value);

@@ -199,11 +199,11 @@ std::vector<VerifyRecord> fluidization(const VerifyOptions& o) {
   FluidizationResult r;
   const double wall = time_call([&] { r = fluidization_run(levels, o.quick); });
   const std::string base = "gidaspow water d=0.65mm grains=" + std::to_string(r.grains) +
-                           fmt(" alpha_bed=%.3g", r.alpha_bed) + fmt(" H=%.3gd", r.bed_height / 0.65e-3) +
-                           fmt(" u_mf=%.3gmm/s", r.u_mf * 1e3) + fmt(" Re_mf=%.3g", r.re_mf);
+                           format_value(" alpha_bed=%.3g", r.alpha_bed) + format_value(" H=%.3gd", r.bed_height / 0.65e-3) +
+                           format_value(" u_mf=%.3gmm/s", r.u_mf * 1e3) + format_value(" Re_mf=%.3g", r.re_mf);
   bool first = true;
   for (const auto& L : r.levels) {
-    const std::string set = base + fmt(" U/u_mf=%.3g", L.u_over_umf);
+    const std::string set = base + format_value(" U/u_mf=%.3g", L.u_over_umf);
     if (L.u_over_umf < 1)
       out.push_back(rec(kProblem, set, "rel_err_dp_vs_ergun", std::abs(L.dp / L.dp_ergun - 1), 0.05, first ? wall : 0));
     else

@@ -194,8 +194,8 @@ std::vector<VerifyRecord> hindered_settling(const VerifyOptions& o) {
     const auto& law = *drag::find_drag_law(cs.law);
     HinderedResult r;
     const double wall = time_call([&] { r = hindered_run(law, cs.mu, cs.alpha, n_cells, steps, ExchangeScheme::Separable, cs.sv); });
-    const std::string set = std::string(cs.law) + fmt(" mu=%.3g", cs.mu) + fmt(" alpha_s=%.3g", r.alpha) +
-                            " grains=" + std::to_string(r.grains) + fmt(" Re_t=%.3g", r.re_t) +
+    const std::string set = std::string(cs.law) + format_value(" mu=%.3g", cs.mu) + format_value(" alpha_s=%.3g", r.alpha) +
+                            " grains=" + std::to_string(r.grains) + format_value(" Re_t=%.3g", r.re_t) +
                             " box=" + std::to_string(n_cells) + "^3 cells dx/d=1.5 kernel=3d" +
                             (cs.sv == SelfVelocity::LatticeResponse ? " self_velocity=lattice_response" : "");
     out.push_back(rec(kProblem, set, "rel_err_vs_law", std::abs(r.u_s / r.u_s_law - 1), 0.05, wall));
