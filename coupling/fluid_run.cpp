@@ -52,6 +52,7 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
   c.collision = *op;
   c.trt_magic = s.lattice.trt_magic;
   c.smagorinsky = s.lattice.smagorinsky;
+  c.qr = s.lattice.qr;
   c.bulk_relaxation = s.lattice.bulk_relaxation;
   c.outlet = s.lattice.outlet == "extrapolation" ? lbm::OutletScheme::NonEquilibriumExtrapolation
                                                  : lbm::OutletScheme::AntiBounceBack;

@@ -36,6 +36,7 @@ struct LatticeSpec {
   std::string collision = "trt";  // "bgk", "trt", "regularized", "recursive_regularized", "central_moment"
   double trt_magic = 3.0 / 16.0;
   double smagorinsky = 0;           // C_s of the sub-grid closure (lbm/smagorinsky.hpp); 0 = off
+  double qr = 0;                    // C of the QR closure (lbm/qr_closure.hpp, central_moment); 0 = off
   double bulk_relaxation = 0;       // trace relaxation rate (lbm/collision.hpp bulk_correction); 0 = off
   std::string outlet = "anti_bounce_back";  // or "extrapolation" (lbm/boundary.hpp)
   double u_lattice_max = 0.1;

@@ -26,6 +26,7 @@ namespace proppant::lbm {
 
 struct CentralMoment {
   static constexpr bool kNeedsPi = true;
+  static constexpr bool kQRClosure = true;  // kernels with the QR closure are compiled for it
   template <class Real, bool kForce>
   [[gnu::always_inline]] static void collide(LaneBlock<Real>& b) {
     // Per lane: j (3), M'_ab (6: xx yy zz xy xz yz), M_aab (index [a][b], a != b), M'_aabb (xy xz yz).

@@ -13,12 +13,15 @@
 namespace proppant::lbm {
 
 // What the operator has been seen to survive in the thesis T (docs/stability.md, "Current
-// state"): the smallest tau - 1/2 without a closure and with the Smagorinsky closure at
-// C >= 0.1, and the largest lattice speed. Below these `proppant check` refuses (--force runs).
+// state"): the smallest tau - 1/2 without a closure, with the Smagorinsky closure at C >= 0.1
+// and with the QR closure at C >= 0.1 (lbm/qr_closure.hpp; central_moment only, the others
+// repeat their closure-free value), and the largest lattice speed. Below these `proppant check`
+// refuses (--force runs).
 struct StabilityRecord {
   double tau_minus_half_min;
   double tau_minus_half_min_closure;
   double u_lattice_max;
+  double tau_minus_half_min_qr;
 };
 
 struct CollisionRow {
@@ -32,16 +35,17 @@ struct CollisionRow {
 // tau_min - 1/2 = 6.4e-3) for 1 s; recursive regularized with the closure at C = 0.1 ran the
 // thesis T for 20 s at 0.33 and 0.44 m/s (tau_min - 1/2 = 9.1e-4 and 6.8e-4); TRT and BGK
 // diverged in the T at every tau_min - 1/2 tried up to 1.3e-2; central_moment is right in the
-// developed duct but has not been seen to survive a T scene (docs/lbm-central-moment.md), so it
-// gets the conservative limit of BGK and TRT.
+// developed duct but without a closure has not been seen to survive a T scene, so it gets the
+// conservative limit of BGK and TRT; with the QR closure at C = 0.1 it ran the reduced thesis
+// T (0.03 m tall) for 6 s at tau_min - 1/2 = 9.1e-4 (docs/lbm-qr-closure.md).
 inline constexpr std::array<CollisionRow, 5> kCollisionTable{{
-    {"bgk", Collision::BGK, "single relaxation time", {0.1, 0.1, 0.3}},
-    {"trt", Collision::TRT, "two relaxation times (lattice.trt_magic)", {0.1, 0.1, 0.3}},
-    {"regularized", Collision::Regularized, "second-order regularized (projected Pi^neq)", {6e-3, 6e-3, 0.3}},
+    {"bgk", Collision::BGK, "single relaxation time", {0.1, 0.1, 0.3, 0.1}},
+    {"trt", Collision::TRT, "two relaxation times (lattice.trt_magic)", {0.1, 0.1, 0.3, 0.1}},
+    {"regularized", Collision::Regularized, "second-order regularized (projected Pi^neq)", {6e-3, 6e-3, 0.3, 6e-3}},
     {"recursive_regularized", Collision::RecursiveRegularized,
-     "recursive regularized (third-order Hermite terms from Pi^neq)", {6e-3, 6.8e-4, 0.3}},
+     "recursive regularized (third-order Hermite terms from Pi^neq)", {6e-3, 6.8e-4, 0.3, 6e-3}},
     {"central_moment", Collision::CentralMoment,
-     "central-moment regularized (third and fourth central moments at their Maxwellian values)", {0.1, 0.1, 0.3}},
+     "central-moment regularized (third and fourth central moments at their Maxwellian values)", {0.1, 0.1, 0.3, 9e-4}},
 }};
 
 constexpr const CollisionRow* find_collision(std::string_view name) {

@@ -103,7 +103,12 @@ KernelFn<Real> select_kernel(Viscosity visc, ForceMode fm, bool eps, bool odd) {
   switch (visc) {
     case Viscosity::Newtonian: return pick_force<Real, Op, Viscosity::Newtonian>(fm, eps, odd);
     case Viscosity::PowerLaw: return pick_force<Real, Op, Viscosity::PowerLaw>(fm, eps, odd);
-    default: return pick_force<Real, Op, Viscosity::PowerLawSmagorinsky>(fm, eps, odd);
+    case Viscosity::PowerLawSmagorinsky: return pick_force<Real, Op, Viscosity::PowerLawSmagorinsky>(fm, eps, odd);
+    default:
+      // The QR closure is compiled for the central-moment operator only (docs/lbm-qr-closure.md);
+      // the solver refuses it with any other before it gets here.
+      if constexpr (requires { requires Op::kQRClosure; }) return pick_force<Real, Op, Viscosity::PowerLawQR>(fm, eps, odd);
+      else return nullptr;
   }
 }
 

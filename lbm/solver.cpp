@@ -34,13 +34,18 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   if (!(cfg.smagorinsky >= 0 && cfg.smagorinsky <= 1))
     throw std::invalid_argument("lbm::Solver: Smagorinsky constant must lie in [0, 1]");
   smagorinsky_ = cfg.smagorinsky > 0;
+  if (!(cfg.qr >= 0 && cfg.qr <= 1)) throw std::invalid_argument("lbm::Solver: QR closure constant must lie in [0, 1]");
+  qr_ = cfg.qr > 0;
+  if (qr_ && smagorinsky_) throw std::invalid_argument("lbm::Solver: the QR and Smagorinsky closures exclude each other");
+  if (qr_ && cfg.collision != Collision::CentralMoment)
+    throw std::invalid_argument("lbm::Solver: the QR closure is built for the central_moment operator only");
   power_law_ = cfg.power_law && cfg.power_law_params.n != 1.0;
   if (cfg.power_law && !power_law_)
     tau_ = 0.5 + 3.0 * std::clamp(cfg.power_law_params.k, cfg.power_law_params.nu_min,
                                   cfg.power_law_params.nu_max);
   else
     tau_ = cfg.tau;
-  if (smagorinsky_ && !power_law_) {
+  if ((smagorinsky_ || qr_) && !power_law_) {
     // A Newtonian fluid under the closure runs the power-law kernel with both clamps at its one
     // viscosity: tau_0 is then the clamp value on both branches, no Newton step matters.
     if (!(tau_ > 0.5)) throw std::invalid_argument("lbm::Solver: tau must exceed 1/2");
@@ -78,6 +83,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   kd_.omega_minus = 1.0 / (0.5 + cfg.trt_magic / (tau_ - 0.5));
   kd_.pl = &pl_;
   kd_.smagorinsky_c2 = cfg.smagorinsky * cfg.smagorinsky;
+  kd_.qr_c = cfg.qr;
   if (!(cfg.bulk_relaxation >= 0 && cfg.bulk_relaxation < 2))
     throw std::invalid_argument("lbm::Solver: bulk relaxation rate must lie in [0, 2)");
   kd_.omega_bulk = cfg.bulk_relaxation;
@@ -91,6 +97,7 @@ void Solver<Real>::select_kernels() {
   const bool any_const = cfg_.body_force[0] != 0 || cfg_.body_force[1] != 0 || cfg_.body_force[2] != 0;
   const ForceMode fm = cfg_.force_field ? ForceMode::Field : any_const ? ForceMode::Constant : ForceMode::None;
   const Viscosity v = smagorinsky_ ? Viscosity::PowerLawSmagorinsky
+                     : qr_          ? Viscosity::PowerLawQR
                      : power_law_  ? Viscosity::PowerLaw
                                    : Viscosity::Newtonian;
   for (int odd = 0; odd < 2; ++odd) {
@@ -279,6 +286,10 @@ CellState Solver<Real>::state_from(std::size_t x, const double* f) const {
       s.tau = smagorinsky_tau(s.tau, A, kd_.smagorinsky_c2);
       s.shear_rate = A / s.tau;
     }
+    if (qr_) {  // as the kernel (lbm/qr_closure.hpp)
+      s.tau = qr_tau(s.tau, qr_invariant(d0, d1, d2, p[3], p[4], p[5], s.rho), kd_.qr_c);
+      s.shear_rate = A / s.tau;
+    }
   } else {
     s.tau = tau_;
     s.shear_rate = A / tau_;
@@ -298,7 +309,7 @@ template <class Real>
 CellState Solver<Real>::cell_moments(std::size_t cell) const {
   double f[kQ];
   load(cell, f);
-  if (smagorinsky_ || (power_law_ && double(log_gamma_[cell]) < -1e29)) return state_from(cell, f);
+  if (smagorinsky_ || qr_ || (power_law_ && double(log_gamma_[cell]) < -1e29)) return state_from(cell, f);
   CellState s;
   double j[3] = {0, 0, 0};
   for (int q = 0; q < kQ; ++q) {
@@ -366,7 +377,7 @@ Diagnosis Solver<Real>::check() const {
     if (!ok) { bad = std::min(bad, x); continue; }
     // With the closure the relaxation time includes the eddy viscosity, which needs the cell's
     // Pi^neq: the full state (check() runs at output intervals, not per step).
-    const double tau = smagorinsky_ ? state_from(x, f).tau
+    const double tau = smagorinsky_ || qr_ ? state_from(x, f).tau
                        : power_law_ ? 0.5 + 3.0 * pl_.viscosity(std::exp(double(log_gamma_[x])))
                                     : tau_;
     max_mach = std::max(max_mach, mach);

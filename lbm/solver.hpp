@@ -40,6 +40,9 @@ struct SolverConfig {
   bool power_law = false;             // n == 1 is run as Newtonian with tau = 1/2 + 3 k
   // Smagorinsky constant C_s (lbm/smagorinsky.hpp); 0 = no closure and no closure code.
   double smagorinsky = 0;
+  // Constant C of the QR closure (lbm/qr_closure.hpp), central_moment only; 0 = no closure and
+  // no closure code. Not together with the Smagorinsky closure.
+  double qr = 0;
   // Relaxation rate of the trace of Pi^neq (bulk viscosity) in the regularized operators,
   // 0 = the shear rate omega (no separate bulk relaxation). lbm/collision.hpp bulk_correction.
   double bulk_relaxation = 0;
@@ -166,6 +169,7 @@ class Solver {
   FluidGraph g_;
   bool power_law_ = false;   // the kernel solves for tau per cell (power law and/or closure)
   bool smagorinsky_ = false;
+  bool qr_ = false;
   PowerLaw pl_;
   double tau_ = 0.8;
   std::vector<Real> f_;        // 19 * n_pad

@@ -16,15 +16,17 @@
 #include "lbm/collision.hpp"
 #include "lbm/fast_math.hpp"
 #include "lbm/power_law.hpp"
+#include "lbm/qr_closure.hpp"
 #include "lbm/smagorinsky.hpp"
 
 namespace proppant::lbm {
 
 enum class ForceMode { None, Constant, Field };
-// Rheology of the kernel: constant tau, the power law, or the power law plus the Smagorinsky
-// eddy viscosity (lbm/smagorinsky.hpp; a Newtonian fluid with the closure runs as a power law
-// clamped to its one viscosity, so it needs no instance of its own).
-enum class Viscosity { Newtonian, PowerLaw, PowerLawSmagorinsky };
+// Rheology of the kernel: constant tau, the power law, or the power law plus an eddy viscosity,
+// Smagorinsky's (lbm/smagorinsky.hpp) or the QR closure's (lbm/qr_closure.hpp; a Newtonian fluid
+// with a closure runs as a power law clamped to its one viscosity, so it needs no instance of
+// its own).
+enum class Viscosity { Newtonian, PowerLaw, PowerLawSmagorinsky, PowerLawQR };
 
 template <class Real>
 struct KernelData {
@@ -42,6 +44,7 @@ struct KernelData {
   double omega = 1, omega_minus = 1;  // Newtonian rates
   double magic = 3.0 / 16;            // TRT Lambda
   double smagorinsky_c2 = 0;          // C_s^2 (Viscosity::PowerLawSmagorinsky)
+  double qr_c = 0;                    // C of the QR closure (Viscosity::PowerLawQR)
   double omega_bulk = 0;              // trace relaxation rate of the regularized operators; 0 = omega
   const PowerLaw* pl = nullptr;
 };
@@ -223,7 +226,7 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
     // (lbm/power_law.hpp) with Pi1 = Pi^neq + (uF + Fu) / (2 eps) (Guo correction).
     if constexpr (kPowerLaw) {
       const PowerLaw pl = *d.pl;  // local copy: loop-invariant parameters in registers
-      double A[kLanes], x[kLanes], tau[kLanes];
+      double A[kLanes], x[kLanes], tau[kLanes], R[kLanes];
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {
         double p[6];
@@ -244,6 +247,7 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
         // sqrt vectorizes.
         const double a = 2.1213203435596424 * std::sqrt(P2) / double(b.rho[l]);
         A[l] = a;
+        if constexpr (kVisc == Viscosity::PowerLawQR) R[l] = qr_invariant(d0, d1, d2, p[3], p[4], p[5], double(b.rho[l]));
         x[l] = double(d.gamma[c0 + l]);
         tau[l] = pl.warm_tau(a, x[l]);
       }
@@ -271,6 +275,11 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
         const double c2 = d.smagorinsky_c2;
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) tau[l] = smagorinsky_tau(tau[l], A[l], c2);
+      }
+      if constexpr (kVisc == Viscosity::PowerLawQR) {
+        const double c = d.qr_c;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) tau[l] = qr_tau(tau[l], R[l], c);
       }
 #pragma omp simd
       for (int l = 0; l < kLanes; ++l) {

@@ -302,6 +302,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.lattice.collision = l->choice("collision", "trt", ops);
     s.lattice.trt_magic = l->real("trt_magic", 3.0 / 16.0, 0, 10, "", true);
     s.lattice.smagorinsky = l->real("smagorinsky", 0.0, 0, 1, "");
+    s.lattice.qr = l->real("qr", 0.0, 0, 1, "");
+    if (s.lattice.qr > 0 && s.lattice.smagorinsky > 0)
+      l->fail("qr", "the QR closure and lattice.smagorinsky exclude each other: set one of them to 0");
+    if (s.lattice.qr > 0 && s.lattice.collision != "central_moment")
+      l->fail("qr", "the QR closure is built for lattice.collision = \"central_moment\" only (docs/lbm-qr-closure.md)");
     s.lattice.bulk_relaxation = l->real("bulk_relaxation", 0.0, 0, 1.9, "");
     s.lattice.outlet = l->choice("outlet", "anti_bounce_back", {"anti_bounce_back", "extrapolation"});
     s.lattice.u_lattice_max = l->real("u_lattice_max", 0.1, 0, 0.5, "", true);

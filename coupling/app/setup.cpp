@@ -24,13 +24,14 @@ std::string fmt(const char* f, double v) {
 }
 }  // namespace
 
-StabilityLimits stability_limits(const std::string& collision, double smagorinsky) {
+StabilityLimits stability_limits(const std::string& collision, double smagorinsky, double qr) {
   // The operator's row of the one collision table (lbm/collision_table.hpp); the loader has
   // already refused names that are not in it.
   const auto* row = lbm::find_collision(collision);
   if (!row) return {0.1, 0.3};
   const auto& r = row->stability;
-  return {smagorinsky >= 0.1 ? r.tau_minus_half_min_closure : r.tau_minus_half_min, r.u_lattice_max};
+  const double t = qr >= 0.1 ? r.tau_minus_half_min_qr : smagorinsky >= 0.1 ? r.tau_minus_half_min_closure : r.tau_minus_half_min;
+  return {t, r.u_lattice_max};
 }
 
 std::string selectable_models_text() {
@@ -40,6 +41,8 @@ std::string selectable_models_text() {
          std::string(r.summary) + "; refused below tau - 1/2 = " + fmt("%.2g", r.stability.tau_minus_half_min);
     if (r.stability.tau_minus_half_min_closure != r.stability.tau_minus_half_min)
       t += " (" + fmt("%.2g", r.stability.tau_minus_half_min_closure) + " with lattice.smagorinsky >= 0.1)";
+    if (r.stability.tau_minus_half_min_qr != r.stability.tau_minus_half_min)
+      t += " (" + fmt("%.2g", r.stability.tau_minus_half_min_qr) + " with lattice.qr >= 0.1)";
     t += "\n";
   }
   t += "Drag laws (coupling.drag):\n";
@@ -162,7 +165,7 @@ Setup make_setup(const Scene& s) {
                           " mm" + (P.coarse_graining > 1 ? " as a coarse-grained parcel" : "") +
                           ") does not fit the aperture e = " + fmt("%.4g", st.aperture * 1e3) +
                           " mm: no particle can enter the fracture; use smaller particles or a wider fracture");
-  const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky);
+  const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky, s.lattice.qr);
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
     st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
                           fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +

@@ -17,7 +17,7 @@ struct StabilityLimits {
   double tau_minus_half_min;  // smallest tau - 1/2 the operator survives (docs/stability.md)
   double u_lattice_max;       // largest lattice speed (Mach = u sqrt(3))
 };
-StabilityLimits stability_limits(const std::string& collision, double smagorinsky);
+StabilityLimits stability_limits(const std::string& collision, double smagorinsky, double qr = 0);
 // The selectable models by case-file name with one line each, from their tables (collision
 // operators: lbm/collision_table.hpp; drag laws: coupling/drag/drag_laws.hpp), for --help.
 std::string selectable_models_text();

@@ -33,7 +33,7 @@ std::string case_fingerprint(const Scene& s, const Units& u) {
     << "grid.labels (FNV-1a) = " << h << "\n"
     << "lattice.dt = " << g(u.dt()) << "\n"
     << "lattice = " << s.lattice.collision << " magic " << g(s.lattice.trt_magic) << " smagorinsky "
-    << g(s.lattice.smagorinsky) << " precision " << s.lattice.precision << "\n"
+    << g(s.lattice.smagorinsky) << (s.lattice.qr > 0 ? " qr " + g(s.lattice.qr) : std::string()) << " precision " << s.lattice.precision << "\n"
     << "fluid = rho " << g(s.fluid.density) << (s.fluid.power_law ? " power_law k " : " newtonian mu ")
     << (s.fluid.power_law ? g(s.fluid.consistency) + " n " + g(s.fluid.flow_index) + " mu in [" + g(s.fluid.mu_min) +
                                 ", " + g(s.fluid.mu_max) + "]"

@@ -31,6 +31,7 @@ TEST_CASE("model tables: the setup check refuses by the operator's row of the co
     const auto closure = app::stability_limits(std::string(r.name), 0.1);
     CHECK(plain.tau_minus_half_min == r.stability.tau_minus_half_min);
     CHECK(closure.tau_minus_half_min == r.stability.tau_minus_half_min_closure);
+    CHECK(app::stability_limits(std::string(r.name), 0, 0.1).tau_minus_half_min == r.stability.tau_minus_half_min_qr);
     CHECK(plain.u_lattice_max == r.stability.u_lattice_max);
   }
 }

@@ -189,6 +189,34 @@ TEST_CASE("stability: trace relaxation keeps the small thesis T alive where recu
   CHECK(survived[1] == 1980);
 }
 
+TEST_CASE("stability: the QR closure keeps the small thesis T alive with the central-moment operator, which diverges without it") {
+  // The scene of the test above, central moment with the trace relaxation. Without a closure it
+  // diverges at step 800 at the inlet-side floor edge (13, 51, 1); with the QR closure at
+  // C = 0.1 (lbm/qr_closure.hpp) it runs the 1980 steps (0.6 s).
+  std::int64_t survived[2];
+  for (int b = 0; b < 2; ++b) {
+    SolverConfig cfg;
+    cfg.collision = Collision::CentralMoment;
+    cfg.power_law = true;
+    cfg.power_law_params = thesis_fluid_lattice();
+    cfg.outlet = OutletScheme::NonEquilibriumExtrapolation;
+    cfg.bulk_relaxation = 1.0;
+    cfg.qr = b == 0 ? 0.0 : 0.1;
+    Solver<double> s(small_t(), cfg);
+    const std::int64_t steps = 1980, ramp = 66;
+    survived[b] = steps;
+    for (std::int64_t t = 0; t < steps; ++t) {
+      const double f = 0.5 - 0.5 * std::cos(M_PI * std::min(1.0, double(t + 1) / ramp));
+      if (t <= ramp) s.set_inlet_velocity(0, {0.1 * f, 0, 0});
+      s.step();
+      if ((t + 1) % 100 == 0 && !s.check().ok) { survived[b] = t + 1; break; }
+    }
+  }
+  INFO("steps survived without / with the QR closure: " << survived[0] << " / " << survived[1]);
+  CHECK(survived[0] < 1980);
+  CHECK(survived[1] == 1980);
+}
+
 namespace {
 
 // Periodic duct of the thesis slot at 1 mm voxels: 8 cells across the aperture (y), 30 cells
@@ -294,4 +322,48 @@ TEST_CASE("stability: central moment leaves the laminar power-law slot at 8 cell
   }
   INFO("L2 error: " << std::sqrt(num / den));
   CHECK(std::sqrt(num / den) < 0.03);
+}
+
+TEST_CASE("stability: the QR closure moves the laminar power-law slot at 8 cells by less than 1 percent L2, to within 3.5 percent of the exact profile") {
+  // The slot of the test above with lattice.qr = 0.1. In the continuum the closure is zero in
+  // simple shear; on the lattice Pi^neq of the steady slot has small normal components, which
+  // enter det(dev Pi) linearly, so a little eddy viscosity is left near the walls: measured
+  // 3.42 % L2 against the exact profile (2.75 % without the closure), flow -3.66 % (-2.92 %).
+  const PowerLawParams p = thesis_fluid_lattice();
+  const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
+  LabelGrid g({1, 10, 1}, 1.0, kSolid);
+  g.periodic = {true, false, true};
+  for (int j = 1; j <= 8; ++j) g.at(0, j, 0) = kFluid;
+  const ClampedPoiseuille exact(p, G, 8.0);
+  double prof[2][8], err[2];
+  for (int b = 0; b < 2; ++b) {
+    SolverConfig cfg;
+    cfg.collision = Collision::CentralMoment;
+    cfg.power_law = true;
+    cfg.power_law_params = p;
+    cfg.bulk_relaxation = 1.0;
+    cfg.qr = b == 0 ? 0.0 : 0.1;
+    cfg.body_force = {G, 0, 0};
+    Solver<double> s(g, cfg);
+    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {exact(j - 4.5), 0, 0}; });
+    s.run(40000);
+    REQUIRE(s.check().ok);
+    double num = 0, den = 0;
+    for (int j = 1; j <= 8; ++j) {
+      const double ue = exact(j - 4.5);
+      prof[b][j - 1] = s.cell_state(s.cell_of(g.index(0, j, 0))).u[0];
+      num += (prof[b][j - 1] - ue) * (prof[b][j - 1] - ue);
+      den += ue * ue;
+    }
+    err[b] = std::sqrt(num / den);
+  }
+  double diff = 0, norm = 0;
+  for (int j = 0; j < 8; ++j) {
+    diff += (prof[1][j] - prof[0][j]) * (prof[1][j] - prof[0][j]);
+    norm += prof[0][j] * prof[0][j];
+  }
+  INFO("L2 error without / with the QR closure: " << err[0] << " / " << err[1] << ", difference " << std::sqrt(diff / norm));
+  CHECK(std::sqrt(diff / norm) < 0.01);
+  CHECK(err[1] < 0.035);
+  CHECK(err[1] > err[0]);  // the lattice residue is real: if this fails, the figures above are stale
 }
