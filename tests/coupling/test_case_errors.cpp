@@ -130,6 +130,17 @@ TEST_CASE("check accepts the thesis T with recursive regularized plus the Smagor
   CHECK(run_cli("check " + t + rr + " --set lattice.smagorinsky=0.05").code == 2);
 }
 
+TEST_CASE("check accepts the thesis T with central moment plus the QR closure at the stability runs' time step, and the loader refuses the closure with another operator or with Smagorinsky") {
+  const std::string t = std::string(PROPPANT_CASES_DIR) + "/case2_t.toml";
+  const std::string cm = " --set lattice.collision=central_moment --set lattice.u_lattice_max=0.142";
+  CHECK(run_cli("check " + t + cm).code == 2);
+  CHECK(run_cli("check " + t + cm + " --set lattice.qr=0.1").code == 0);
+  auto r = run_cli("check " + t + " --set lattice.collision=recursive_regularized --set lattice.qr=0.1");
+  CHECK(r.code == 2);
+  CHECK(r.out.find("central_moment") != std::string::npos);
+  CHECK(run_cli("check " + t + cm + " --set lattice.qr=0.1 --set lattice.smagorinsky=0.1").code == 2);
+}
+
 TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels") {
   auto s = load_scene(data + "/good_voxel_file.toml");
   CHECK(s.grid.n == std::array<int, 3>{6, 3, 3});
