@@ -169,7 +169,8 @@ Setup make_setup(const Scene& s) {
   if (st.tau_min - 0.5 < lim.tau_minus_half_min)
     st.refusals.push_back("tau_min - 1/2 = " + fmt("%.3g", st.tau_min - 0.5) + " is below " +
                           fmt("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
-                          " operator has been seen to survive (docs/stability.md); use lattice.collision = \"recursive_regularized\" "
+                          " operator has been seen to survive (docs/stability.md); use lattice.collision = \"central_moment\" with "
+                          "lattice.qr = 0.1 (down to 6.8e-4, docs/lbm-qr-closure.md) or \"recursive_regularized\" "
                           "with lattice.smagorinsky = 0.1 (down to 6.8e-4, at a cost in accuracy), a smaller voxel_size, "
                           "a larger lattice.dt, or a larger fluid.mu_min, or --force to try");
   if (st.u_max_lattice > lim.u_lattice_max)
