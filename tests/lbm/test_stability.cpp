@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "bench/fluid/duct_reference.hpp"
@@ -90,6 +91,50 @@ PowerLawParams thesis_fluid_lattice() {
   return {0.0122 / 1000 * std::pow(dt, 2 - n) / (dx * dx), n, 0.001 / 1000 * s, 0.6 / 1000 * s};
 }
 
+// The thesis slot: periodic, 8 cells between walls, the body force of its developed pressure
+// gradient (182.7 Pa/m at 0.33 m/s) in lattice units, started from the exact profile and run
+// 40000 steps with `cfg` (its fluid and force set here). The profile and its L2 error against
+// the exact one.
+struct SlotResult {
+  std::array<double, 8> u{};
+  double l2 = 0;
+};
+SlotResult thesis_slot(SolverConfig cfg) {
+  const PowerLawParams p = thesis_fluid_lattice();
+  const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
+  LabelGrid g({1, 10, 1}, 1.0, kSolid);
+  g.periodic = {true, false, true};
+  for (int j = 1; j <= 8; ++j) g.at(0, j, 0) = kFluid;
+  const ClampedPoiseuille exact(p, G, 8.0);
+  cfg.power_law = true;
+  cfg.power_law_params = p;
+  cfg.body_force = {G, 0, 0};
+  Solver<double> s(g, cfg);
+  s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {exact(j - 4.5), 0, 0}; });
+  s.run(40000);
+  REQUIRE(s.check().ok);
+  SlotResult r;
+  double num = 0, den = 0;
+  for (int j = 1; j <= 8; ++j) {
+    const double ue = exact(j - 4.5);
+    r.u[j - 1] = s.cell_state(s.cell_of(g.index(0, j, 0))).u[0];
+    num += (r.u[j - 1] - ue) * (r.u[j - 1] - ue);
+    den += ue * ue;
+  }
+  r.l2 = std::sqrt(num / den);
+  return r;
+}
+
+// Relative L2 distance between two profiles.
+double profile_distance(const SlotResult& a, const SlotResult& b) {
+  double diff = 0, norm = 0;
+  for (int j = 0; j < 8; ++j) {
+    diff += (b.u[j] - a.u[j]) * (b.u[j] - a.u[j]);
+    norm += a.u[j] * a.u[j];
+  }
+  return std::sqrt(diff / norm);
+}
+
 }  // namespace
 
 TEST_CASE("stability: trace relaxation leaves the laminar power-law slot at 8 cells unchanged, and the operator stays within 3 percent L2 of the exact profile") {
@@ -100,41 +145,15 @@ TEST_CASE("stability: trace relaxation leaves the laminar power-law slot at 8 ce
   // (tau_wall - 1/2 = 2.4e-3): the issue's 1 % is NOT met at 8 cells by the operator itself,
   // with or without any stabilizer (docs/stability.md, "Accuracy at 8 cells"). The bound below
   // guards that figure against regressions.
-  const PowerLawParams p = thesis_fluid_lattice();
-  const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
-  LabelGrid g({1, 10, 1}, 1.0, kSolid);
-  g.periodic = {true, false, true};
-  for (int j = 1; j <= 8; ++j) g.at(0, j, 0) = kFluid;
-  const ClampedPoiseuille exact(p, G, 8.0);
-  double prof[2][8], err[2];
-  for (int b = 0; b < 2; ++b) {
-    SolverConfig cfg;
-    cfg.collision = Collision::RecursiveRegularized;
-    cfg.power_law = true;
-    cfg.power_law_params = p;
-    cfg.bulk_relaxation = b == 0 ? 0.0 : 1.0;
-    cfg.body_force = {G, 0, 0};
-    Solver<double> s(g, cfg);
-    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {exact(j - 4.5), 0, 0}; });
-    s.run(40000);
-    REQUIRE(s.check().ok);
-    double num = 0, den = 0;
-    for (int j = 1; j <= 8; ++j) {
-      const double ue = exact(j - 4.5);
-      prof[b][j - 1] = s.cell_state(s.cell_of(g.index(0, j, 0))).u[0];
-      num += (prof[b][j - 1] - ue) * (prof[b][j - 1] - ue);
-      den += ue * ue;
-    }
-    err[b] = std::sqrt(num / den);
-  }
-  double diff = 0, norm = 0;
-  for (int j = 0; j < 8; ++j) {
-    diff += (prof[1][j] - prof[0][j]) * (prof[1][j] - prof[0][j]);
-    norm += prof[0][j] * prof[0][j];
-  }
-  INFO("L2 error without / with trace relaxation: " << err[0] << " / " << err[1]);
-  CHECK(std::sqrt(diff / norm) < 1e-5);
-  CHECK(err[0] < 0.03);
+  SolverConfig cfg;
+  cfg.collision = Collision::RecursiveRegularized;
+  cfg.bulk_relaxation = 0.0;
+  const SlotResult off = thesis_slot(cfg);
+  cfg.bulk_relaxation = 1.0;
+  const SlotResult on = thesis_slot(cfg);
+  INFO("L2 error without / with trace relaxation: " << off.l2 << " / " << on.l2);
+  CHECK(profile_distance(off, on) < 1e-5);
+  CHECK(off.l2 < 0.03);
 }
 
 namespace {
@@ -298,30 +317,12 @@ TEST_CASE("stability: central moment leaves the laminar power-law slot at 8 cell
   // the third and fourth moments, which a unidirectional u_x(y) does not excite: the profile is
   // that of the regularized operators, 2.75 % (L2) off the exact one from the half-way
   // bounce-back wall error at tau_wall - 1/2 = 2.4e-3. The issue's 1 % is NOT met.
-  const PowerLawParams p = thesis_fluid_lattice();
-  const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
-  LabelGrid g({1, 10, 1}, 1.0, kSolid);
-  g.periodic = {true, false, true};
-  for (int j = 1; j <= 8; ++j) g.at(0, j, 0) = kFluid;
-  const ClampedPoiseuille exact(p, G, 8.0);
   SolverConfig cfg;
   cfg.collision = Collision::CentralMoment;
-  cfg.power_law = true;
-  cfg.power_law_params = p;
   cfg.bulk_relaxation = 1.0;
-  cfg.body_force = {G, 0, 0};
-  Solver<double> s(g, cfg);
-  s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {exact(j - 4.5), 0, 0}; });
-  s.run(40000);
-  REQUIRE(s.check().ok);
-  double num = 0, den = 0;
-  for (int j = 1; j <= 8; ++j) {
-    const double ue = exact(j - 4.5), u = s.cell_state(s.cell_of(g.index(0, j, 0))).u[0];
-    num += (u - ue) * (u - ue);
-    den += ue * ue;
-  }
-  INFO("L2 error: " << std::sqrt(num / den));
-  CHECK(std::sqrt(num / den) < 0.03);
+  const SlotResult r = thesis_slot(cfg);
+  INFO("L2 error: " << r.l2);
+  CHECK(r.l2 < 0.03);
 }
 
 TEST_CASE("stability: the QR closure moves the laminar power-law slot at 8 cells by less than 1 percent L2, to within 3.5 percent of the exact profile") {
@@ -329,41 +330,15 @@ TEST_CASE("stability: the QR closure moves the laminar power-law slot at 8 cells
   // simple shear; on the lattice Pi^neq of the steady slot has small normal components, which
   // enter det(dev Pi) linearly, so a little eddy viscosity is left near the walls: measured
   // 3.42 % L2 against the exact profile (2.75 % without the closure), flow -3.66 % (-2.92 %).
-  const PowerLawParams p = thesis_fluid_lattice();
-  const double dx = 1e-3, dt = 0.1 * dx / 0.33, G = 182.7 / 1000 * dt * dt / dx;
-  LabelGrid g({1, 10, 1}, 1.0, kSolid);
-  g.periodic = {true, false, true};
-  for (int j = 1; j <= 8; ++j) g.at(0, j, 0) = kFluid;
-  const ClampedPoiseuille exact(p, G, 8.0);
-  double prof[2][8], err[2];
-  for (int b = 0; b < 2; ++b) {
-    SolverConfig cfg;
-    cfg.collision = Collision::CentralMoment;
-    cfg.power_law = true;
-    cfg.power_law_params = p;
-    cfg.bulk_relaxation = 1.0;
-    cfg.qr = b == 0 ? 0.0 : 0.1;
-    cfg.body_force = {G, 0, 0};
-    Solver<double> s(g, cfg);
-    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1; u = {exact(j - 4.5), 0, 0}; });
-    s.run(40000);
-    REQUIRE(s.check().ok);
-    double num = 0, den = 0;
-    for (int j = 1; j <= 8; ++j) {
-      const double ue = exact(j - 4.5);
-      prof[b][j - 1] = s.cell_state(s.cell_of(g.index(0, j, 0))).u[0];
-      num += (prof[b][j - 1] - ue) * (prof[b][j - 1] - ue);
-      den += ue * ue;
-    }
-    err[b] = std::sqrt(num / den);
-  }
-  double diff = 0, norm = 0;
-  for (int j = 0; j < 8; ++j) {
-    diff += (prof[1][j] - prof[0][j]) * (prof[1][j] - prof[0][j]);
-    norm += prof[0][j] * prof[0][j];
-  }
-  INFO("L2 error without / with the QR closure: " << err[0] << " / " << err[1] << ", difference " << std::sqrt(diff / norm));
-  CHECK(std::sqrt(diff / norm) < 0.01);
-  CHECK(err[1] < 0.035);
-  CHECK(err[1] > err[0]);  // the lattice residue is real: if this fails, the figures above are stale
+  SolverConfig cfg;
+  cfg.collision = Collision::CentralMoment;
+  cfg.bulk_relaxation = 1.0;
+  const SlotResult off = thesis_slot(cfg);
+  cfg.qr = 0.1;
+  const SlotResult on = thesis_slot(cfg);
+  const double moved = profile_distance(off, on);
+  INFO("L2 error without / with the QR closure: " << off.l2 << " / " << on.l2 << ", difference " << moved);
+  CHECK(moved < 0.01);
+  CHECK(on.l2 < 0.035);
+  CHECK(on.l2 > off.l2);  // the lattice residue is real: if this fails, the figures above are stale
 }
