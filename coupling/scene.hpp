@@ -86,6 +86,7 @@ struct CouplingSpec {
   std::string mode = "two_way";    // "two_way" or "one_way" (fluid frozen)
   int dem_substeps = 0;            // DEM steps per LBM step; 0 = dt_LBM / dt_DEM
   int relinearize_every = 0;       // DEM sub-steps between drag re-linearizations; 0 = once per LBM step
+  std::string reaction = "implicit";  // a name of coupling::exchange::drag_reactions()
   std::string slurry_viscosity = "none";  // "none", "krieger_dougherty"
   std::string self_velocity = "none";     // a name of coupling::exchange::self_velocity_models()
 };

@@ -209,6 +209,7 @@ void DemSystem::drift_chunk(int c, bool close_first) {
   RangeSlot& slot = slots_[c];
   slot.removed.assign(no, 0);
   slot.parked = 0;
+  slot.log.clear();
   double max_d2 = 0;
   for (std::size_t i = b; i < e; ++i) {
     if (pd_.inv_mass[i] != 0) {  // not fixed or parked
@@ -219,6 +220,10 @@ void DemSystem::drift_chunk(int c, bool close_first) {
         if (outlets_[k].contains(pd_.pos[i])) {
           ++slot.removed[k];
           ++slot.parked;
+          if (has_drag_) {
+            slot.log.push_back({pd_.id[i], pd_.pos[i], drag_impulse_[i]});
+            drag_impulse_[i] = {};
+          }
           pd_.park(i);
           pos_at_rebuild_[i] = pd_.pos[i];
           break;
@@ -234,6 +239,7 @@ void DemSystem::fold_slots() {
   for (const auto& s : slots_) {
     for (std::size_t k = 0; k < s.removed.size(); ++k) counters_.removed[k] += s.removed[k];
     parked_ += s.parked;
+    removed_log_.insert(removed_log_.end(), s.log.begin(), s.log.end());
   }
 }
 

@@ -39,6 +39,15 @@ struct DemConfig {
   bool profile = false;    // time the phases of run() per thread (DemSystem::profile())
 };
 
+// A particle removed at an outlet, as it was when it crossed into the outlet region (its own
+// position is moved out of the way when it is parked): recorded only when drag is in use, for
+// the caller to hand the drag momentum it received on to the fluid.
+struct RemovedParticle {
+  std::uint32_t id = 0;
+  Vec3 pos{};
+  Vec3 drag_impulse{};  // drag_impulse() of the particle at its removal (its entry is then zeroed)
+};
+
 struct DemCounters {
   std::uint64_t created = 0;   // every particle ever added (direct or inserted)
   std::vector<std::uint64_t> inserted;  // per inlet
@@ -70,6 +79,8 @@ class DemSystem {
   std::vector<double>& drag_coefficient();
   std::vector<Vec3>& drag_velocity();
   std::vector<Vec3>& drag_impulse();
+  // Particles removed at outlets (with drag in use) since the caller last cleared the list.
+  std::vector<RemovedParticle>& removed_log() { return removed_log_; }
 
   const ParticleData& particles() const { return pd_; }
   ParticleData& particles() { return pd_; }
@@ -102,6 +113,7 @@ class DemSystem {
   struct alignas(64) RangeSlot {
     double max_d2 = 0;                    // largest squared displacement since the rebuild
     std::uint64_t parked = 0;             // removed at outlets in this step
+    std::vector<RemovedParticle> log;     // those removed, with drag in use
     std::vector<std::uint64_t> removed;   // per outlet, this step
     std::uint64_t pair_contacts = 0, wall_contacts = 0;
   };
@@ -165,6 +177,7 @@ class DemSystem {
   std::vector<RangeSlot> slots_;           // per chunk
   std::vector<Vec3> ext_force_, ext_torque_, drag_vel_, drag_impulse_;
   std::vector<double> drag_coeff_;
+  std::vector<RemovedParticle> removed_log_;
   bool has_ext_force_ = false, has_ext_torque_ = false, has_drag_ = false;
   std::vector<Inserter> inlets_;
   std::vector<OutletRegion> outlets_;

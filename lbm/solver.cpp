@@ -65,6 +65,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   if (power_law_) log_gamma_.assign(np, Real(-1e30));
   if (cfg.epsilon_field) eps_.assign(np, 1.0);
   if (cfg.force_field) force_.assign(3 * np, 0.0);
+  if (cfg.force_field) friction_.assign(np, 0.0);
   link_u_.assign(g_.links.size(), Vec3{0, 0, 0});
   outlet_rho_.assign(g_.n_outlets, 1.0);
   flux_.assign(g_.n_inlets + g_.n_outlets, 0.0);
@@ -77,6 +78,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   kd_.np = np;
   kd_.eps = eps_.empty() ? nullptr : eps_.data();
   kd_.force = force_.empty() ? nullptr : force_.data();
+  kd_.friction = friction_.empty() ? nullptr : friction_.data();
   kd_.gamma = log_gamma_.empty() ? nullptr : log_gamma_.data();
   kd_.magic = cfg.trt_magic;
   kd_.omega = 1.0 / tau_;
@@ -260,6 +262,17 @@ void Solver<Real>::load(std::size_t x, double* f) const {
 }
 
 template <class Real>
+void Solver<Real>::add_momentum(std::size_t x, const Vec3& dj) {
+  // The populations the next step reads, in the slots load() reads them from.
+  const std::size_t np = g_.n_pad;
+  for (int q = 1; q < kQ; ++q) {
+    const double d = 3.0 * kW[q] * (kC[q][0] * dj[0] + kC[q][1] * dj[1] + kC[q][2] * dj[2]);
+    const std::size_t a = (t_ & 1) == 0 ? q * np + x : g_.addr[(q - 1) * np + x];
+    f_[a] = Real(double(f_[a]) + d);
+  }
+}
+
+template <class Real>
 CellState Solver<Real>::state_from(std::size_t x, const double* f) const {
   CellState s;
   double j[3] = {0, 0, 0};
@@ -422,7 +435,7 @@ double Solver<Real>::bytes_per_cell_estimate(bool power_law, bool epsilon_field,
   double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes;
   if (power_law) b += sizeof(Real);
   if (epsilon_field) b += sizeof(double);
-  if (force_field) b += 3 * sizeof(double);
+  if (force_field) b += 4 * sizeof(double);  // force and friction
   return b;
 }
 
@@ -441,7 +454,7 @@ double Solver<Real>::bytes_per_update() const {
   double b = 2.0 * kQ * sizeof(Real) + 0.5 * sizeof(std::uint32_t) * (18.0 / kLanes + gathered);
   if (!log_gamma_.empty()) b += 2 * sizeof(Real);
   if (!eps_.empty()) b += sizeof(double);
-  if (!force_.empty()) b += 3 * sizeof(double);
+  if (!force_.empty()) b += 7 * sizeof(double);  // force and friction read, the applied force written
   return b;
 }
 

@@ -113,9 +113,19 @@ class Solver {
 
   // Writable per-cell fields (length num_fluid_cells()); empty unless enabled in the config.
   std::span<double> epsilon() { return {eps_.data(), eps_.empty() ? 0 : g_.n_fluid}; }
+  // The force field (force_field): before step(), the explicit force density F' of the step;
+  // step() replaces it with the force density it applied, F' - K u (K: friction()).
   std::span<double> force(int axis) {
     return {force_.empty() ? nullptr : force_.data() + axis * g_.n_pad, force_.empty() ? 0 : g_.n_fluid};
   }
+  // Coefficient K >= 0 of a linear friction -K u per cell, taken implicitly by the collision
+  // (docs/lbm.md "Forcing"; force_field; 0 everywhere unless written). u is the cell's velocity
+  // moment (the superficial velocity with a fluid fraction).
+  std::span<double> friction() { return {friction_.data(), friction_.empty() ? 0 : g_.n_fluid}; }
+
+  // Adds momentum dj (lattice) to a cell's populations at once, mass unchanged (f_q += 3 w_q
+  // c_q . dj): a momentum source outside the step (coupling: grains removed at outlets).
+  void add_momentum(std::size_t cell, const Vec3& dj);
 
   void step();
   void run(std::int64_t steps) { for (std::int64_t s = 0; s < steps; ++s) step(); }
@@ -176,6 +186,7 @@ class Solver {
   std::vector<Real> log_gamma_;  // n_pad: ln shear rate, power-law warm start
   std::vector<double> eps_;    // n_pad (epsilon_field)
   std::vector<double> force_;  // 3 * n_pad (force_field)
+  std::vector<double> friction_;  // n_pad (force_field)
   std::vector<Vec3> link_u_;   // per boundary link: inlet velocity
   std::vector<double> outlet_rho_;
   std::vector<double> flux_;   // inlets then outlets

@@ -38,7 +38,12 @@ struct KernelData {
   std::size_t n_mixed = 0;
   std::size_t np = 0;
   const double* eps = nullptr;    // n_pad (kEps)
-  const double* force = nullptr;  // 3 * n_pad, SoA fx | fy | fz (ForceMode::Field)
+  // ForceMode::Field: force = 3 * n_pad, SoA fx | fy | fz, the explicit part F' of the force
+  // density; friction = n_pad, the coefficient K of a linear friction -K u taken implicitly
+  // (docs/lbm.md "Forcing"). The kernel writes the total force it applied, F' - K u, back
+  // into force.
+  double* force = nullptr;
+  const double* friction = nullptr;
   Real* gamma = nullptr;          // n_pad: ln of the last shear rate (power law warm start)
   double fconst[3] = {0, 0, 0};
   double omega = 1, omega_minus = 1;  // Newtonian rates
@@ -183,20 +188,30 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
       const Real rho = rho_[l], jx = jx_[l], jy = jy_[l], jz = jz_[l];
-      Real fx = 0, fy = 0, fz = 0;
+      Real fx = 0, fy = 0, fz = 0, gx = 0, gy = 0, gz = 0, k = 0;
       if constexpr (kForce) {
         fx = Real(d.fconst[0]); fy = Real(d.fconst[1]); fz = Real(d.fconst[2]);
         if constexpr (kFM == ForceMode::Field) {
-          fx += Real(d.force[c0 + l]);
-          fy += Real(d.force[np + c0 + l]);
-          fz += Real(d.force[2 * np + c0 + l]);
+          gx = Real(d.force[c0 + l]);
+          gy = Real(d.force[np + c0 + l]);
+          gz = Real(d.force[2 * np + c0 + l]);
+          k = Real(d.friction[c0 + l]);
+          fx += gx; fy += gy; fz += gz;
         }
       }
-      const Real ir = Real(1) / rho;
+      // u = (j + (F' - K u) / 2) / rho solved for u (docs/lbm.md "Forcing"): the friction is
+      // implicit in the velocity of the equilibrium and of the forcing term, stable for any K.
+      const Real ir = Real(1) / (rho + Real(0.5) * k);
       b.rho[l] = rho;
       b.ux[l] = (jx + Real(0.5) * fx) * ir;
       b.uy[l] = (jy + Real(0.5) * fy) * ir;
       b.uz[l] = (jz + Real(0.5) * fz) * ir;
+      if constexpr (kFM == ForceMode::Field) {
+        fx -= k * b.ux[l]; fy -= k * b.uy[l]; fz -= k * b.uz[l];
+        d.force[c0 + l] = double(gx - k * b.ux[l]);
+        d.force[np + c0 + l] = double(gy - k * b.uy[l]);
+        d.force[2 * np + c0 + l] = double(gz - k * b.uz[l]);
+      }
       b.fx[l] = fx; b.fy[l] = fy; b.fz[l] = fz;
       b.ieps[l] = kEps ? Real(1.0 / d.eps[c0 + l]) : Real(1);
     }

@@ -10,6 +10,7 @@
 #include "coupling/app/errors.hpp"
 #include "coupling/app/case_loader.hpp"
 #include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/scheme.hpp"
 #include "coupling/exchange/self_response.hpp"
 #include "coupling/app/toml_reader.hpp"
@@ -396,6 +397,13 @@ void read_coupling(TableReader& top, Scene& s) {
     s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
     s.coupling.dem_substeps = int(c->integer("dem_substeps", 0, 0, 100000));
     s.coupling.relinearize_every = int(c->integer("relinearize_every", 0, 0, 100000));
+    std::vector<std::string> reactions;  // the table of drag reactions (coupling/exchange/reaction.hpp)
+    for (const auto& r : coupling::exchange::drag_reactions()) reactions.emplace_back(r.name);
+    s.coupling.reaction = c->choice("reaction", "implicit", reactions);
+    // The implicit reaction linearizes the drag once per LBM step (docs/coupling.md 5.4).
+    if (s.coupling.relinearize_every > 0 && s.coupling.reaction == "implicit")
+      c->fail("relinearize_every", "0 with reaction = \"implicit\" (re-linearization within the LBM step needs "
+                                   "reaction = \"explicit\")");
     std::vector<std::string> selfv;  // the table of self-velocity corrections (exchange/self_response.hpp)
     for (const auto& m : coupling::exchange::self_velocity_models()) selfv.emplace_back(m.name);
     s.coupling.self_velocity = c->choice("self_velocity", "none", selfv);

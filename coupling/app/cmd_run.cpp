@@ -27,8 +27,13 @@ void print_coupled_result(const driver::CoupledResult& r) {
               r.accounting_exact ? "exact" : "BROKEN");
   const auto& p = r.momentum_to_particles;
   const auto& f = r.momentum_to_fluid;
-  std::printf("momentum        to particles (%.4g, %.4g, %.4g) N s, to fluid (%.4g, %.4g, %.4g) N s, sum (%.3g, %.3g, %.3g)\n",
-              p[0], p[1], p[2], f[0], f[1], f[2], p[0] + f[0], p[1] + f[1], p[2] + f[2]);
+  const auto& o = r.momentum_owed_to_fluid;
+  std::printf("momentum        to particles (%.4g, %.4g, %.4g) N s, to fluid (%.4g, %.4g, %.4g) N s, owed to fluid "
+              "(%.3g, %.3g, %.3g) N s, sum (%.3g, %.3g, %.3g)\n",
+              p[0], p[1], p[2], f[0], f[1], f[2], o[0], o[1], o[2], p[0] + f[0] + o[0], p[1] + f[1] + o[1],
+              p[2] + f[2] + o[2]);
+  std::printf("drag stiffness  largest %.3g (reaction %s; an explicit reaction is unstable above 2)\n", r.max_drag_stiffness,
+              r.reaction.c_str());
   std::printf("wall time       coupled steps %.1f s, monitors %.1f s, output %.1f s (split: proppant bench coupled)\n",
               r.times.total, r.monitor_s, r.output_s);
   std::cout << "equilibrium     " << r.equilibrium << "\n";

@@ -10,6 +10,7 @@
 
 #include "coupling/dem_materials.hpp"
 #include "coupling/drag/drag_laws.hpp"
+#include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/self_response.hpp"
 #include "dem/insertion.hpp"
 #include "lbm/collision_table.hpp"
@@ -43,6 +44,10 @@ std::string selectable_models_text() {
   for (const auto& l : coupling::drag::drag_laws())
     t += "  " + std::string(l.name) + std::string(l.name.size() < 22 ? 22 - l.name.size() : 1, ' ') +
          std::string(l.summary) + "\n";
+  t += "Drag reactions on the fluid (coupling.reaction):\n";
+  for (const auto& r : coupling::exchange::drag_reactions())
+    t += "  " + std::string(r.name) + std::string(r.name.size() < 22 ? 22 - r.name.size() : 1, ' ') +
+         std::string(r.summary) + "\n";
   t += "Self-velocity corrections (coupling.self_velocity):\n";
   for (const auto& m : coupling::exchange::self_velocity_models())
     t += "  " + std::string(m.name) + std::string(m.name.size() < 22 ? 22 - m.name.size() : 1, ' ') +
@@ -265,13 +270,15 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
     line("                %.0f DEM sub-steps per LBM step; coarse graining %.3g", st.dem_substeps, s.particles.coarse_graining);
     const double mu_lo = s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity;
     const double mu_hi = s.fluid.power_law ? s.fluid.mu_max : s.fluid.viscosity;
-    line("bed drag        explicit reaction of a settled bed (alpha_s = 0.6): beta dt / (eps rho_f) = %.3g at mu = %.4g Pa s, "
-         "%.3g at %.4g Pa s (unstable above 2, docs/coupling.md 5.4)",
-         st.bed_stiffness_mu_min, mu_lo, st.bed_stiffness_mu_max, mu_hi);
+    const bool explicit_reaction = s.coupling.reaction == "explicit";
+    line("bed drag        stiffness of a settled bed (alpha_s = 0.6): beta dt / (eps rho_f) = %.3g at mu = %.4g Pa s, "
+         "%.3g at %.4g Pa s (reaction %s: %s, docs/coupling.md 5.4)",
+         st.bed_stiffness_mu_min, mu_lo, st.bed_stiffness_mu_max, mu_hi, s.coupling.reaction.c_str(),
+         explicit_reaction ? "unstable above 2" : "stable for any value");
     // Ergun's viscous term: the stiffness grows in proportion to the viscosity. The warning starts
     // at 1: the kernel concentrates a bed's drag, so the measured stiffness can be a few times the
     // estimate (docs/stability.md "Stiff and extreme scenes").
-    if (st.bed_stiffness_mu_max > 1)
+    if (explicit_reaction && st.bed_stiffness_mu_max > 1)
       line("WARNING         a settled bed whose viscosity exceeds %.3g Pa s may stop the run with the drag-stiffness "
            "diagnosis (docs/stability.md \"Stiff and extreme scenes\"; the fluid-side drag is explicit)",
            mu_lo / std::max(st.bed_stiffness_mu_min, 1e-300));

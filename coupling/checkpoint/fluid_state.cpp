@@ -59,7 +59,7 @@ std::string case_fingerprint(const Scene& s, const Units& u) {
     f << "coupling = " << s.coupling.mode << " " << s.coupling.drag << " width " << g(s.coupling.kernel_width)
       << " substeps " << s.coupling.dem_substeps << " relinearize " << s.coupling.relinearize_every << " "
       << s.coupling.slurry_viscosity << " exchange " << s.coupling.exchange << " self_velocity "
-      << s.coupling.self_velocity << "\n";
+      << s.coupling.self_velocity << " reaction " << s.coupling.reaction << "\n";
     f << "run.seed = " << s.run.seed << "\n";
   }
   return f.str();

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "coupling/dem_materials.hpp"
+#include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/self_response.hpp"
 #include "coupling/driver/patches.hpp"
 #include "coupling/fluid_run.hpp"
@@ -49,6 +50,9 @@ coupling::exchange::CouplerConfig coupler_config(const Scene& s, int substeps) {
   c.mode = s.coupling.mode == "one_way" ? coupling::exchange::CouplingMode::OneWay
                                         : coupling::exchange::CouplingMode::TwoWay;
   c.relinearize_every = s.coupling.relinearize_every;
+  const auto* rs = coupling::exchange::find_drag_reaction(s.coupling.reaction);
+  if (!rs) throw std::invalid_argument("coupler_config: unknown drag reaction '" + s.coupling.reaction + "'");
+  c.reaction = rs->scheme;
   const auto* sv = coupling::exchange::find_self_velocity(s.coupling.self_velocity);
   if (!sv) throw std::invalid_argument("coupler_config: unknown self-velocity correction '" + s.coupling.self_velocity + "'");
   c.self_velocity = sv->model;

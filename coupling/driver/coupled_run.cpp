@@ -114,6 +114,8 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     }
     saved_alpha = std::move(cs.solid_fraction);
     for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] = cs.momentum[a], r.momentum_to_fluid[a] = cs.momentum[3 + a];
+    // The implicit reaction's remainder owed to the fluid is held in the DEM's impulse array.
+    for (const auto& m : dem.drag_impulse()) r.momentum_owed_to_fluid[0] -= m.x, r.momentum_owed_to_fluid[1] -= m.y, r.momentum_owed_to_fluid[2] -= m.z;
     r.spinup_time = cs.spinup_time;
     monitors::MonitorResume mr;
     mr.csv_bytes = cnt.monitor_bytes;
@@ -204,7 +206,11 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     r.inside = c.inside;
     r.removed = c.removed_total();
     r.accounting_exact = c.exact();
-    if (stepper) r.times = stepper->times();
+    if (stepper) {
+      r.times = stepper->times();
+      r.max_drag_stiffness = stepper->coupler().total_exchange().max_drag_stiffness;
+    }
+    r.reaction = s.coupling.reaction;
     if (o.profile) {
       const auto& p = dem.profile();
       r.neighbour_s = p.rebuild;
@@ -313,6 +319,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     {
       const auto& ex = stepper->coupler().last_exchange();
       for (int a = 0; a < 3; ++a) r.momentum_to_particles[a] += ex.to_particles[a], r.momentum_to_fluid[a] += ex.to_fluid[a];
+      r.momentum_owed_to_fluid = ex.owed_to_fluid;
     }
     r.particle_steps += double(dem.inside()) * da.substeps;
     if (!stepper->fluid_frozen()) r.cell_updates += double(solver.num_fluid_cells());
@@ -326,12 +333,14 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
         if (const auto d = solver.check(); !d.ok) why = "fluid: " + d.message();
       if (!why.empty()) {
         // The explicit fluid-side drag is unstable above a stiffness of 2 (docs/coupling.md 5.4); a
-        // fluid made unstable by it may first show as a grain it accelerates.
+        // fluid made unstable by it may first show as a grain it accelerates. The implicit one is
+        // stable for any stiffness: there the figure only describes the bed.
         const auto& ex = stepper->coupler().last_exchange();
         if (ex.drag_stiffness_cell >= 0) {
           const auto ijk = solver.ijk_of(std::size_t(ex.drag_stiffness_cell));
-          why += fmt("; largest drag stiffness of the last step %.3g (unstable above 2) in cell (%d, %d, %d)",
-                     ex.max_drag_stiffness, ijk[0], ijk[1], ijk[2]);
+          why += fmt("; largest drag stiffness of the last step %.3g in cell (%d, %d, %d) (reaction %s; an explicit "
+                     "reaction is unstable above 2)",
+                     ex.max_drag_stiffness, ijk[0], ijk[1], ijk[2], s.coupling.reaction.c_str());
         }
         r.diverged = true;
         r.diagnosis = why + fmt(" at t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s, dx = %.4g m)",

@@ -45,6 +45,13 @@ struct CoupledResult : RunResult {
   // from the fluid (drag and pressure gradient) and what was spread into the fluid cells. They
   // cancel to round-off unless grains were outside every kernel (ExchangeTotals::missed).
   std::array<double, 3> momentum_to_particles{0, 0, 0}, momentum_to_fluid{0, 0, 0};
+  // Implicit reaction: received by the particles in the last step, given to the fluid in the next
+  // (as the momentum owed to the fluid; exchange::ExchangeTotals::owed_to_fluid).
+  std::array<double, 3> momentum_owed_to_fluid{0, 0, 0};
+  // Largest drag stiffness of the run (exchange::ExchangeTotals::max_drag_stiffness), and with
+  // which reaction (docs/coupling.md 5.4: the explicit one is unstable above 2).
+  double max_drag_stiffness = 0;
+  std::string reaction;
 };
 
 // With run.checkpoint_interval or ctl.checkpoint_wall_s it writes out_dir/checkpoint.ppck (and

@@ -40,6 +40,8 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
                                 " s) must be an integer number of DEM steps (" + std::to_string(dem.dt()) +
                                 " s); " + std::to_string(substeps_) + " sub-steps do not match");
   if (cfg.relinearize_every < 0) throw std::invalid_argument("coupler: relinearize_every must be >= 0");
+  if (cfg.relinearize_every > 0 && cfg.reaction == DragReaction::Implicit && cfg.mode == CouplingMode::TwoWay)
+    throw std::invalid_argument("coupler: the implicit drag reaction linearizes once per LBM step (relinearize_every = 0)");
   if (cfg.half_width_steps_per_octave < 0) throw std::invalid_argument("coupler: half_width_steps_per_octave must be >= 0");
   const auto& g = fluid.graph();
   fc_ = FluidCells::of(fluid.grid(), g.cell_of_grid, g.n_fluid);
@@ -150,18 +152,8 @@ void FluidParticleCoupler<Real>::update_stencils() {
   half_width_.resize(n);
   volume_.resize(n);
   skip_.resize(n);
-  const auto& imp = dem_.drag_impulse();
   for (std::size_t i = 0; i < n; ++i) {
     pos_[i] = {pd.pos[i].x, pd.pos[i].y, pd.pos[i].z};
-    // A grain removed at an outlet during the last DEM segment still owes the fluid the reaction
-    // of the drag it received before it left (docs/coupling.md 5.2). Its centre is past the
-    // outlet plane, at or beyond the grid's face; its stencil for that reaction is taken at the
-    // nearest centre of the grid's boundary layer of cells, and it no longer counts as solid.
-    const bool owes_reaction = pd.parked[i] && (imp[i].x != 0 || imp[i].y != 0 || imp[i].z != 0);
-    if (owes_reaction)
-      for (int a = 0; a < 3; ++a)
-        if (!fc_.periodic[a])
-          pos_[i][a] = std::clamp(pos_[i][a], fc_.origin[a] + 0.5 * fc_.dx, fc_.origin[a] + (fc_.n[a] - 0.5) * fc_.dx);
     // The kernel's width follows the parcel's diameter: its volume is cg^3 grains'.
     half_width_[i] = half_width_cells(2 * pd.radius[i], fc_.dx, cfg_.kernel_width, cfg_.min_half_width_cells);
     if (separable_ && cfg_.half_width_steps_per_octave > 0) {
@@ -169,12 +161,51 @@ void FluidParticleCoupler<Real>::update_stencils() {
       half_width_[i] = std::max(cfg_.min_half_width_cells, std::exp2(std::round(n * std::log2(half_width_[i])) / n));
     }
     volume_[i] = pd.parked[i] ? 0.0 : sphere_volume(pd.radius[i]);
-    skip_[i] = pd.parked[i] && !owes_reaction;
+    skip_[i] = pd.parked[i];
   }
   if (separable_) sep_.set_particles(pos_, half_width_, skip_);
   else build_stencils(fc_, pos_, half_width_, skip_, stencils_);
   placed_ = n;
   alpha_matches_stencils_ = false;
+}
+
+// A grain removed at an outlet during the last DEM run still owes the fluid the reaction of the
+// drag it received before it left (docs/coupling.md 5.2); with the implicit reaction, the
+// difference between that and what the fluid was charged for it. The DEM recorded where it left
+// (past the outlet plane, at or beyond the grid's face); the momentum goes into the fluid's
+// populations at once, with a one-cell bell at the nearest centre of the grid's boundary layer.
+template <class Real>
+void FluidParticleCoupler<Real>::give_removed_momentum() {
+  auto& log = dem_.removed_log();
+  if (log.empty()) return;
+  const std::size_t m = log.size();
+  std::vector<std::array<double, 3>> pos(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    pos[k] = {log[k].pos.x, log[k].pos.y, log[k].pos.z};
+    for (int a = 0; a < 3; ++a)
+      if (!fc_.periodic[a])
+        pos[k][a] = std::clamp(pos[k][a], fc_.origin[a] + 0.5 * fc_.dx, fc_.origin[a] + (fc_.n[a] - 0.5) * fc_.dx);
+  }
+  std::vector<Stencil> st;
+  build_stencils(fc_, pos, std::vector<double>(m, 1.0), std::vector<unsigned char>(m, 0), st);
+  const double scale = units_.force_to_lattice(1.0 / units_.dt());  // N s -> lattice momentum of a cell
+  const bool implicit = implicit_reaction();
+  for (std::size_t k = 0; k < m; ++k) {
+    const auto& e = log[k];
+    std::array<double, 3> r{e.drag_impulse.x, e.drag_impulse.y, e.drag_impulse.z};
+    for (int a = 0; a < 3; ++a) last_.to_particles[a] += r[a];
+    if (implicit && e.id < charged_by_id_.size()) {
+      for (int a = 0; a < 3; ++a) r[a] -= charged_by_id_[e.id][a];
+      charged_by_id_[e.id] = {0, 0, 0};
+    }
+    if (cfg_.mode != CouplingMode::TwoWay || st[k].empty()) continue;
+    for (std::size_t j = 0; j < st[k].cell.size(); ++j) {
+      const double w = st[k].weight[j];
+      fluid_.add_momentum(static_cast<std::size_t>(st[k].cell[j]), {-r[0] * w * scale, -r[1] * w * scale, -r[2] * w * scale});
+      for (int a = 0; a < 3; ++a) last_.to_fluid[a] -= r[a] * w;
+    }
+  }
+  log.clear();
 }
 
 template <class Real>
@@ -280,9 +311,10 @@ void FluidParticleCoupler<Real>::linearize_drag() {
     if (pd.inv_mass[i] == 0) {  // fixed: not integrated by the DEM; drag evaluated here
       coeff[i] = 0;
       fext[i] = fp + fb;
-      explicit_force_by_id_[pd.id[i]] = {fp.x + pf.drag_coefficient * (pf.u_f[0] - v.x),
-                                         fp.y + pf.drag_coefficient * (pf.u_f[1] - v.y),
-                                         fp.z + pf.drag_coefficient * (pf.u_f[2] - v.z)};
+      // With the implicit reaction the drag of the step is known after the fluid step (drag_targets()).
+      const double c = implicit_reaction() ? 0.0 : pf.drag_coefficient;
+      explicit_force_by_id_[pd.id[i]] = {fp.x + c * (pf.u_f[0] - v.x), fp.y + c * (pf.u_f[1] - v.y),
+                                         fp.z + c * (pf.u_f[2] - v.z)};
     } else {
       explicit_force_by_id_[pd.id[i]] = {fp.x, fp.y, fp.z};
       coeff[i] = pf.drag_coefficient;
@@ -443,6 +475,10 @@ DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
 
 template <class Real>
 void FluidParticleCoupler<Real>::step() {
+  if (implicit_reaction()) {
+    step_implicit();
+    return;
+  }
   const auto t_step = std::chrono::steady_clock::now();
   double t_dem = 0, t_lbm = 0;
   last_ = ExchangeTotals{};
@@ -486,6 +522,7 @@ void FluidParticleCoupler<Real>::step() {
     t_dem += seconds_since(t0);
     done += k;
     mark = std::chrono::steady_clock::now();
+    give_removed_momentum();
     update_stencils();  // positions after the segment: the reactions and the next linearization
     lap(times_.place);
     collect_reactions(k * dem_.dt(), done < substeps_);
@@ -542,10 +579,16 @@ void FluidParticleCoupler<Real>::step() {
     fluid_.step();
     t_lbm += seconds_since(t0);
   }
+  accumulate(t_step, t_dem, t_lbm);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::accumulate(std::chrono::steady_clock::time_point t_step, double t_dem, double t_lbm) {
   for (int a = 0; a < 3; ++a) {
     total_.to_particles[a] += last_.to_particles[a];
     total_.to_fluid[a] += last_.to_fluid[a];
   }
+  total_.owed_to_fluid = last_.owed_to_fluid;
   total_.volume_particles = last_.volume_particles;
   total_.volume_deposited = last_.volume_deposited;
   total_.missed = last_.missed;

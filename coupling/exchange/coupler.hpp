@@ -29,6 +29,7 @@
 // diameter d; its drag is cg^3 times one grain's drag at the same slip (docs/coupling.md 5.3),
 // and it deposits its own volume. The contact scaling is the DEM's business (docs/coupling.md).
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -37,6 +38,7 @@
 #include "coupling/exchange/deposition.hpp"
 #include "coupling/exchange/interpolation.hpp"
 #include "coupling/exchange/kernel.hpp"
+#include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/scheme.hpp"
 #include "coupling/exchange/separable.hpp"
 #include "coupling/units.hpp"
@@ -84,6 +86,9 @@ struct CouplerConfig {
   // on the run's own lattice and scheme once per half-width (LatticeResponse,
   // exchange/self_response.hpp). Off by default (docs/verification_coupled.md).
   SelfVelocity self_velocity = SelfVelocity::None;
+  // How the drag's reaction enters the fluid (exchange/reaction.hpp, docs/coupling.md 5.4).
+  // Implicit needs relinearize_every = 0.
+  DragReaction reaction = DragReaction::Implicit;
 };
 
 // Momentum exchanged during one step() (SI, N s), volumes, and particles the kernel missed.
@@ -98,6 +103,10 @@ struct ExchangeTotals {
   // drag overshoots, above 2 it is unstable; drag_stiffness_cell is that cell (-1: none).
   double max_drag_stiffness = 0;
   std::int64_t drag_stiffness_cell = -1;
+  // Implicit reaction: momentum the particles have received and the fluid has not yet (the
+  // remainder of the last step, given to the fluid in the next), as its negative: the momentum
+  // owed to the fluid. to_particles + to_fluid + owed_to_fluid sums to round-off over a run.
+  std::array<double, 3> owed_to_fluid{0, 0, 0};
 };
 
 // Wall time spent in step() (s), summed over steps: the DEM sub-steps, the LBM step, and the
@@ -119,7 +128,7 @@ class FluidParticleCoupler {
   FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::DemSystem& dem, const Units& units,
                        const CouplerConfig& cfg);
 
-  void step();
+  void step();  // the sequence of docs/coupling.md 5.1 (explicit reaction) or 5.4 (implicit)
   void run(std::int64_t steps) { for (std::int64_t s = 0; s < steps; ++s) step(); }
 
   int substeps() const { return substeps_; }
@@ -156,6 +165,16 @@ class FluidParticleCoupler {
   void refresh_solid_fraction();
 
  private:
+  void step_implicit();
+  // End of a step: last_ into total_, the step's times.
+  void accumulate(std::chrono::steady_clock::time_point t_step, double t_dem, double t_lbm);     // two-way with DragReaction::Implicit (exchange/implicit_reaction.cpp)
+  // Implicit reaction, before the fluid step: the friction and explicit force of every particle
+  // deposited at the current stencils and written to the solver.
+  void deposit_friction();
+  // Implicit reaction, after the fluid step: the cell velocities the collision used, their
+  // interpolation (the drag target of every particle) and the momentum the fluid received.
+  void drag_targets();
+  void give_removed_momentum();  // the drag momentum of grains removed at outlets, to the fluid
   void read_fluid_fields();
   void update_stencils();   // stencils (and volumes, skip flags) at the current positions
   void linearize_drag();    // c, u_f and the pressure-gradient force at the current stencils
@@ -165,6 +184,7 @@ class FluidParticleCoupler {
   // the same pass as the deposition).
   void collect_reactions(double h, bool spread_now);
   void drag_stiffness();    // ExchangeTotals::max_drag_stiffness from the current c and stencils
+  bool implicit_reaction() const { return cfg_.reaction == DragReaction::Implicit && cfg_.mode == CouplingMode::TwoWay; }
   bool placed_empty(std::size_t i) const { return separable_ ? sep_.empty(i) : stencils_[i].empty(); }
   // Deposition of the current placement into alpha_s_ (overwritten); with `reactions`, the
   // reaction_ momenta (times `scale`) are added into force_acc_ in the same pass (separable)
@@ -210,6 +230,19 @@ class FluidParticleCoupler {
   std::vector<std::pair<double, double>> kappa_;       // LatticeResponse: (half-width, kappa), measured once each
   std::vector<double> kappa_at_;                       // per particle, this linearization
   double kappa_of(double half_width);
+  // Implicit reaction (exchange/implicit_reaction.cpp). Per particle of the step's
+  // linearization: a = m (1 - exp(-c h / m)) (kg, c h for a fixed particle), the momentum per
+  // unit slip the exact relaxation gives over the step h, and the start velocity. Per particle
+  // id: the momentum charged to the fluid this step. Per cell (lattice): the friction K and the
+  // explicit force F' deposited, the interstitial velocity the collision used.
+  std::vector<double> slip_mass_;
+  std::vector<std::array<double, 3>> v0_, charged_by_id_;
+  std::vector<double> friction_;
+  std::array<std::vector<double>, 3> explicit_, u_cell_;
+  std::array<double, 3> add_{0, 0, 0};                 // uniform lattice force density of the step
+  std::array<double, 3> mean_reaction_{0, 0, 0};       // remove_mean_reaction: last step's per-cell mean
+  std::vector<std::int32_t> solver_cells_, solver_cells_prev_;  // separable: cells with friction or force written
+  std::vector<unsigned char> seen_;
 };
 
 }  // namespace proppant::coupling::exchange

@@ -53,6 +53,9 @@ SelfResponse lattice_self_response(const SelfResponseQuery& q) {
   cc.pressure_gradient = false;
   cc.buoyancy = false;
   cc.remove_mean_reaction = true;
+  // The steady response to a steady force, measured with the explicit reaction: its mean
+  // reaction is removed in the step it acts (the implicit one removes the last step's).
+  cc.reaction = DragReaction::Explicit;
   FluidParticleCoupler<double> cp(fluid, dem, Units(1, 1, 1), cc);
   double prev = 0, k = 0;
   // The slowest mode of the cube decays in n^2 / (4 pi^2 nu) steps: 3 n^2 steps are 20 of

@@ -108,9 +108,11 @@ TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without
   }
 }
 
-TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to round-off") {
+TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum and the change of what it is owed, to round-off") {
+  for (const auto& reaction : exchange::drag_reactions())
   for (const auto& scheme : exchange::exchange_schemes()) {
   CAPTURE(scheme.name);
+  CAPTURE(reaction.name);
   // No gravity: in a periodic box the weight would accelerate the whole suspension.
   Box b(10, 0.01, 8, {0, 0, 0});
   // 27 grains on a 3.3 mm lattice (no contacts), random positions within their sites and
@@ -125,20 +127,25 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum, to r
   CouplerConfig cc;
   cc.drag = &drag::di_felice;
   cc.scheme = scheme.scheme;
+  cc.reaction = reaction.scheme;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  std::array<double, 3> owed{0, 0, 0};  // the implicit reaction's remainder, given in the next step
   for (int s = 0; s < 15; ++s) {
     const auto j0 = b.fluid_momentum();
     cp.step();
     const auto j1 = b.fluid_momentum();
     const auto& ex = cp.last_exchange();
+    if (reaction.scheme == exchange::DragReaction::Explicit) CHECK(ex.owed_to_fluid == std::array<double, 3>{0, 0, 0});
     for (int a = 0; a < 3; ++a) {
       const double fluid_si = b.units.force_to_si(j1[a] - j0[a]) * b.units.dt();
       const double scale = std::abs(ex.to_particles[a]) + 1e-30;
-      CHECK(std::abs(ex.to_fluid[a] + ex.to_particles[a]) <= 1e-12 * scale);
+      const double owed_change = ex.owed_to_fluid[a] - owed[a];
+      owed[a] = ex.owed_to_fluid[a];
+      CHECK(std::abs(ex.to_fluid[a] + ex.to_particles[a] + owed_change) <= 1e-12 * scale);
       // The fluid's momentum is a sum over 1000 cells of populations near 1/18: its round-off
       // is ~1e-16 of the sum of |rho u| per cell, far below the exchange.
       const double roundoff = b.units.force_to_si(1e-14) * b.units.dt();  // 1e-14 lattice momentum
-      CHECK(std::abs(fluid_si + ex.to_particles[a]) <= 1e-12 * scale + roundoff);
+      CHECK(std::abs(fluid_si + ex.to_particles[a] + owed_change) <= 1e-12 * scale + roundoff);
     }
     CHECK(ex.volume_deposited == doctest::Approx(ex.volume_particles).epsilon(1e-13));
     CHECK(ex.missed == 0);

@@ -79,16 +79,27 @@ TEST_CASE("case 6 size ratio and 100 mesh sand in 0.6 Pa s and 0.6 lb/gal at 0.4
   check_finished(run_scene(stiff + "loading_06_044.toml", "loading", "--set run.end_time=0.04"));
 }
 
-TEST_CASE("a dense bed with a lattice step too long for its drag stops with the drag-stiffness diagnosis and holds at the case step") {
+TEST_CASE("a dense bed lives with the implicit drag reaction at a drag stiffness above 10 where the explicit reaction stops with its diagnosis") {
+  // The lattice step 13 times the case's: the bed forming in 0.3 s reaches a measured drag
+  // stiffness of ~24.
   const fs::path out = fs::temp_directory_path() / "proppant_test_stiff_dense";
   fs::remove_all(out);
-  const auto r = run_cli("run " + stiff + "dense_bed.toml --threads 1 --set lattice.dt=3.3e-3 --set run.end_time=0.2 --out " +
-                         out.string());
-  INFO(r.out);
-  CHECK(r.code == 3);
-  CHECK(r.out.find("drag stiffness") != std::string::npos);
-  CHECK(r.out.find("unstable above 2") != std::string::npos);
-  CHECK_NOTHROW(proppant::io::read_vti((out / "fluid_000000.vti").string()));
+  const std::string sets = " --threads 1 --set lattice.dt=3.3e-3 --set run.end_time=0.3 --out " + out.string();
+  const auto r = run_cli("run " + stiff + "dense_bed.toml --set coupling.reaction=explicit" + sets);
+  {
+    INFO(r.out);
+    CHECK(r.code == 3);
+    CHECK(r.out.find("drag stiffness") != std::string::npos);
+    CHECK(r.out.find("unstable above 2") != std::string::npos);
+    CHECK_NOTHROW(proppant::io::read_vti((out / "fluid_000000.vti").string()));
+  }
   fs::remove_all(out);
-  check_finished(run_scene(stiff + "dense_bed.toml", "dense_ok", "--set run.end_time=0.1"));
+  const auto ok = run_cli("run " + stiff + "dense_bed.toml" + sets);
+  check_finished(ok);
+  double S = 0;
+  const auto at = ok.out.find("drag stiffness  largest ");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(std::sscanf(ok.out.c_str() + at + 24, "%lf", &S) == 1);
+  CHECK(S > 10);
+  fs::remove_all(out);
 }

@@ -12,7 +12,8 @@ add_library(proppant_fuzz_readers STATIC
   ${src}/coupling/geometry.cpp ${src}/coupling/vtk_io.cpp ${src}/dem/size_distribution.cpp
   ${src}/coupling/checkpoint/checkpoint_file.cpp ${src}/coupling/checkpoint/run_counters.cpp
   ${src}/coupling/checkpoint/coupled_state.cpp ${src}/coupling/monitors/equilibrium.cpp
-  ${src}/coupling/drag/drag_laws.cpp ${src}/coupling/driver/patches.cpp ${src}/coupling/exchange/scheme.cpp)
+  ${src}/coupling/drag/drag_laws.cpp ${src}/coupling/driver/patches.cpp ${src}/coupling/exchange/scheme.cpp
+  ${src}/coupling/exchange/reaction.cpp)
 target_include_directories(proppant_fuzz_readers PUBLIC ${src})
 target_compile_options(proppant_fuzz_readers PUBLIC -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g -O1)
 target_link_options(proppant_fuzz_readers PUBLIC -fsanitize=address,undefined)

@@ -32,6 +32,7 @@ namespace {
 
 using coupling::exchange::CouplerConfig;
 using coupling::exchange::CouplingMode;
+using coupling::exchange::DragReaction;
 using coupling::exchange::ExchangeScheme;
 using coupling::exchange::exchange_scheme_name;
 using coupling::exchange::FluidParticleCoupler;
@@ -149,16 +150,17 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
 // pressure gradient G; Ergun: G = 150 alpha^2 mu U / (eps^3 d^2) + 1.75 alpha rho U^2 / (eps^3 d).
 struct BedResult { double U = 0, U_ergun = 0, re = 0; int steps = 0; bool steady = false; };
 
-BedResult packed_bed(double alpha, double mu, double U_target, bool quick, double jitter, ExchangeScheme scheme) {
+BedResult packed_bed(double alpha, double mu, double U_target, bool quick, double jitter, ExchangeScheme scheme,
+                     double stiffness, DragReaction reaction) {
   const double d = 0.65e-3, eps = 1 - alpha;
   const double dx = d * std::cbrt(kPi / (6 * alpha));
   const double A = 150 * alpha * alpha * mu / (eps * eps * eps * d * d);
   const double B = 1.75 * alpha * kRhoF / (eps * eps * eps * d);
   const double G = A * U_target + B * U_target * U_target;
-  // The fluid side of the drag is explicit: keep beta dt / (eps rho_f) at 0.3 (stability of the
-  // explicit reaction on a frozen bed, docs/coupling.md 5.4), beta = eps^2 G / U.
+  // The step from the bed's drag stiffness S = beta dt / (eps rho_f), beta = eps^2 G / U: the
+  // explicit reaction needs S < 2 (docs/coupling.md 5.4), the implicit one any S.
   const double beta = eps * eps * G / U_target;
-  const double dt = 0.3 * eps * kRhoF / beta;
+  const double dt = stiffness * eps * kRhoF / beta;
   FluidChoice fl;
   fl.mu = mu;
   const int n = quick ? 6 : 8;
@@ -176,6 +178,7 @@ BedResult packed_bed(double alpha, double mu, double U_target, bool quick, doubl
   cc.drag = &drag::gidaspow;
   cc.kernel_width = 3;
   cc.scheme = scheme;
+  cc.reaction = reaction;
   cc.imposed_pressure_gradient = {-G, 0, 0};
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   BedResult r;
@@ -203,19 +206,32 @@ BedResult packed_bed(double alpha, double mu, double U_target, bool quick, doubl
 
 std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
-  struct Case { double alpha, mu, U, jitter; ExchangeScheme scheme = ExchangeScheme::Pair; };
+  // S: the bed's drag stiffness beta dt / (eps rho_f); the explicit reaction at S = 0.3, the
+  // implicit one at 0.3 and at 30 (where the explicit one diverges).
+  struct Case {
+    double alpha, mu, U, jitter;
+    ExchangeScheme scheme = ExchangeScheme::Pair;
+    double S = 0.3;
+    DragReaction reaction = DragReaction::Implicit;
+  };
   constexpr auto kSep = ExchangeScheme::Separable;
+  constexpr auto kExp = DragReaction::Explicit;
   const std::vector<Case> cases =
-      o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.1, 1e-3, 0.3}, {0.4, 0.1, 1e-3, 0.3, kSep}}
+      o.quick ? std::vector<Case>{{0.4, 0.1, 1e-3, 0}, {0.4, 0.1, 1e-3, 0.3}, {0.4, 0.1, 1e-3, 0.3, kSep},
+                                  {0.4, 0.1, 1e-3, 0.3, kSep, 0.3, kExp}, {0.4, 0.1, 1e-3, 0.3, kSep, 30}}
               : std::vector<Case>{{0.4, 0.1, 1e-3, 0},          {0.4, 0.001, 0.05, 0},          {0.5, 0.01, 0.01, 0},
                                   {0.3, 0.01, 0.01, 0},         {0.4, 0.1, 1e-3, 0.3},          {0.4, 0.001, 0.05, 0.3},
                                   {0.4, 0.1, 1e-3, 0, kSep},    {0.4, 0.001, 0.05, 0, kSep},    {0.5, 0.01, 0.01, 0, kSep},
-                                  {0.3, 0.01, 0.01, 0, kSep},   {0.4, 0.1, 1e-3, 0.3, kSep},    {0.4, 0.001, 0.05, 0.3, kSep}};
+                                  {0.3, 0.01, 0.01, 0, kSep},   {0.4, 0.1, 1e-3, 0.3, kSep},    {0.4, 0.001, 0.05, 0.3, kSep},
+                                  {0.4, 0.1, 1e-3, 0.3, kSep, 0.3, kExp}, {0.4, 0.001, 0.05, 0.3, kSep, 0.3, kExp},
+                                  {0.4, 0.1, 1e-3, 0.3, kSep, 30}, {0.4, 0.1, 1e-3, 0.3, kSep, 300},
+                                  {0.5, 0.01, 0.01, 0, kSep, 30}};
   for (const auto& cs : cases) {
     BedResult r;
-    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick, cs.jitter, cs.scheme); });
+    const double wall = time_call([&] { r = packed_bed(cs.alpha, cs.mu, cs.U, o.quick, cs.jitter, cs.scheme, cs.S, cs.reaction); });
     const std::string set = std::string(exchange_scheme_name(cs.scheme)) + " " + format_value("alpha_s=%.2g", cs.alpha) + format_value(" mu=%.3g", cs.mu) + format_value(" Re_s=%.3g", r.re) +
-                            format_value(" jitter=%.2g cells", cs.jitter) + " gidaspow" + (r.steady ? "" : " NOT STEADY");
+                            format_value(" jitter=%.2g cells", cs.jitter) + " gidaspow" + format_value(" S=%.3g ", cs.S) +
+                            (cs.reaction == kExp ? "explicit" : "implicit") + (r.steady ? "" : " NOT STEADY");
     out.push_back(rec("packed_bed_ergun", set, "rel_err_superficial_velocity", std::abs(r.U / r.U_ergun - 1), 0.05, wall));
   }
   return out;
@@ -223,6 +239,7 @@ std::vector<VerifyRecord> packed_bed_ergun(const VerifyOptions& o) {
 
 std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   std::vector<VerifyRecord> out;
+  for (const auto& reaction : coupling::exchange::drag_reactions())
   for (const auto& scheme : coupling::exchange::exchange_schemes()) {
   FluidChoice fl;
   fl.mu = 0.01;
@@ -244,6 +261,7 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
   CouplerConfig cc;
   cc.drag = &drag::gidaspow_blend;
   cc.scheme = scheme.scheme;
+  cc.reaction = reaction.scheme;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   const auto momentum = [&] {
     std::array<double, 3> j{0, 0, 0};
@@ -254,6 +272,7 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
     return j;
   };
   double worst = 0, worst_vol = 0;
+  std::array<double, 3> owed{0, 0, 0};  // implicit reaction: the remainder the fluid gets next step
   const int steps = o.quick ? 10 : 50;
   const double mass0 = b.fluid->total_mass();
   const double wall = time_call([&] {
@@ -266,13 +285,14 @@ std::vector<VerifyRecord> exchange_conservation(const VerifyOptions& o) {
       for (int a = 0; a < 3; ++a) {
         const double fluid_si = b.units.force_to_si(j1[a] - j0[a]) * b.units.dt();
         mag = std::max(mag, std::abs(ex.to_particles[a]));
-        err = std::max(err, std::abs(fluid_si + ex.to_particles[a]));
+        err = std::max(err, std::abs(fluid_si + ex.to_particles[a] + ex.owed_to_fluid[a] - owed[a]));
+        owed[a] = ex.owed_to_fluid[a];
       }
       worst = std::max(worst, err / mag);
       worst_vol = std::max(worst_vol, std::abs(ex.volume_deposited / ex.volume_particles - 1));
     }
   });
-  const std::string set = std::string(scheme.name) + ": 64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " +
+  const std::string set = std::string(scheme.name) + ", " + std::string(reaction.name) + " reaction: 64 grains (0.65 and 2 mm) on 1 mm cells, periodic, two-way, " +
                           std::to_string(steps) + " steps";
   // The fluid's momentum is summed over 1000 cells; its round-off (~1e-16 of the sum of
   // |rho u|) sets the floor of the measured imbalance.

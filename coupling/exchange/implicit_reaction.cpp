@@ -1,0 +1,280 @@
+// The coupled step with the implicit drag reaction (docs/coupling.md 5.4): the fluid first, the
+// drag of every particle on it as a friction per cell taken implicitly by the collision, then
+// the DEM relaxing each particle towards the velocity the fluid reached.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "coupling/exchange/coupler.hpp"
+
+namespace proppant::coupling::exchange {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+// Per particle p with drag coefficient c and start velocity v0, over the step h the DEM's exact
+// relaxation gives the momentum a (u - v0), a = m (1 - exp(-c h / m)), if nothing else acts
+// (5.4a). The fluid is charged the opposite, with u the particle's interpolation of the cell
+// velocities the collision solves for: per cell K = sum_p a_p w_p(c) (the friction) and
+// F' = sum_p w_p(c) (a_p v0_p - h f_p - r_p) (the pressure-gradient reaction and the remainder r
+// of the last step), both in lattice units (5.4b).
+template <class Real>
+void FluidParticleCoupler<Real>::deposit_friction() {
+  auto& pd = dem_.particles();
+  const std::size_t n = pd.size();
+  auto& coeff = dem_.drag_coefficient();
+  auto& imp = dem_.drag_impulse();
+  const double h = substeps_ * dem_.dt();
+  const double fscale = units_.force_to_lattice(1.0 / units_.dt());  // N s -> lattice force density
+  const double kscale = fscale * units_.velocity_to_si(1.0);          // kg (per lattice velocity)
+  std::uint32_t max_id = 0;
+  for (std::size_t i = 0; i < n; ++i) max_id = std::max(max_id, pd.id[i]);
+  if (charged_by_id_.size() <= max_id) charged_by_id_.resize(max_id + 1, {0, 0, 0});
+  slip_mass_.assign(n, 0.0);
+  v0_.resize(n);
+  scratch_.assign(4 * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const dem::Vec3 r = imp[i];  // the remainder of the last step, owed to the fluid
+    imp[i] = {0, 0, 0};
+    v0_[i] = {pd.vel[i].x, pd.vel[i].y, pd.vel[i].z};
+    std::array<double, 3> fp{0, 0, 0};
+    if (!pd.parked[i] && i < at_particle_.size() && !skip_[i] && !placed_empty(i)) {
+      const double c = pd.inv_mass[i] == 0 ? at_particle_[i].drag_coefficient : coeff[i];
+      slip_mass_[i] = pd.inv_mass[i] == 0 ? c * h : -std::expm1(-c * h * pd.inv_mass[i]) / pd.inv_mass[i];
+      if (pd.id[i] < explicit_force_by_id_.size()) fp = explicit_force_by_id_[pd.id[i]];
+    } else if (pd.parked[i]) {
+      coeff[i] = 0;
+    }
+    const double a = slip_mass_[i];
+    scratch_[i] = a * kscale;
+    const double rr[3] = {r.x, r.y, r.z};
+    for (int k = 0; k < 3; ++k) scratch_[(1 + k) * n + i] = (a * v0_[i][k] - h * fp[k] - rr[k]) * fscale;
+  }
+  const std::size_t nf = fc_.n_fluid;
+  if (friction_.size() != nf) {
+    friction_.assign(nf, 0.0);
+    for (auto& e : explicit_) e.assign(nf, 0.0);
+  }
+  const std::span<const double> all(scratch_);
+  const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
+  const std::span<double> o[4] = {friction_, explicit_[0], explicit_[1], explicit_[2]};
+  if (separable_) {
+    solver_cells_prev_.swap(solver_cells_);
+    for (auto c : solver_cells_prev_) {
+      friction_[c] = 0;
+      for (auto& e : explicit_) e[c] = 0;
+    }
+    sep_.deposit(v, o);
+    solver_cells_ = sep_.region_fluid_cells();
+  } else {
+    std::fill(friction_.begin(), friction_.end(), 0.0);
+    for (auto& e : explicit_) std::fill(e.begin(), e.end(), 0.0);
+    for (std::size_t i = 0; i < stencils_.size() && i < n; ++i) {
+      const Stencil& st = stencils_[i];
+      for (std::size_t k = 0; k < st.cell.size(); ++k)
+        for (int f = 0; f < 4; ++f) o[f][st.cell[k]] += v[f][i] * st.weight[k];
+    }
+  }
+  // The uniform force density: the imposed pressure gradient, and for a periodic suspension
+  // minus the mean reaction of the last step (that of this step depends on the fluid's response;
+  // the fluid's net momentum stays bounded by one step's change of it).
+  const double ncells = static_cast<double>(nf);
+  for (int a = 0; a < 3; ++a) {
+    add_[a] = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
+    if (cfg_.remove_mean_reaction && ncells > 0) add_[a] -= mean_reaction_[a];
+  }
+  const auto eps = fluid_.epsilon();
+  const auto fric = fluid_.friction();
+  std::array<std::span<double>, 3> force{fluid_.force(0), fluid_.force(1), fluid_.force(2)};
+  const auto write = [&](std::size_t c) {
+    fric[c] = friction_[c] / eps[c];  // K acts on the superficial velocity U = eps u (1.1)
+    for (int a = 0; a < 3; ++a) force[a][c] = explicit_[a][c] + add_[a];
+  };
+  const bool uniform_zero = add_[0] == 0 && add_[1] == 0 && add_[2] == 0;
+  if (separable_ && uniform_zero && force_written_) {
+    for (const auto* list : {&solver_cells_prev_, &solver_cells_})
+      for (auto c : *list) write(static_cast<std::size_t>(c));
+  } else {
+    for (std::size_t c = 0; c < nf; ++c) write(c);
+  }
+  force_written_ = true;
+}
+
+// After the fluid step the force field holds F' - K U (lbm/solver.hpp friction()), so the cell's
+// interstitial velocity is u = U / eps = (F' - F) / K where K > 0, and the fluid received
+// sum_c (F - uniform) (5.4c). The drag target of a particle is sum_c w_p(c) u_c: then
+// sum_p a_p u_p = sum_c K_c u_c, and the fluid received minus the particles' linear part
+// a (u - v0) to round-off.
+template <class Real>
+void FluidParticleCoupler<Real>::drag_targets() {
+  auto& pd = dem_.particles();
+  const std::size_t n = pd.size(), nf = fc_.n_fluid;
+  const double h = substeps_ * dem_.dt();
+  const double fscale = units_.force_to_lattice(1.0 / units_.dt());
+  const double to_si = units_.velocity_to_si(1.0);
+  for (auto& u : u_cell_)
+    if (u.size() != nf) u.assign(nf, 0.0);
+  if (seen_.size() != nf) seen_.assign(nf, 0);
+  std::array<std::span<const double>, 3> force{fluid_.force(0), fluid_.force(1), fluid_.force(2)};
+  std::array<double, 3> received{0, 0, 0};
+  const auto visit = [&](std::size_t c) {
+    if (seen_[c]) return;
+    seen_[c] = 1;
+    for (int a = 0; a < 3; ++a) {
+      const double fw = explicit_[a][c] + add_[a];
+      u_cell_[a][c] = friction_[c] > 0 ? (fw - force[a][c]) / friction_[c] : 0.0;
+      received[a] += force[a][c] - add_[a];
+    }
+  };
+  if (separable_) {
+    for (auto c : solver_cells_) visit(static_cast<std::size_t>(c));
+    for (auto c : solver_cells_) seen_[c] = 0;
+  } else {
+    for (std::size_t c = 0; c < nf; ++c) visit(c);
+    std::fill(seen_.begin(), seen_.end(), 0);
+  }
+  for (int a = 0; a < 3; ++a) {
+    last_.to_fluid[a] += received[a] / fscale;
+    mean_reaction_[a] = nf > 0 ? received[a] / static_cast<double>(nf) : 0.0;
+  }
+  // Targets (lattice, interstitial) per particle.
+  scratch_.assign(3 * n, 0.0);
+  if (separable_) {
+    const std::span<const double> f[3] = {u_cell_[0], u_cell_[1], u_cell_[2]};
+    const std::span<double> o[3] = {std::span<double>(scratch_).subspan(0, n), std::span<double>(scratch_).subspan(n, n),
+                                    std::span<double>(scratch_).subspan(2 * n, n)};
+    sep_.interpolate(f, o);
+  } else {
+    for (std::size_t i = 0; i < stencils_.size() && i < n; ++i) {
+      const Stencil& st = stencils_[i];
+      for (std::size_t k = 0; k < st.cell.size(); ++k)
+        for (int a = 0; a < 3; ++a) scratch_[a * n + i] += st.weight[k] * u_cell_[a][st.cell[k]];
+    }
+  }
+  auto& uvel = dem_.drag_velocity();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = slip_mass_[i];
+    std::array<double, 3> charged{0, 0, 0};
+    if (a > 0) {
+      const std::array<double, 3> u{scratch_[i] * to_si, scratch_[n + i] * to_si, scratch_[2 * n + i] * to_si};
+      for (int k = 0; k < 3; ++k) charged[k] = a * (u[k] - v0_[i][k]);
+      if (pd.inv_mass[i] == 0) {  // fixed: the drag c (u - v) of the step, applied here
+        auto& e = explicit_force_by_id_[pd.id[i]];
+        for (int k = 0; k < 3; ++k) e[k] += charged[k] / h;
+      } else {
+        uvel[i] = {u[0], u[1], u[2]};
+      }
+      if (i < at_particle_.size()) at_particle_[i].u_f = u;
+    }
+    if (!pd.parked[i] && pd.id[i] < explicit_force_by_id_.size()) {
+      const auto& fp = explicit_force_by_id_[pd.id[i]];
+      if (pd.inv_mass[i] != 0)
+        for (int k = 0; k < 3; ++k) charged[k] += h * fp[k];
+      else
+        for (int k = 0; k < 3; ++k) charged[k] = h * fp[k];
+    }
+    charged_by_id_[pd.id[i]] = charged;
+  }
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::step_implicit() {
+  const auto t_step = std::chrono::steady_clock::now();
+  double t_dem = 0, t_lbm = 0;
+  last_ = ExchangeTotals{};
+  auto mark = std::chrono::steady_clock::now();
+  const auto lap = [&mark](double& into) {
+    const auto now = std::chrono::steady_clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
+  // The solid fraction of the current positions is in the solver (deposited at the end of the
+  // last step); particles added or moved by hand since need it again.
+  if (first_ || placed_ != dem_.particles().size()) {
+    refresh_solid_fraction();
+    first_ = false;
+  }
+  lap(times_.place);
+  read_fluid_fields();
+  lap(times_.read);
+  linearize_drag();
+  lap(times_.interpolate);
+  drag_stiffness();
+  lap(times_.stiffness);
+  deposit_friction();
+  lap(times_.deposit);
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    fluid_.step();
+    t_lbm += seconds_since(t0);
+  }
+  mark = std::chrono::steady_clock::now();
+  drag_targets();
+  lap(times_.interpolate);
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    dem_.run(static_cast<std::uint64_t>(substeps_));
+    t_dem += seconds_since(t0);
+  }
+  mark = std::chrono::steady_clock::now();
+  give_removed_momentum();
+  // What each particle received, and the remainder r = received - charged (5.4d): what the
+  // linear relaxation does not account for (gravity, contacts, the drag after a removal), kept
+  // in the DEM's impulse array (saved with it in a checkpoint) for the next step's fluid.
+  auto& pd = dem_.particles();
+  auto& imp = dem_.drag_impulse();
+  const double h = substeps_ * dem_.dt();
+  std::array<double, 3> received{0, 0, 0}, owed{0, 0, 0};
+  for (std::size_t i = 0; i < pd.size(); ++i) {
+    std::array<double, 3> m{imp[i].x, imp[i].y, imp[i].z};
+    if (pd.id[i] < explicit_force_by_id_.size() && !pd.parked[i])
+      for (int a = 0; a < 3; ++a) m[a] += h * explicit_force_by_id_[pd.id[i]][a];
+    std::array<double, 3> charged{0, 0, 0};
+    if (pd.id[i] < charged_by_id_.size()) {
+      charged = charged_by_id_[pd.id[i]];
+      charged_by_id_[pd.id[i]] = {0, 0, 0};
+    }
+    const std::array<double, 3> r{m[0] - charged[0], m[1] - charged[1], m[2] - charged[2]};
+    imp[i] = {r[0], r[1], r[2]};
+    for (int a = 0; a < 3; ++a) {
+      received[a] += m[a];
+      owed[a] -= r[a];
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    last_.to_particles[a] += received[a];
+    last_.owed_to_fluid[a] = owed[a];
+  }
+  update_stencils();
+  lap(times_.place);
+  const DepositResult r = deposit_current(false);
+  last_.volume_particles = r.volume_particles - r.volume_missed;
+  last_.volume_deposited = r.volume_deposited;
+  last_.missed = r.missed;
+  auto eps = fluid_.epsilon();
+  const double lo = cfg_.eps_min_fluid;
+  if (separable_) {
+    double mx = 0;
+    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
+    last_.max_solid_fraction = mx;
+    for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
+      for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
+  } else {
+    last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
+    fluid_fraction(alpha_s_, lo, eps);
+  }
+  lap(times_.deposit);
+  accumulate(t_step, t_dem, t_lbm);
+}
+
+template void FluidParticleCoupler<double>::step_implicit();
+template void FluidParticleCoupler<float>::step_implicit();
+template void FluidParticleCoupler<double>::deposit_friction();
+template void FluidParticleCoupler<float>::deposit_friction();
+template void FluidParticleCoupler<double>::drag_targets();
+template void FluidParticleCoupler<float>::drag_targets();
+
+}  // namespace proppant::coupling::exchange
