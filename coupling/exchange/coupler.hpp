@@ -2,7 +2,11 @@
 // The coupled step of the unresolved LBM-DEM (docs/coupling.md section 5; PHYSICS.md section 4).
 //
 // FluidParticleCoupler<Real> holds references to the fluid solver, the DEM and the unit
-// converter and advances both by one LBM step per step():
+// converter and advances both by one LBM step per step(). With the implicit reaction (the
+// default, CouplerConfig::reaction; docs/coupling.md 5.4; exchange/implicit_reaction.cpp) the
+// fluid steps first, with the particles' drag as a friction taken implicitly by the collision,
+// and the DEM then relaxes each particle towards the velocity the fluid reached. With the
+// explicit reaction the sequence is:
 //   1. fluid fields of the last LBM step per cell (rho, superficial U, nu, grad p), fixed;
 //   2. per particle: interpolate u_f, nu, grad p, eps with the kernel stencil; drag
 //      coefficient c from the drag law (primary diameter, times cg^3 for a parcel); pressure-
@@ -241,7 +245,7 @@ class FluidParticleCoupler {
   std::array<std::vector<double>, 3> explicit_, u_cell_;
   std::array<double, 3> add_{0, 0, 0};                 // uniform lattice force density of the step
   std::array<double, 3> mean_reaction_{0, 0, 0};       // remove_mean_reaction: last step's per-cell mean
-  std::vector<std::int32_t> solver_cells_, solver_cells_prev_;  // separable: cells with friction or force written
+  std::vector<std::int32_t> solver_cells_, solver_cells_prev_;  // cells with friction or force written (this step, last)
   std::vector<unsigned char> seen_;
 };
 

@@ -61,17 +61,25 @@ void FluidParticleCoupler<Real>::deposit_friction() {
   const std::span<const double> all(scratch_);
   const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
   const std::span<double> o[4] = {friction_, explicit_[0], explicit_[1], explicit_[2]};
+  // The cells written this step (the deposition's) and last step's, whose values are reset.
+  solver_cells_prev_.swap(solver_cells_);
+  for (auto c : solver_cells_prev_) {
+    friction_[c] = 0;
+    for (auto& e : explicit_) e[c] = 0;
+  }
   if (separable_) {
-    solver_cells_prev_.swap(solver_cells_);
-    for (auto c : solver_cells_prev_) {
-      friction_[c] = 0;
-      for (auto& e : explicit_) e[c] = 0;
-    }
     sep_.deposit(v, o);
     solver_cells_ = sep_.region_fluid_cells();
   } else {
-    std::fill(friction_.begin(), friction_.end(), 0.0);
-    for (auto& e : explicit_) std::fill(e.begin(), e.end(), 0.0);
+    if (seen_.size() != nf) seen_.assign(nf, 0);
+    solver_cells_.clear();
+    for (std::size_t i = 0; i < stencils_.size() && i < n; ++i)
+      for (auto c : stencils_[i].cell)
+        if (!seen_[c]) {
+          seen_[c] = 1;
+          solver_cells_.push_back(c);
+        }
+    for (auto c : solver_cells_) seen_[c] = 0;
     for (std::size_t i = 0; i < stencils_.size() && i < n; ++i) {
       const Stencil& st = stencils_[i];
       for (std::size_t k = 0; k < st.cell.size(); ++k)
@@ -94,7 +102,7 @@ void FluidParticleCoupler<Real>::deposit_friction() {
     for (int a = 0; a < 3; ++a) force[a][c] = explicit_[a][c] + add_[a];
   };
   const bool uniform_zero = add_[0] == 0 && add_[1] == 0 && add_[2] == 0;
-  if (separable_ && uniform_zero && force_written_) {
+  if (uniform_zero && force_written_) {
     for (const auto* list : {&solver_cells_prev_, &solver_cells_})
       for (auto c : *list) write(static_cast<std::size_t>(c));
   } else {
@@ -129,13 +137,8 @@ void FluidParticleCoupler<Real>::drag_targets() {
       received[a] += force[a][c] - add_[a];
     }
   };
-  if (separable_) {
-    for (auto c : solver_cells_) visit(static_cast<std::size_t>(c));
-    for (auto c : solver_cells_) seen_[c] = 0;
-  } else {
-    for (std::size_t c = 0; c < nf; ++c) visit(c);
-    std::fill(seen_.begin(), seen_.end(), 0);
-  }
+  for (auto c : solver_cells_) visit(static_cast<std::size_t>(c));
+  for (auto c : solver_cells_) seen_[c] = 0;
   for (int a = 0; a < 3; ++a) {
     last_.to_fluid[a] += received[a] / fscale;
     mean_reaction_[a] = nf > 0 ? received[a] / static_cast<double>(nf) : 0.0;
