@@ -402,7 +402,7 @@ void read_coupling(TableReader& top, Scene& s) {
     s.coupling.reaction = c->choice("reaction", "implicit", reactions);
     // The implicit reaction linearizes the drag once per LBM step (docs/coupling.md 5.4).
     if (s.coupling.relinearize_every > 0 && s.coupling.reaction == "implicit")
-      c->fail("relinearize_every", "0 with reaction = \"implicit\" (re-linearization within the LBM step needs "
+      c->fail("relinearize_every", "must be 0 with reaction = \"implicit\" (re-linearization within the LBM step needs "
                                    "reaction = \"explicit\")");
     std::vector<std::string> selfv;  // the table of self-velocity corrections (exchange/self_response.hpp)
     for (const auto& m : coupling::exchange::self_velocity_models()) selfv.emplace_back(m.name);
