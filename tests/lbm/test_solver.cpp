@@ -57,6 +57,54 @@ TEST_CASE("solver: per-cell force field equals the constant force it repeats (fl
   CHECK(sa.cell_state(3).u[0] == doctest::Approx(2e-5 * 5.5).epsilon(1e-4));
 }
 
+TEST_CASE("solver: an implicit friction damps a uniform flow by the Crank-Nicolson factor for any K and the force field returns what it applied") {
+  // j' = j (1 - K/2) / (1 + K/2) per step (docs/lbm.md "Forcing: implicit linear friction"):
+  // bounded for K far above the explicit limit 2.
+  for (double K : {0.5, 4.0, 100.0}) {
+    CAPTURE(K);
+    SolverConfig cfg;
+    cfg.tau = 0.8;
+    cfg.force_field = true;
+    Solver<double> s(periodic_box(4), cfg);
+    const double u0 = 0.01;
+    s.initialize_uniform(1.0, {u0, 0, 0});
+    for (auto& k : s.friction()) k = K;
+    const double r = (1 - K / 2) / (1 + K / 2);
+    double j = u0;
+    for (int step = 0; step < 2; ++step) {  // both parities
+      const double u = j / (1 + K / 2);     // the velocity the collision used
+      // The explicit part F' = 0 for every step: the last step left its applied force there.
+      for (int a = 0; a < 3; ++a)
+        for (auto& f : s.force(a)) f = 0;
+      s.step();
+      j *= r;
+      for (std::size_t x = 0; x < s.num_fluid_cells(); x += 7) {
+        const auto st = s.cell_state(x);
+        CHECK(st.rho == doctest::Approx(1.0).epsilon(1e-14));
+        CHECK(s.force(0)[x] == doctest::Approx(-K * u).epsilon(1e-12));
+        CHECK(st.rho * st.u[0] - 0.5 * s.force(0)[x] == doctest::Approx(j).epsilon(1e-12));
+      }
+    }
+  }
+}
+
+TEST_CASE("solver: add_momentum changes a cell's momentum by dj and leaves its mass, on both parities") {
+  SolverConfig cfg;
+  cfg.tau = 0.8;
+  Solver<double> s(periodic_box(4), cfg);
+  for (int step = 0; step < 2; ++step) {
+    s.step();
+    const std::size_t x = 5;
+    const auto a = s.cell_state(x);
+    s.add_momentum(x, {1e-4, -2e-4, 3e-4});
+    const auto b = s.cell_state(x);
+    CHECK(b.rho == doctest::Approx(a.rho).epsilon(1e-15));
+    CHECK(b.rho * b.u[0] - a.rho * a.u[0] == doctest::Approx(1e-4).epsilon(1e-10));
+    CHECK(b.rho * b.u[1] - a.rho * a.u[1] == doctest::Approx(-2e-4).epsilon(1e-10));
+    CHECK(b.rho * b.u[2] - a.rho * a.u[2] == doctest::Approx(3e-4).epsilon(1e-10));
+  }
+}
+
 TEST_CASE("solver: a periodic uniform flow stays uniform (no spurious boundary)") {
   SolverConfig cfg;
   Solver<double> s(periodic_box(6), cfg);
