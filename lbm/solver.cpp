@@ -322,7 +322,7 @@ template <class Real>
 CellState Solver<Real>::cell_moments(std::size_t cell) const {
   double f[kQ];
   load(cell, f);
-  if (smagorinsky_ || qr_ || (power_law_ && double(log_gamma_[cell]) < -1e29)) return state_from(cell, f);
+  if (power_law_ && double(log_gamma_[cell]) < -1e29) return state_from(cell, f);
   CellState s;
   double j[3] = {0, 0, 0};
   for (int q = 0; q < kQ; ++q) {

@@ -134,8 +134,10 @@ class Solver {
   CellState cell_state(std::size_t cell) const;
   // Density, velocity and kinematic viscosity of a cell, cheaper than cell_state() (no
   // non-equilibrium moments): a power-law viscosity is that of the shear rate the last
-  // collision solved (its warm start); with the Smagorinsky closure, or before the first
-  // step, it falls back to cell_state(). tau and shear_rate are left 0. (coupling/exchange)
+  // collision solved (its warm start). With a closure (Smagorinsky, QR) that is the fluid's own
+  // viscosity at the shear rate of its power-law solve, without the closure's eddy viscosity
+  // (cell_state() reports the total). Before the first step it falls back to cell_state().
+  // tau and shear_rate are left 0. (coupling/exchange: the drag laws take the fluid's viscosity)
   CellState cell_moments(std::size_t cell) const;
   GridFields grid_fields() const;
   Diagnosis check() const;

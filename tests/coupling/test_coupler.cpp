@@ -136,9 +136,11 @@ TEST_CASE("two-way exchange: the fluid gains minus the particles' momentum and t
     const auto j1 = b.fluid_momentum();
     const auto& ex = cp.last_exchange();
     if (reaction.scheme == exchange::DragReaction::Explicit) CHECK(ex.owed_to_fluid == std::array<double, 3>{0, 0, 0});
+    // Round-off relative to the exchange's magnitude (all components: one can be near zero).
+    double scale = 1e-30;
+    for (int a = 0; a < 3; ++a) scale = std::max({scale, std::abs(ex.to_particles[a]), std::abs(ex.owed_to_fluid[a])});
     for (int a = 0; a < 3; ++a) {
       const double fluid_si = b.units.force_to_si(j1[a] - j0[a]) * b.units.dt();
-      const double scale = std::abs(ex.to_particles[a]) + 1e-30;
       const double owed_change = ex.owed_to_fluid[a] - owed[a];
       owed[a] = ex.owed_to_fluid[a];
       CHECK(std::abs(ex.to_fluid[a] + ex.to_particles[a] + owed_change) <= 1e-12 * scale);
@@ -253,6 +255,43 @@ TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid
       // The kernel's warm start is its accepted solve (|dx| < 1e-3, error < 2.5e-10 in ln gamma).
       CHECK(b.nu == doctest::Approx(a.nu).epsilon(pl ? 1e-6 : 1e-14));
     }
+  }
+}
+
+TEST_CASE("with a closure cell_moments gives the fluid's power-law viscosity of the warm start and cell_state the total") {
+  // Smagorinsky (recursive regularized) and QR (central moment): the eddy viscosity is the
+  // closure's, not the fluid's; the coupling's drag reads the fluid's (docs/coupling.md 4).
+  for (int closure = 0; closure < 2; ++closure) {
+    CAPTURE(closure);
+    lbm::LabelGrid g({12, 8, 6}, 1.0, lbm::kFluid);
+    for (int k = 0; k < 6; ++k)
+      for (int i = 0; i < 12; ++i) g.at(i, 0, k) = g.at(i, 7, k) = lbm::kSolid;
+    g.periodic = {true, false, true};
+    lbm::SolverConfig sc;
+    sc.power_law = true;
+    sc.power_law_params = {0.05, 0.7, 0.01, 0.5};
+    sc.body_force = {1e-4, 0, 0};
+    if (closure == 0) {
+      sc.collision = lbm::Collision::RecursiveRegularized;
+      sc.smagorinsky = 0.3;
+    } else {
+      sc.collision = lbm::Collision::CentralMoment;
+      sc.qr = 0.3;
+    }
+    lbm::Solver<double> s(g, sc);
+    s.run(300);
+    const auto warm = s.state_arrays().warm_start;
+    int eddy = 0;
+    for (std::size_t c = 0; c < s.num_fluid_cells(); c += 5) {
+      const auto a = s.cell_state(c), b = s.cell_moments(c);
+      CHECK(b.rho == doctest::Approx(a.rho).epsilon(1e-14));
+      CHECK(b.u[0] == doctest::Approx(a.u[0]).epsilon(1e-12));
+      CHECK(b.nu == doctest::Approx(s.power_law()->viscosity(std::exp(double(warm[c])))).epsilon(1e-14));
+      CHECK(b.nu <= a.nu * (1 + 1e-9));  // the total viscosity holds the eddy part on top
+      eddy += a.nu > b.nu * (1 + 1e-6);
+    }
+    // Smagorinsky acts wherever there is shear; QR's invariant vanishes in a plane shear flow.
+    if (closure == 0) CHECK(eddy > 0);
   }
 }
 
