@@ -1,6 +1,7 @@
 // The coupled step (docs/coupling.md section 5).
 #include "coupling/exchange/coupler.hpp"
 #include "coupling/exchange/self_response.hpp"
+#include "coupling/exchange/step_clock.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -13,9 +14,6 @@ namespace proppant::coupling::exchange {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 }  // namespace
 
@@ -211,12 +209,22 @@ void FluidParticleCoupler<Real>::give_removed_momentum() {
 template <class Real>
 void FluidParticleCoupler<Real>::refresh_solid_fraction() {
   update_stencils();
-  const auto r = deposit_current(false);
+  record_deposit(deposit_current(false));
+  if (cfg_.mode == CouplingMode::TwoWay) fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::record_deposit(const DepositResult& r) {
   last_.volume_particles = r.volume_particles - r.volume_missed;
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
-  last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
-  if (cfg_.mode == CouplingMode::TwoWay) fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
+  double mx = 0;
+  if (separable_) {  // alpha_s_ is zero outside the deposition's cells
+    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
+  } else if (!alpha_s_.empty()) {
+    mx = *std::max_element(alpha_s_.begin(), alpha_s_.end());
+  }
+  last_.max_solid_fraction = mx;
 }
 
 template <class Real>
@@ -484,12 +492,8 @@ void FluidParticleCoupler<Real>::step() {
   last_ = ExchangeTotals{};
   const bool two_way = cfg_.mode == CouplingMode::TwoWay;
   // The parts of the coupling, timed for `bench exchange` (CouplerTimes).
-  auto mark = std::chrono::steady_clock::now();
-  const auto lap = [&mark](double& into) {
-    const auto now = std::chrono::steady_clock::now();
-    into += std::chrono::duration<double>(now - mark).count();
-    mark = now;
-  };
+  StepClock clock;
+  const auto lap = [&clock](double& into) { clock.lap(into); };
   if (first_) {
     refresh_solid_fraction();
     lap(times_.deposit);
@@ -521,7 +525,7 @@ void FluidParticleCoupler<Real>::step() {
     dem_.run(static_cast<std::uint64_t>(k));
     t_dem += seconds_since(t0);
     done += k;
-    mark = std::chrono::steady_clock::now();
+    clock.restart();
     give_removed_momentum();
     update_stencils();  // positions after the segment: the reactions and the next linearization
     lap(times_.place);
@@ -529,17 +533,7 @@ void FluidParticleCoupler<Real>::step() {
     lap(times_.deposit);
   }
   // Deposition at the new positions and the last segment's reactions, in one pass.
-  const DepositResult r = deposit_current(two_way);
-  last_.volume_particles = r.volume_particles - r.volume_missed;
-  last_.volume_deposited = r.volume_deposited;
-  last_.missed = r.missed;
-  if (separable_) {
-    double mx = 0;
-    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
-    last_.max_solid_fraction = mx;
-  } else {
-    last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
-  }
+  record_deposit(deposit_current(two_way));
   if (two_way) {
     const double nf = static_cast<double>(fc_.n_fluid);
     std::array<double, 3> add{};

@@ -194,6 +194,8 @@ class FluidParticleCoupler {
   // reaction_ momenta (times `scale`) are added into force_acc_ in the same pass (separable)
   // or into acc4_ (pair). Fills the volume and to_fluid figures of last_.
   DepositResult deposit_current(bool reactions);
+  // The volume, missed and largest-solid-fraction figures of last_ from a deposition.
+  void record_deposit(const DepositResult& r);
 
   lbm::Solver<Real>& fluid_;
   dem::DemSystem& dem_;

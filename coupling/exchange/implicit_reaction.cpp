@@ -6,14 +6,9 @@
 #include <cmath>
 
 #include "coupling/exchange/coupler.hpp"
+#include "coupling/exchange/step_clock.hpp"
 
 namespace proppant::coupling::exchange {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
 
 // Per particle p with drag coefficient c and start velocity v0, over the step h the DEM's exact
 // relaxation gives the momentum a (u - v0), a = m (1 - exp(-c h / m)), if nothing else acts
@@ -157,27 +152,23 @@ void FluidParticleCoupler<Real>::drag_targets() {
         for (int a = 0; a < 3; ++a) scratch_[a * n + i] += st.weight[k] * u_cell_[a][st.cell[k]];
     }
   }
+  // Charged to the fluid per particle: the linear part a (u - v0) and the pressure-gradient
+  // impulse h f_p. A fixed particle receives both here, as the explicit force of the step.
   auto& uvel = dem_.drag_velocity();
   for (std::size_t i = 0; i < n; ++i) {
-    const double a = slip_mass_[i];
+    const double a = slip_mass_[i];  // 0 for a parked or skipped particle
     std::array<double, 3> charged{0, 0, 0};
+    if (!pd.parked[i] && pd.id[i] < explicit_force_by_id_.size())
+      for (int k = 0; k < 3; ++k) charged[k] = h * explicit_force_by_id_[pd.id[i]][k];
     if (a > 0) {
       const std::array<double, 3> u{scratch_[i] * to_si, scratch_[n + i] * to_si, scratch_[2 * n + i] * to_si};
-      for (int k = 0; k < 3; ++k) charged[k] = a * (u[k] - v0_[i][k]);
-      if (pd.inv_mass[i] == 0) {  // fixed: the drag c (u - v) of the step, applied here
-        auto& e = explicit_force_by_id_[pd.id[i]];
-        for (int k = 0; k < 3; ++k) e[k] += charged[k] / h;
-      } else {
-        uvel[i] = {u[0], u[1], u[2]};
+      for (int k = 0; k < 3; ++k) {
+        const double drag = a * (u[k] - v0_[i][k]);
+        charged[k] += drag;
+        if (pd.inv_mass[i] == 0) explicit_force_by_id_[pd.id[i]][k] += drag / h;
       }
+      if (pd.inv_mass[i] != 0) uvel[i] = {u[0], u[1], u[2]};
       if (i < at_particle_.size()) at_particle_[i].u_f = u;
-    }
-    if (!pd.parked[i] && pd.id[i] < explicit_force_by_id_.size()) {
-      const auto& fp = explicit_force_by_id_[pd.id[i]];
-      if (pd.inv_mass[i] != 0)
-        for (int k = 0; k < 3; ++k) charged[k] += h * fp[k];
-      else
-        for (int k = 0; k < 3; ++k) charged[k] = h * fp[k];
     }
     charged_by_id_[pd.id[i]] = charged;
   }
@@ -188,12 +179,8 @@ void FluidParticleCoupler<Real>::step_implicit() {
   const auto t_step = std::chrono::steady_clock::now();
   double t_dem = 0, t_lbm = 0;
   last_ = ExchangeTotals{};
-  auto mark = std::chrono::steady_clock::now();
-  const auto lap = [&mark](double& into) {
-    const auto now = std::chrono::steady_clock::now();
-    into += std::chrono::duration<double>(now - mark).count();
-    mark = now;
-  };
+  StepClock clock;
+  const auto lap = [&clock](double& into) { clock.lap(into); };
   // The solid fraction of the current positions is in the solver (deposited at the end of the
   // last step); particles added or moved by hand since need it again.
   if (first_ || placed_ != dem_.particles().size()) {
@@ -214,7 +201,7 @@ void FluidParticleCoupler<Real>::step_implicit() {
     fluid_.step();
     t_lbm += seconds_since(t0);
   }
-  mark = std::chrono::steady_clock::now();
+  clock.restart();
   drag_targets();
   lap(times_.interpolate);
   {
@@ -222,7 +209,7 @@ void FluidParticleCoupler<Real>::step_implicit() {
     dem_.run(static_cast<std::uint64_t>(substeps_));
     t_dem += seconds_since(t0);
   }
-  mark = std::chrono::steady_clock::now();
+  clock.restart();
   give_removed_momentum();
   // What each particle received, and the remainder r = received - charged (5.4d): what the
   // linear relaxation does not account for (gravity, contacts, the drag after a removal), kept
@@ -253,20 +240,13 @@ void FluidParticleCoupler<Real>::step_implicit() {
   }
   update_stencils();
   lap(times_.place);
-  const DepositResult r = deposit_current(false);
-  last_.volume_particles = r.volume_particles - r.volume_missed;
-  last_.volume_deposited = r.volume_deposited;
-  last_.missed = r.missed;
+  record_deposit(deposit_current(false));
   auto eps = fluid_.epsilon();
   const double lo = cfg_.eps_min_fluid;
   if (separable_) {
-    double mx = 0;
-    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
-    last_.max_solid_fraction = mx;
     for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
       for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
   } else {
-    last_.max_solid_fraction = alpha_s_.empty() ? 0 : *std::max_element(alpha_s_.begin(), alpha_s_.end());
     fluid_fraction(alpha_s_, lo, eps);
   }
   lap(times_.deposit);
