@@ -50,7 +50,7 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
   if (separable_) {
     sep_.set_grid(fc_);
   } else {
-    packed_.pack(fields_, {});
+    packed_.pack(fields_, std::span<const unsigned char>());
     acc4_.assign(4 * g.n_fluid, 0.0);
   }
   for (auto& f : force_acc_) f.assign(g.n_fluid, 0.0);
@@ -58,64 +58,35 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
 
 template <class Real>
 void FluidParticleCoupler<Real>::read_fluid_fields() {
-  const std::size_t n = fc_.n_fluid;
-  const auto eps = fluid_.epsilon();
-  // Only the cells of the stencils (flag 1) and their face neighbours (flag 2, for grad p) are
-  // read: cell_moments() costs a pass over the populations per cell. One-way reads once, for
-  // particles that will move anywhere: all cells.
-  const bool all = cfg_.mode == CouplingMode::OneWay;
-  if (!all && separable_) {
+  // Two-way reads only the cells of the stencils and their face neighbours (for grad p):
+  // cell_moments() costs a pass over the populations per cell. One-way reads once, for
+  // particles that will move anywhere, and the pair scheme with re-linearization moves its
+  // stencils before the fields are read again: all cells.
+  const bool all = cfg_.mode == CouplingMode::OneWay || (!separable_ && cfg_.relinearize_every > 0);
+  if (!all) {
     read_listed_cells();
     return;
   }
-  if (!all) {
-    needed_.assign(n, 0);
-    // A cell is in a stencil exactly when a positive weight deposited volume there: with the
-    // deposition of the current stencils at hand, the cells are marked per cell, not per pair.
-    if (alpha_matches_stencils_) {
-      for (std::size_t c = 0; c < n; ++c) needed_[c] = alpha_s_[c] > 0;
-    } else {
-      for (const auto& s : stencils_)
-        for (auto c : s.cell) needed_[c] = 1;
-    }
-    const std::size_t nx = fc_.n[0], ny = fc_.n[1];
-    for (std::size_t c = 0; c < n; ++c) {
-      if (!(needed_[c] & 1)) continue;
-      const std::size_t g = fluid_.grid_index_of(c);
-      const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
-                                static_cast<long long>(g / (nx * ny))};
-      for (int a = 0; a < 3; ++a)
-        for (int sgn = -1; sgn <= 1; sgn += 2) {
-          long long q[3] = {ijk[0], ijk[1], ijk[2]};
-          q[a] += sgn;
-          if (q[a] < 0 || q[a] >= fc_.n[a]) {
-            if (!fc_.periodic[a]) continue;
-            q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
-          }
-          const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
-          if (nb >= 0) needed_[nb] = 2 | needed_[nb];
-        }
-    }
-  }
+  const std::size_t n = fc_.n_fluid;
+  const auto eps = fluid_.epsilon();
 #pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t c = 0; c < n; ++c) {
-    if (!all && !needed_[c]) continue;
     const lbm::CellState s = fluid_.cell_moments(c);
     fields_.rho[c] = s.rho;
     for (int a = 0; a < 3; ++a) fields_.u[a][c] = s.u[a];
     fields_.nu[c] = s.nu;
     fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
   }
-  pressure_gradient(fc_, fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
-  if (!separable_)
-    packed_.pack(fields_, all ? std::span<const unsigned char>{} : std::span<const unsigned char>(needed_));
+  pressure_gradient(fc_, fields_, std::span<const unsigned char>{});
+  if (!separable_) packed_.pack(fields_, std::span<const unsigned char>());
+  for (auto c : read_list_) needed_[c] = 0;
+  read_list_.clear();
 }
 
 template <class Real>
 std::size_t FluidParticleCoupler<Real>::cells_read() const {
-  if (cfg_.mode == CouplingMode::OneWay) return fc_.n_fluid;
-  if (separable_) return read_list_.size();
-  return static_cast<std::size_t>(std::count_if(needed_.begin(), needed_.end(), [](unsigned char f) { return f != 0; }));
+  if (cfg_.mode == CouplingMode::OneWay || read_list_.empty()) return fc_.n_fluid;
+  return read_list_.size();
 }
 
 template <class Real>
@@ -124,10 +95,45 @@ void FluidParticleCoupler<Real>::read_listed_cells() {
   if (needed_.size() != n) needed_.assign(n, 0);
   for (auto c : read_list_) needed_[c] = 0;
   read_list_.clear();
-  // The passes read every fluid cell of the regions (flag 1); with re-linearization the
-  // particles move before the next read, by less than a cell per LBM step. Their face
-  // neighbours (flag 2) for grad p.
-  const std::size_t marked = sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0, read_list_, true);
+  if (separable_) {
+    // The passes read every fluid cell of the regions (flag 1); with re-linearization the
+    // particles move before the next read, by less than a cell per LBM step. Their face
+    // neighbours (flag 2) for grad p.
+    read_cells(sep_.mark_cells(needed_, cfg_.relinearize_every > 0 ? 1 : 0, read_list_, true));
+    return;
+  }
+  // The stencils' cells (flag 1) and their face neighbours (flag 2), listed in cell order (the
+  // populations are read at the cells' addresses: in order, the gathers stream): flag 1 first.
+  for (auto c : pair_cells_) needed_[c] = 1;
+  const std::size_t nx = fc_.n[0], ny = fc_.n[1];
+  const auto grid_of = fluid_.graph().grid_of_cell;
+  for (auto c : pair_cells_) {
+    const std::size_t g = grid_of[static_cast<std::size_t>(c)];
+    const long long ijk[3] = {static_cast<long long>(g % nx), static_cast<long long>((g / nx) % ny),
+                              static_cast<long long>(g / (nx * ny))};
+    for (int a = 0; a < 3; ++a)
+      for (int sgn = -1; sgn <= 1; sgn += 2) {
+        long long q[3] = {ijk[0], ijk[1], ijk[2]};
+        q[a] += sgn;
+        if (q[a] < 0 || q[a] >= fc_.n[a]) {
+          if (!fc_.periodic[a]) continue;
+          q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
+        }
+        const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
+        if (nb >= 0) needed_[nb] |= 2;
+      }
+  }
+  for (std::size_t c = 0; c < n; ++c)
+    if (needed_[c] & 1) read_list_.push_back(static_cast<std::int32_t>(c));
+  const std::size_t marked = read_list_.size();
+  for (std::size_t c = 0; c < n; ++c)
+    if (needed_[c] == 2) read_list_.push_back(static_cast<std::int32_t>(c));
+  read_cells(marked);
+  packed_.pack(fields_, std::span<const std::int32_t>(read_list_).first(marked));
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::read_cells(std::size_t marked) {
   const auto eps = fluid_.epsilon();
   const std::size_t m = read_list_.size();
 #pragma omp parallel for schedule(static) if (m > 4096)
@@ -161,10 +167,14 @@ void FluidParticleCoupler<Real>::update_stencils() {
     volume_[i] = pd.parked[i] ? 0.0 : sphere_volume(pd.radius[i]);
     skip_[i] = pd.parked[i];
   }
-  if (separable_) sep_.set_particles(pos_, half_width_, skip_);
-  else build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+  if (separable_) {
+    sep_.set_particles(pos_, half_width_, skip_);
+  } else {
+    build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+    if (seen_.size() != fc_.n_fluid) seen_.assign(fc_.n_fluid, 0);
+    stencil_cells(stencils_, seen_, pair_cells_);
+  }
   placed_ = n;
-  alpha_matches_stencils_ = false;
 }
 
 // A grain removed at an outlet during the last DEM run still owes the fluid the reaction of the
@@ -219,11 +229,7 @@ void FluidParticleCoupler<Real>::record_deposit(const DepositResult& r) {
   last_.volume_deposited = r.volume_deposited;
   last_.missed = r.missed;
   double mx = 0;
-  if (separable_) {  // alpha_s_ is zero outside the deposition's cells
-    for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);
-  } else if (!alpha_s_.empty()) {
-    mx = *std::max_element(alpha_s_.begin(), alpha_s_.end());
-  }
+  for (auto c : alpha_cells_) mx = std::max(mx, alpha_s_[c]);  // alpha_s_ is zero elsewhere
   last_.max_solid_fraction = mx;
 }
 
@@ -254,7 +260,7 @@ void FluidParticleCoupler<Real>::linearize_drag() {
     kappa_at_.resize(n);
     for (std::size_t i = 0; i < n; ++i) kappa_at_[i] = kappa_of(half_width_[i]);
   }
-#pragma omp parallel for schedule(static) if (n > 2048)
+#pragma omp parallel for schedule(dynamic, 16) if (n > 64)
   for (std::size_t i = 0; i < n; ++i) {
     ParticleFluid& pf = at_particle_[i];
     if (skip_[i] || placed_empty(i)) {
@@ -353,41 +359,31 @@ template <class Real>
 void FluidParticleCoupler<Real>::drag_stiffness() {
   const auto eps = fluid_.epsilon();
   const double scale = units_.dt() / (units_.rho() * fc_.dx * fc_.dx * fc_.dx);
+  // Only the cells of the deposition (separable regions, pair stencil cells): the sum is zero
+  // elsewhere.
+  if (drag_sum_.size() != fc_.n_fluid) drag_sum_.assign(fc_.n_fluid, 0.0);
+  for (auto c : drag_cells_) drag_sum_[c] = 0;
+  const std::size_t n = std::min(placed_, at_particle_.size());
   if (separable_) {
-    // Only the cells of the deposition's regions: the sum is zero elsewhere.
-    if (drag_sum_.size() != fc_.n_fluid) drag_sum_.assign(fc_.n_fluid, 0.0);
-    for (auto c : drag_cells_) drag_sum_[c] = 0;
-    const std::size_t n = std::min(placed_, at_particle_.size());
     scratch_.assign(placed_, 0.0);
     for (std::size_t i = 0; i < n; ++i) scratch_[i] = at_particle_[i].drag_coefficient;
     const std::span<const double> v[1] = {scratch_};
     const std::span<double> o[1] = {drag_sum_};
     sep_.deposit(v, o);
     drag_cells_ = sep_.region_fluid_cells();
-    double worst = 0;
-    std::int64_t cell = -1;
-    for (auto c : drag_cells_) {
-      if (drag_sum_[c] == 0) continue;
-      const double s = drag_sum_[c] * scale / (eps.empty() ? 1.0 : eps[c]);
-      if (s > worst) { worst = s; cell = c; }
-    }
-    last_.max_drag_stiffness = std::max(last_.max_drag_stiffness, worst);
-    if (worst >= last_.max_drag_stiffness) last_.drag_stiffness_cell = cell;
-    return;
-  }
-  drag_sum_.assign(fc_.n_fluid, 0.0);
-  {
-    for (std::size_t i = 0; i < stencils_.size() && i < at_particle_.size(); ++i) {
+  } else {
+    for (std::size_t i = 0; i < stencils_.size() && i < n; ++i) {
       const Stencil& st = stencils_[i];
       for (std::size_t k = 0; k < st.cell.size(); ++k) drag_sum_[st.cell[k]] += at_particle_[i].drag_coefficient * st.weight[k];
     }
+    drag_cells_ = pair_cells_;
   }
   double worst = 0;
   std::int64_t cell = -1;
-  for (std::size_t c = 0; c < fc_.n_fluid; ++c) {
+  for (auto c : drag_cells_) {
     if (drag_sum_[c] == 0) continue;
     const double s = drag_sum_[c] * scale / (eps.empty() ? 1.0 : eps[c]);
-    if (s > worst) { worst = s; cell = static_cast<std::int64_t>(c); }
+    if (s > worst) { worst = s; cell = c; }
   }
   last_.max_drag_stiffness = std::max(last_.max_drag_stiffness, worst);
   if (worst >= last_.max_drag_stiffness) last_.drag_stiffness_cell = cell;
@@ -441,15 +437,17 @@ DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
   const double scale = units_.force_to_lattice(1.0 / units_.dt());
   DepositResult r;
   if (!separable_) {
+    // alpha_s_ is zero outside the last deposition's stencil cells.
+    alpha_cells_prev_.swap(alpha_cells_);
     if (reactions) {
       const auto ds = deposit_and_spread(stencils_, volume_, cell_volume, reaction_, scale, acc4_);
       r = ds.deposit;
       for (int a = 0; a < 3; ++a) last_.to_fluid[a] += ds.spread[a] / scale;
       for (std::size_t c = 0; c < fc_.n_fluid; ++c) alpha_s_[c] = acc4_[4 * c];
     } else {
-      r = deposit_solid_fraction(stencils_, volume_, cell_volume, alpha_s_);
+      r = deposit_solid_fraction(stencils_, volume_, cell_volume, alpha_s_, alpha_cells_prev_);
     }
-    alpha_matches_stencils_ = true;
+    alpha_cells_ = pair_cells_;
     return r;
   }
   const std::size_t n = placed_;
@@ -477,7 +475,6 @@ DepositResult FluidParticleCoupler<Real>::deposit_current(bool reactions) {
   for (int a = 0; a < nf - 1; ++a) last_.to_fluid[a] += t[1 + a] / scale;
   alpha_cells_ = sep_.region_fluid_cells();
   if (reactions) force_cells_.insert(force_cells_.end(), alpha_cells_.begin(), alpha_cells_.end());
-  alpha_matches_stencils_ = true;
   return r;
 }
 

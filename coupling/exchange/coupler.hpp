@@ -204,19 +204,21 @@ class FluidParticleCoupler {
   FluidCells fc_;
   int substeps_ = 1;
   bool first_ = true;
-  bool alpha_matches_stencils_ = false;  // alpha_s_ is the deposition of the current stencils_
   bool separable_ = false;
   std::size_t placed_ = 0;                             // particles at the last update_stencils()
   std::vector<Stencil> stencils_;                      // pair scheme
+  std::vector<std::int32_t> pair_cells_;               // pair scheme: the distinct cells of stencils_
   SeparableExchange sep_;                              // separable scheme
   std::array<std::vector<double>, 8> interp_;          // separable: U (3), eps, grad p (3), nu per particle
   std::vector<double> scratch_;                        // separable: per-particle values to deposit
-  // Separable: the fluid cells read, and the cells where alpha_s_, force_acc_, drag_sum_ may be
-  // non-zero (the regions of the last depositions), so that a step touches only the cells near
-  // particles (the *_prev_ lists: the same of the step before, whose cells are reset).
+  // The fluid cells read, and the cells where alpha_s_, force_acc_, drag_sum_ may be non-zero
+  // (the separable scheme's regions or the pair scheme's stencil cells at the last depositions),
+  // so that a step touches only the cells near particles (the *_prev_ lists: the same of the step
+  // before, whose cells are reset). force_cells_: separable only.
   std::vector<std::int32_t> read_list_, alpha_cells_, alpha_cells_prev_, force_cells_, force_cells_prev_, drag_cells_;
-  void read_listed_cells(); // separable, two-way: read_fluid_fields at the listed cells
-  bool force_written_ = false;  // separable: the solver's force field was written whole once
+  void read_listed_cells(); // two-way: read_fluid_fields at the particles' cells only
+  void read_cells(std::size_t marked);  // fields at read_list_, grad p at its first `marked`
+  bool force_written_ = false;  // the solver's force field was written whole once
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;
   std::vector<std::array<double, 3>> pos_;

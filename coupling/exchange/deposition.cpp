@@ -10,7 +10,7 @@ void build_stencils(const FluidCells& fc, std::span<const std::array<double, 3>>
                     std::vector<Stencil>& stencils) {
   const std::size_t n = pos.size();
   stencils.resize(n);
-#pragma omp parallel for schedule(dynamic, 256) if (n > 2048)
+#pragma omp parallel for schedule(dynamic, 16) if (n > 64)
   for (std::size_t i = 0; i < n; ++i) {
     if (!skip.empty() && skip[i]) {
       stencils[i].clear();
@@ -20,9 +20,20 @@ void build_stencils(const FluidCells& fc, std::span<const std::array<double, 3>>
   }
 }
 
-DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
-                                     double cell_volume, std::span<double> alpha_s) {
-  std::fill(alpha_s.begin(), alpha_s.end(), 0.0);
+void stencil_cells(std::span<const Stencil> stencils, std::span<unsigned char> mark, std::vector<std::int32_t>& cells) {
+  cells.clear();
+  for (const Stencil& s : stencils)
+    for (auto c : s.cell)
+      if (!mark[c]) {
+        mark[c] = 1;
+        cells.push_back(c);
+      }
+  for (auto c : cells) mark[c] = 0;
+}
+
+namespace {
+DepositResult add_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
+                                 double cell_volume, std::span<double> alpha_s) {
   DepositResult r;
   const double inv = 1.0 / cell_volume;
   // Serial scatter: the sums do not depend on the thread count (deterministic runs).
@@ -43,9 +54,28 @@ DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::spa
   }
   return r;
 }
+}  // namespace
+
+DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
+                                     double cell_volume, std::span<double> alpha_s) {
+  std::fill(alpha_s.begin(), alpha_s.end(), 0.0);
+  return add_solid_fraction(stencils, volume, cell_volume, alpha_s);
+}
+
+DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
+                                     double cell_volume, std::span<double> alpha_s,
+                                     std::span<const std::int32_t> nonzero) {
+  for (auto c : nonzero) alpha_s[c] = 0;
+  return add_solid_fraction(stencils, volume, cell_volume, alpha_s);
+}
 
 void fluid_fraction(std::span<const double> alpha_s, double eps_min, std::span<double> eps) {
   for (std::size_t c = 0; c < alpha_s.size(); ++c) eps[c] = std::max(1.0 - alpha_s[c], eps_min);
+}
+
+void fluid_fraction(std::span<const double> alpha_s, double eps_min, std::span<double> eps,
+                    std::span<const std::int32_t> cells) {
+  for (auto c : cells) eps[c] = std::max(1.0 - alpha_s[c], eps_min);
 }
 
 std::array<double, 3> spread_vectors(std::span<const Stencil> stencils,

@@ -10,6 +10,7 @@
 // or meaningless; eps_fluid = max(1 - alpha_s, eps_min_fluid). The solid fraction itself is
 // kept unfloored (monitors, the conservation check).
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,12 +31,24 @@ void build_stencils(const FluidCells& fc, std::span<const std::array<double, 3>>
                     std::span<const double> half_width, std::span<const unsigned char> skip,
                     std::vector<Stencil>& stencils);
 
+// The distinct cells of the stencils, in the order they first appear (particle by particle):
+// the only cells a deposition writes or an interpolation reads. mark (length n_fluid) is all
+// zero on entry and on return.
+void stencil_cells(std::span<const Stencil> stencils, std::span<unsigned char> mark, std::vector<std::int32_t>& cells);
+
 // alpha_s (length n_fluid) is overwritten with sum_p V_p w_p(c) / cell_volume.
 DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
                                      double cell_volume, std::span<double> alpha_s);
+// The same when alpha_s is known to be zero outside `nonzero` (the cells of the last
+// deposition): only those are reset, so a step costs the particles' cells, not the grid's.
+DepositResult deposit_solid_fraction(std::span<const Stencil> stencils, std::span<const double> volume,
+                                     double cell_volume, std::span<double> alpha_s,
+                                     std::span<const std::int32_t> nonzero);
 
-// eps = max(1 - alpha_s, eps_min) per cell.
+// eps = max(1 - alpha_s, eps_min) per cell; the second form only at the listed cells.
 void fluid_fraction(std::span<const double> alpha_s, double eps_min, std::span<double> eps);
+void fluid_fraction(std::span<const double> alpha_s, double eps_min, std::span<double> eps,
+                    std::span<const std::int32_t> cells);
 
 // Adds sum_p value_p w_p(c) * scale to field[axis][c] for each axis: spreads per-particle
 // vectors (reaction forces) onto the cells. Returns sum_p value_p * scale * sum(weights) per

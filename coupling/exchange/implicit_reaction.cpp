@@ -62,19 +62,18 @@ void FluidParticleCoupler<Real>::deposit_friction() {
     friction_[c] = 0;
     for (auto& e : explicit_) e[c] = 0;
   }
+  if (seen_.size() != nf) seen_.assign(nf, 0);
   if (separable_) {
     sep_.deposit(v, o);
-    solver_cells_ = sep_.region_fluid_cells();
-  } else {
-    if (seen_.size() != nf) seen_.assign(nf, 0);
-    solver_cells_.clear();
-    for (std::size_t i = 0; i < stencils_.size() && i < n; ++i)
-      for (auto c : stencils_[i].cell)
-        if (!seen_[c]) {
-          seen_[c] = 1;
-          solver_cells_.push_back(c);
-        }
+    solver_cells_.clear();  // the distinct cells of the regions (groups' regions may overlap)
+    for (auto c : sep_.region_fluid_cells())
+      if (!seen_[c]) {
+        seen_[c] = 1;
+        solver_cells_.push_back(c);
+      }
     for (auto c : solver_cells_) seen_[c] = 0;
+  } else {
+    solver_cells_ = pair_cells_;
     for (std::size_t i = 0; i < stencils_.size() && i < n; ++i) {
       const Stencil& st = stencils_[i];
       for (std::size_t k = 0; k < st.cell.size(); ++k)
@@ -120,20 +119,16 @@ void FluidParticleCoupler<Real>::drag_targets() {
   const double to_si = units_.velocity_to_si(1.0);
   for (auto& u : u_cell_)
     if (u.size() != nf) u.assign(nf, 0.0);
-  if (seen_.size() != nf) seen_.assign(nf, 0);
   std::array<std::span<const double>, 3> force{fluid_.force(0), fluid_.force(1), fluid_.force(2)};
   std::array<double, 3> received{0, 0, 0};
-  const auto visit = [&](std::size_t c) {
-    if (seen_[c]) return;
-    seen_[c] = 1;
+  for (auto cc : solver_cells_) {  // distinct cells
+    const auto c = static_cast<std::size_t>(cc);
     for (int a = 0; a < 3; ++a) {
       const double fw = explicit_[a][c] + add_[a];
       u_cell_[a][c] = friction_[c] > 0 ? (fw - force[a][c]) / friction_[c] : 0.0;
       received[a] += force[a][c] - add_[a];
     }
-  };
-  for (auto c : solver_cells_) visit(static_cast<std::size_t>(c));
-  for (auto c : solver_cells_) seen_[c] = 0;
+  }
   for (int a = 0; a < 3; ++a) {
     last_.to_fluid[a] += received[a] / fscale;
     mean_reaction_[a] = nf > 0 ? received[a] / static_cast<double>(nf) : 0.0;
@@ -146,10 +141,14 @@ void FluidParticleCoupler<Real>::drag_targets() {
                                     std::span<double>(scratch_).subspan(2 * n, n)};
     sep_.interpolate(f, o);
   } else {
-    for (std::size_t i = 0; i < stencils_.size() && i < n; ++i) {
+    const std::size_t m = std::min(stencils_.size(), n);
+#pragma omp parallel for schedule(dynamic, 16) if (m > 64)
+    for (std::size_t i = 0; i < m; ++i) {
       const Stencil& st = stencils_[i];
+      double u[3] = {0, 0, 0};
       for (std::size_t k = 0; k < st.cell.size(); ++k)
-        for (int a = 0; a < 3; ++a) scratch_[a * n + i] += st.weight[k] * u_cell_[a][st.cell[k]];
+        for (int a = 0; a < 3; ++a) u[a] += st.weight[k] * u_cell_[a][st.cell[k]];
+      for (int a = 0; a < 3; ++a) scratch_[a * n + i] = u[a];
     }
   }
   // Charged to the fluid per particle: the linear part a (u - v0) and the pressure-gradient
@@ -241,14 +240,8 @@ void FluidParticleCoupler<Real>::step_implicit() {
   update_stencils();
   lap(times_.place);
   record_deposit(deposit_current(false));
-  auto eps = fluid_.epsilon();
-  const double lo = cfg_.eps_min_fluid;
-  if (separable_) {
-    for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
-      for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
-  } else {
-    fluid_fraction(alpha_s_, lo, eps);
-  }
+  for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})  // alpha_s_ changed only there
+    fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon(), *list);
   lap(times_.deposit);
   accumulate(t_step, t_dem, t_lbm);
 }

@@ -92,20 +92,35 @@ FluidAtParticle interpolate(const Stencil& s, const CellFields& f) {
   return r;
 }
 
+namespace {
+inline void pack_cell(const CellFields& f, std::size_t c, double* p) {
+  for (int a = 0; a < 3; ++a) {
+    p[a] = f.u[a][c];
+    p[3 + a] = f.grad_p[a][c];
+  }
+  p[6] = f.eps[c];
+  p[7] = f.nu[c];
+  p[8] = f.rho[c];
+}
+}  // namespace
+
 void PackedCellFields::pack(const CellFields& f, std::span<const unsigned char> needed) {
   const std::size_t n = f.rho.size();
   v.resize(kPacked * n);
 #pragma omp parallel for schedule(static) if (n > 65536)
   for (std::size_t c = 0; c < n; ++c) {
     if (!needed.empty() && !needed[c]) continue;
-    double* p = &v[kPacked * c];
-    for (int a = 0; a < 3; ++a) {
-      p[a] = f.u[a][c];
-      p[3 + a] = f.grad_p[a][c];
-    }
-    p[6] = f.eps[c];
-    p[7] = f.nu[c];
-    p[8] = f.rho[c];
+    pack_cell(f, c, &v[kPacked * c]);
+  }
+}
+
+void PackedCellFields::pack(const CellFields& f, std::span<const std::int32_t> cells) {
+  v.resize(kPacked * f.rho.size());
+  const std::size_t m = cells.size();
+#pragma omp parallel for schedule(static) if (m > 16384)
+  for (std::size_t t = 0; t < m; ++t) {
+    const std::size_t c = static_cast<std::size_t>(cells[t]);
+    pack_cell(f, c, &v[kPacked * c]);
   }
 }
 

@@ -51,6 +51,7 @@ struct PackedCellFields {
   std::vector<double> v;
   // Packs the cells c with needed.empty() or needed[c] != 0.
   void pack(const CellFields& f, std::span<const unsigned char> needed);
+  void pack(const CellFields& f, std::span<const std::int32_t> cells);  // only the listed cells
 };
 
 // Same sums, in the same order, as interpolate(s, CellFields).
