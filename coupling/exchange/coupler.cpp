@@ -256,9 +256,14 @@ void FluidParticleCoupler<Real>::linearize_drag() {
                                     interp_[4], interp_[5], interp_[6], interp_[7]};
     sep_.interpolate(f, o);
   }
-  if (cfg_.self_velocity == SelfVelocity::LatticeResponse) {
-    kappa_at_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) kappa_at_[i] = kappa_of(half_width_[i]);
+  const bool lattice_response = cfg_.self_velocity == SelfVelocity::LatticeResponse;
+  if (lattice_response) {
+    // The responses are measured before the particles' loop, up to the kernel Reynolds numbers
+    // the last step needed (a particle beyond them uses the last measured point for this step).
+    for (std::size_t r = 0; r < kappa_.size(); ++r) kappa_[r].measure_up_to(kappa_wanted_[r]);
+    response_at_.resize(n);
+    reynolds_at_.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) response_at_[i] = response_of(half_width_[i]);
   }
 #pragma omp parallel for schedule(dynamic, 16) if (n > 64)
   for (std::size_t i = 0; i < n; ++i) {
@@ -305,15 +310,22 @@ void FluidParticleCoupler<Real>::linearize_drag() {
         // deviation (docs/coupling.md 5.5).
         const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (kPi * kPi));
         k = (2.0 / 3.0) / (2 * kPi * kPi) * std::sqrt(kPi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
-      } else {
-        // The lattice's measured response, u = kappa F / (mu dx) (docs/coupling.md 5.6).
-        k = kappa_at_[i] / (pf.mu * fc_.dx);
       }
+      // The lattice's measured response, u = kappa F / (mu dx), at the kernel Reynolds number
+      // rho_f w h dx / mu of the undisturbed slip w (docs/coupling.md 5.6).
+      const auto lattice_k = [&](double slip) {
+        const double re = rho_f * slip * half_width_[i] * fc_.dx / pf.mu;
+        reynolds_at_[i] = re;
+        return kappa_[response_at_[i]].kappa(re) / (pf.mu * fc_.dx);
+      };
+      const double slip = std::sqrt(sx * sx + sy * sy + sz * sz);
+      if (lattice_response) k = lattice_k(slip);
       // Capped at k c = 1/2.
       for (int it = 0; it < 3; ++it) {
         const double kc = std::min(k * pf.drag_coefficient, 0.5);
-        in.slip = std::sqrt(sx * sx + sy * sy + sz * sz) / (1 - kc);
+        in.slip = slip / (1 - kc);
         const double c0 = cg3 * cfg_.drag(in);
+        if (lattice_response) k = lattice_k(in.slip);
         pf.drag_coefficient = c0 / (1 - std::min(k * c0, 0.5));
       }
     }
@@ -336,12 +348,15 @@ void FluidParticleCoupler<Real>::linearize_drag() {
       fext[i] = fp + fb;
     }
   }
+  if (lattice_response)
+    for (std::size_t i = 0; i < n; ++i)
+      kappa_wanted_[response_at_[i]] = std::max(kappa_wanted_[response_at_[i]], reynolds_at_[i]);
 }
 
 template <class Real>
-double FluidParticleCoupler<Real>::kappa_of(double h) {
-  for (const auto& [hw, k] : kappa_)
-    if (std::abs(hw - h) <= 1e-9 * h) return k;
+std::uint32_t FluidParticleCoupler<Real>::response_of(double h) {
+  for (std::size_t r = 0; r < kappa_.size(); ++r)
+    if (std::abs(kappa_[r].half_width() - h) <= 1e-9 * h) return static_cast<std::uint32_t>(r);
   SelfResponseQuery q;
   q.half_width = h;
   q.scheme = cfg_.scheme;
@@ -350,9 +365,9 @@ double FluidParticleCoupler<Real>::kappa_of(double h) {
   // A periodic cube keeps its images: the calibration is done in a cube of the same side.
   if (fc_.periodic[0] && fc_.periodic[1] && fc_.periodic[2] && fc_.n[0] == fc_.n[1] && fc_.n[1] == fc_.n[2])
     q.period = fc_.n[0];
-  const double k = lattice_self_response(q).kappa;
-  kappa_.emplace_back(h, k);
-  return k;
+  kappa_.emplace_back(q);
+  kappa_wanted_.push_back(0.0);
+  return static_cast<std::uint32_t>(kappa_.size() - 1);
 }
 
 template <class Real>

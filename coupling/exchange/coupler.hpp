@@ -40,6 +40,7 @@
 
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/deposition.hpp"
+#include "coupling/exchange/self_response.hpp"
 #include "coupling/exchange/interpolation.hpp"
 #include "coupling/exchange/kernel.hpp"
 #include "coupling/exchange/reaction.hpp"
@@ -235,9 +236,11 @@ class FluidParticleCoupler {
   std::vector<double> drag_sum_;                       // per cell: sum_p c_p w_p(c), kg/s
   ExchangeTotals last_, total_;
   CouplerTimes times_;
-  std::vector<std::pair<double, double>> kappa_;       // LatticeResponse: (half-width, kappa), measured once each
-  std::vector<double> kappa_at_;                       // per particle, this linearization
-  double kappa_of(double half_width);
+  std::vector<KernelResponse> kappa_;                  // LatticeResponse: one per half-width, measured as needed
+  std::vector<double> kappa_wanted_;                   // per response: the largest kernel Reynolds number of the last step
+  std::vector<std::uint32_t> response_at_;             // per particle, this linearization: its entry of kappa_
+  std::vector<double> reynolds_at_;                    // per particle: the kernel Reynolds number it used
+  std::uint32_t response_of(double half_width);
   // Implicit reaction (exchange/implicit_reaction.cpp). Per particle of the step's
   // linearization: a = m (1 - exp(-c h / m)) (kg, c h for a fixed particle), the momentum per
   // unit slip the exact relaxation gives over the step h, and the start velocity. Per particle

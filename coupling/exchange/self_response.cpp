@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 
 #include "coupling/exchange/coupler.hpp"
@@ -27,11 +28,14 @@ SelfResponse lattice_self_response(const SelfResponseQuery& q) {
   lbm::SolverConfig sc;
   sc.collision = q.collision;
   sc.trt_magic = q.trt_magic;
-  sc.tau = q.tau;
+  // At a kernel Reynolds number the point moves at 0.03 cells per step (well below the lattice's
+  // speed of sound) and the viscosity gives the Reynolds number.
+  const double speed = q.reynolds > 0 ? 0.03 : 1e-5;
+  const double nu = q.reynolds > 0 ? speed * q.half_width / q.reynolds : (q.tau - 0.5) / 3;
+  sc.tau = 0.5 + 3 * nu;
   sc.epsilon_field = true;
   sc.force_field = true;
   lbm::Solver<double> fluid(grid, sc);
-  const double nu = (sc.tau - 0.5) / 3;
   dem::DemConfig dc;
   dc.gravity = {0, 0, 0};
   dc.dt = 1.0;
@@ -42,7 +46,7 @@ SelfResponse lattice_self_response(const SelfResponseQuery& q) {
   dem::Material heavy = dem::thesis_sand();
   heavy.density = 1e15;
   dem::DemSystem dem(dem::MaterialTable({heavy}, dem::thesis_wall()), dem::WallSet{}, dc);
-  const double d = 1e-3, v = 1e-5;
+  const double d = 1e-3, v = speed;
   const double c0 = 0.5 * n + 0.3;
   dem.add_particle({c0, 0.5 * n + 0.2, 0.5 * n + 0.1}, {0, 0, v}, d / 2);
   CouplerConfig cc;
@@ -57,17 +61,19 @@ SelfResponse lattice_self_response(const SelfResponseQuery& q) {
   // reaction is removed in the step it acts (the implicit one removes the last step's).
   cc.reaction = DragReaction::Explicit;
   FluidParticleCoupler<double> cp(fluid, dem, Units(1, 1, 1), cc);
-  double prev = 0, k = 0;
-  // The slowest mode of the cube decays in n^2 / (4 pi^2 nu) steps: 3 n^2 steps are 20 of
-  // those (the steady state to ~1e-9); the grain drifts by 3e-5 n^2 cells meanwhile.
-  const int max_steps = 3 * n * n;
+  double prev = 0, k = 0, u_sum = 0, f_sum = 0;
+  // The slowest mode of the cube decays in n^2 / (4 pi^2 nu) steps: 0.5 n^2 / nu steps are 20
+  // of those (the steady state to ~1e-9).
+  const int max_steps = static_cast<int>(std::ceil(0.5 * n * n / nu));
   for (int s = 1; s <= max_steps; ++s) {
     cp.step();
     r.steps = s;
-    if (s % 100 != 0) continue;
     const double u = cp.particle_fluid()[0].u_f[2];
-    const double F = unit_coefficient({}) * (dem.particles().vel[0].z - u);  // on the fluid
-    k = nu * u / F;
+    u_sum += u;
+    f_sum += unit_coefficient({}) * (dem.particles().vel[0].z - u);  // on the fluid
+    if (s % 100 != 0) continue;
+    k = nu * u_sum / f_sum;
+    u_sum = f_sum = 0;
     if (std::abs(k - prev) < 1e-5 * std::abs(k)) break;
     prev = k;
   }
@@ -77,13 +83,40 @@ SelfResponse lattice_self_response(const SelfResponseQuery& q) {
   return r;
 }
 
+KernelResponse::KernelResponse(const SelfResponseQuery& base) : base_(base) {
+  base_.reynolds = 0;
+  kappa_.push_back(lattice_self_response(base_).kappa);
+}
+
+void KernelResponse::measure_up_to(double reynolds) {
+  constexpr std::size_t kGrid = std::size(kKernelReynolds);
+  while (kappa_.size() < kGrid && kKernelReynolds[kappa_.size() - 1] < reynolds) {
+    SelfResponseQuery q = base_;
+    q.reynolds = kKernelReynolds[kappa_.size()];
+    kappa_.push_back(lattice_self_response(q).kappa);
+  }
+}
+
+double KernelResponse::kappa(double reynolds) const {
+  const std::size_t m = kappa_.size();
+  const double x = std::log1p(std::max(reynolds, 0.0));
+  for (std::size_t j = 1; j < m; ++j) {
+    const double x1 = std::log1p(kKernelReynolds[j]);
+    if (x <= x1) {
+      const double x0 = std::log1p(kKernelReynolds[j - 1]);
+      return kappa_[j - 1] + (kappa_[j] - kappa_[j - 1]) * (x - x0) / (x1 - x0);
+    }
+  }
+  return kappa_[m - 1];
+}
+
 namespace {
 constexpr SelfVelocityInfo kModels[] = {
     {"none", SelfVelocity::None, "no correction: the drag sees the interpolated velocity, own disturbance included"},
     {"stokes_gaussian", SelfVelocity::StokesGaussian,
      "steady unbounded Stokes response of a Gaussian of the bell's width (over-corrects, docs/verification_coupled.md)"},
     {"lattice_response", SelfVelocity::LatticeResponse,
-     "the LBM's own steady Stokes response to the kernel, measured once per half-width at the start of the run"},
+     "the LBM's own response to the kernel at the grain's kernel Reynolds number, measured per half-width as the run needs it"},
 };
 }  // namespace
 

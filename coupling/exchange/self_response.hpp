@@ -8,6 +8,7 @@
 // velocity it reads (CouplerConfig::self_velocity = lattice_response).
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "coupling/exchange/scheme.hpp"
 #include "lbm/solver.hpp"
@@ -20,7 +21,12 @@ struct SelfResponseQuery {
   lbm::Collision collision = lbm::Collision::TRT;
   double trt_magic = 3.0 / 16;
   int period = 0;                     // > 0: the run is a periodic cube of that many cells
-  double tau = 1.0;                   // of the calibration (kappa does not depend on it; tested)
+  double tau = 1.0;                   // of the calibration at reynolds = 0 (kappa does not depend on it; tested)
+  // Kernel Reynolds number U h / nu of the point's motion through the fluid (U its speed, h the
+  // half-width in cells, lattice units): 0 is the steady Stokes response; above it the point
+  // moves at 0.03 cells per step and nu = 0.03 h / reynolds (tau is then not used), and the
+  // velocity it reads is averaged over 100 steps (3 cells: its sub-cell positions repeat).
+  double reynolds = 0;
 };
 
 struct SelfResponse {
@@ -31,12 +37,32 @@ struct SelfResponse {
 };
 
 // Measures kappa in a periodic cube (the run's own period when given and <= 64 cells, else
-// max(16, 8h) cells) with the mean force removed, at q.tau, from a force of about 1e-8 lattice
-// units on a point at (0.3, 0.2, 0.1) cells from a cell centre, to steady state (relative
-// change < 1e-5 per 100 steps, at most 3 n^2 steps: kappa to about 1 %). The periodic images'
-// share, -2.837 / (6 pi L) of kappa for a cube of side L (Hasimoto 1959), is added back for an
-// unbounded run or exchanged for the run's period.
+// max(16, 8h) cells) with the mean force removed, from a small force (1e-3 times the point's
+// speed, lattice units) on a point starting at (0.3, 0.2, 0.1) cells from a cell centre, to
+// steady state (relative change < 1e-5 per 100 steps, at most 0.5 n^2 / nu steps, twenty decay
+// times of the cube's slowest mode: kappa to about 1 %). The periodic images' share,
+// -2.837 / (6 pi L) of kappa for a cube of side L (Hasimoto 1959, Stokes flow), is added back
+// for an unbounded run or exchanged for the run's period (at reynolds > 0 that is the Stokes
+// images' share, an approximation; a run that is itself a periodic cube keeps its images exactly).
 SelfResponse lattice_self_response(const SelfResponseQuery& q);
+
+// The response of one half-width over the kernel Reynolds number (docs/coupling.md 5.6): measured
+// at the grid points kKernelReynolds as a run needs them, interpolated linearly in log(1 + Re)
+// between them; beyond the last measured point (or the grid) its value is used.
+inline constexpr double kKernelReynolds[] = {0, 1, 2, 4, 8, 16, 32};
+class KernelResponse {
+ public:
+  explicit KernelResponse(const SelfResponseQuery& base);  // measures Re = 0
+  double half_width() const { return base_.half_width; }
+  double kappa(double reynolds) const;
+  // Measures the grid points up to the first at or above `reynolds` (at most the grid's last).
+  void measure_up_to(double reynolds);
+  std::span<const double> measured() const { return kappa_; }  // at kKernelReynolds[0..]
+
+ private:
+  SelfResponseQuery base_;
+  std::vector<double> kappa_;
+};
 
 // The selectable self-velocity corrections (CouplerConfig::self_velocity; case key
 // [coupling] self_velocity), one table for the loader, the assembly and --help.

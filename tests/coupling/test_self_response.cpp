@@ -49,3 +49,26 @@ TEST_CASE("self response: wider kernels respond less, roughly as 1/h (the Stokes
   CHECK(k15 / k2 > (2 / 1.5) * 0.8);
   CHECK(k15 / k2 < (2 / 1.5) * 1.2);
 }
+
+
+TEST_CASE("self response: the share of the disturbance left at a moving kernel falls with its Reynolds number (Oseen)") {
+  // A small cube and a narrow kernel keep the calibrations cheap; the steady Stokes value is the
+  // largest, and the grid's interpolation lies between its measured neighbours.
+  SelfResponseQuery q;
+  q.half_width = 1.5;
+  q.period = 12;
+  KernelResponse r(q);
+  r.measure_up_to(1.5);
+  const auto k = r.measured();
+  REQUIRE(k.size() == 3);  // Re_h = 0, 1, 2: up to the first grid point at or above 1.5
+  MESSAGE("kappa at Re_h 0, 1, 2: " << k[0] << ", " << k[1] << ", " << k[2]);
+  CHECK(k[0] > 0);
+  CHECK(k[1] < k[0]);
+  CHECK(k[2] < k[1]);
+  CHECK(k[2] < 0.92 * k[0]);  // measured 14 % below Stokes
+  CHECK(r.kappa(0) == k[0]);
+  CHECK(r.kappa(2) == k[2]);
+  CHECK(r.kappa(1.5) < k[1]);
+  CHECK(r.kappa(1.5) > k[2]);
+  CHECK(r.kappa(100) == k[2]);  // beyond the measured points: the last one
+}

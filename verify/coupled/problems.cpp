@@ -109,16 +109,18 @@ std::vector<VerifyRecord> settling_sphere(const VerifyOptions& o) {
   constexpr auto kSep = ExchangeScheme::Separable;
   FluidChoice viscous;  viscous.mu = 0.1;
   FluidChoice water_ish; water_ish.mu = 0.01;
+  FluidChoice faster;   faster.mu = 0.005;
   FluidChoice thesis;   thesis.power_law = true;
   std::vector<Case> cases;
   if (o.quick) {
     cases = {{"mu=0.01", water_ish, 1.5, 3.0, kLattice, kSep}};
   } else {
     // The lattice-response correction (docs/coupling.md 5.6) on every setting with the default
-    // scheme; the base setting also without it, with the pair scheme, and with the Gaussian
+    // scheme, at three Reynolds numbers; the base setting also without it, with the pair scheme, and with the Gaussian
     // Stokes correction (docs/verification_coupled.md has the uncorrected table of both schemes).
     cases.push_back({"mu=0.1", viscous, 1.5, 3.0, kLattice, kSep});
     cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kLattice, kSep});
+    cases.push_back({"mu=0.005", faster, 1.5, 3.0, kLattice, kSep});
     cases.push_back({"mu=0.01", water_ish, 1.5, 3.0, kLattice, ExchangeScheme::Pair});
     for (double kw : {1.5, 6.0}) cases.push_back({"mu=0.01", water_ish, 1.5, kw, kLattice, kSep});
     cases.push_back({"power_law", thesis, 1.5, 3.0, kLattice, kSep});
