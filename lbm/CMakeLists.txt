@@ -53,3 +53,38 @@ if(PROPPANT_KERNEL_SUBSET)
   endforeach()
   set_property(SOURCE ${PROPPANT_LBM_KERNELS} APPEND PROPERTY COMPILE_DEFINITIONS PROPPANT_KERNEL_SUBSET)
 endif()
+
+# With the subset, the other instances are not compiled; PROPPANT_KERNEL_CHECK_ALL still checks
+# that every instance of the product compiles: each kernel file, without the subset, through
+# the compiler's front end only (-fsyntax-only instantiates every template but generates no
+# code: a few seconds per file against minutes with the optimizer). On in the Release tree of
+# `./run test`, which builds the subset to save the optimizer's time (README.md).
+include(CMakeDependentOption)
+cmake_dependent_option(PROPPANT_KERNEL_CHECK_ALL "Check that every LBM kernel instance compiles (front end only)"
+                       ON "PROPPANT_KERNEL_SUBSET;NOT PROPPANT_SANITIZE" OFF)
+if(PROPPANT_KERNEL_CHECK_ALL)
+  set(stamps)
+  get_target_property(eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  set(inc_flags)
+  foreach(d IN LISTS eigen_inc)
+    list(APPEND inc_flags -isystem ${d})
+  endforeach()
+  separate_arguments(cxx_flags NATIVE_COMMAND "${CMAKE_CXX_FLAGS}")
+  foreach(kernel IN LISTS PROPPANT_LBM_KERNELS)
+    get_filename_component(name ${kernel} NAME_WE)
+    set(stamp ${CMAKE_CURRENT_BINARY_DIR}/kernel_check/${name}.stamp)
+    add_custom_command(
+      OUTPUT ${stamp}
+      COMMAND ${CMAKE_CXX_COMPILER} ${cxx_flags} -std=c++20 -fopenmp -Wall -Wextra -Wno-unused-parameter
+              ${PROPPANT_KERNEL_OPTIONS} -I${PROJECT_SOURCE_DIR} ${inc_flags}
+              -fsyntax-only -MD -MF ${stamp}.d -MT ${stamp} ${kernel}
+      COMMAND ${CMAKE_COMMAND} -E touch ${stamp}
+      DEPENDS ${kernel}
+      DEPFILE ${stamp}.d
+      COMMENT "Checking that every instance of ${name} compiles (front end only)"
+      VERBATIM)
+    list(APPEND stamps ${stamp})
+  endforeach()
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/kernel_check)
+  add_custom_target(proppant_lbm_kernel_check ALL DEPENDS ${stamps})
+endif()
