@@ -149,7 +149,8 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
       s->run(steps);
       const double m = static_cast<double>(s->num_fluid_cells()) * steps / seconds_since(t0) / 1e6;
       best = std::max(best, m);
-      all += " " + std::to_string(m).substr(0, 6);
+      all += ' ';
+      all += std::to_string(m).substr(0, 6);
     }
     const auto d = s->check();
     const std::string closure = geo == "t1mm" && v.power_law ? "-smag0.1" : "";

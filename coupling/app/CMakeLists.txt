@@ -8,6 +8,12 @@ target_link_libraries(proppant_app PUBLIC proppant_coupling proppant_verify prop
 target_compile_definitions(proppant_app PRIVATE PROPPANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 target_compile_options(proppant_app PRIVATE ${PROPPANT_CLI_OPT})
+# CLI11 (Debian's, header-only) costs about 7 s of compile in every file that includes it, at any
+# optimisation level (its global validator objects and their code are emitted in each): the
+# files that register subcommands compile as one unit (docs/journal/suite-cost.md).
+file(GLOB PROPPANT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+set_source_files_properties(${PROPPANT_CLI_SOURCES} PROPERTIES UNITY_GROUP cli)
+set_target_properties(proppant_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 # main.cpp (CLI11's parser, one of the slowest files) as an object library: it then compiles
 # while the libraries do, instead of after them with one core idle (an executable's own files
 # wait for every library it links).
