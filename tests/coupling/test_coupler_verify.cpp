@@ -1,7 +1,8 @@
 // The quick sizes of the coupled verification problems (verify/coupled/) that meet their
-// targets must pass. settling_sphere does not meet its 2 % target (docs/verification_coupled.md)
-// and is not asserted here; hindered_settling and fluidization, which do not meet theirs either,
-// are held to their measured state (below).
+// targets must pass. settling_sphere meets its 2 % target only with the lattice-response
+// correction and kernels of 3 d or wider (docs/verification_coupled.md), whose calibrations cost
+// too much for the suite: `proppant verify settling_sphere` runs it, not asserted here; fluidization, which does not meet its target either, is held to its
+// measured state (below).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -40,21 +41,21 @@ double metric(const std::vector<VerifyRecord>& recs, const std::string& m, const
 }
 }  // namespace
 
-// hindered_settling and fluidization do not meet their targets (docs/verification_coupled.md);
-// these guard the measured state so that a change that makes them worse fails. The bounds are
-// the documented figures with a margin, not the targets.
-TEST_CASE("verify quick: hindered_settling within 8 % of the drag law's own settling velocity (measured 5.6 %, target 5 %)") {
+// hindered_settling meets its target against the law (docs/verification_coupled.md): asserted.
+TEST_CASE("verify quick: hindered_settling within 5 % of the drag law's own settling velocity (measured 2.2 %)") {
   const auto recs = quick_records("hindered_settling");
   const double e_law = metric(recs, "rel_err_vs_law");
   const double hindered = metric(recs, "info:u_s_over_u_t");
   INFO("rel_err_vs_law = " << e_law << ", u_s/u_t = " << hindered);
-  CHECK(e_law < 0.08);
+  CHECK(e_law < 0.05);
   // Hindering is there: the suspension at alpha_s = 0.1 settles well below a single grain.
   CHECK(hindered < 0.8);
   CHECK(hindered > 0.5);
 }
 
-TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the bed's buoyant weight (measured 6.3 %, target 3 %)") {
+// fluidization does not meet its target: this guards the measured state so that a change that
+// makes it worse fails (the bound is the documented figure with a margin, not the target).
+TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the bed's buoyant weight (measured 5.6 %, target 3 %)") {
   const auto recs = quick_records("fluidization");
   const double above = metric(recs, "info:dp_over_weight", "U/u_mf=3");
   const double below = metric(recs, "info:dp_over_weight", "U/u_mf=0.5");
