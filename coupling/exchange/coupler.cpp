@@ -62,8 +62,8 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
   // cell_moments() costs a pass over the populations per cell. One-way reads once, for
   // particles that will move anywhere, and the pair scheme with re-linearization moves its
   // stencils before the fields are read again: all cells.
-  const bool all = cfg_.mode == CouplingMode::OneWay || (!separable_ && cfg_.relinearize_every > 0);
-  if (!all) {
+  read_all_ = cfg_.mode == CouplingMode::OneWay || (!separable_ && cfg_.relinearize_every > 0);
+  if (!read_all_) {
     read_listed_cells();
     return;
   }
@@ -85,8 +85,7 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
 
 template <class Real>
 std::size_t FluidParticleCoupler<Real>::cells_read() const {
-  if (cfg_.mode == CouplingMode::OneWay || read_list_.empty()) return fc_.n_fluid;
-  return read_list_.size();
+  return read_all_ ? fc_.n_fluid : read_list_.size();
 }
 
 template <class Real>

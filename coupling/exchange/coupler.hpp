@@ -40,11 +40,11 @@
 
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/deposition.hpp"
-#include "coupling/exchange/self_response.hpp"
 #include "coupling/exchange/interpolation.hpp"
 #include "coupling/exchange/kernel.hpp"
 #include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/scheme.hpp"
+#include "coupling/exchange/self_response.hpp"
 #include "coupling/exchange/separable.hpp"
 #include "coupling/units.hpp"
 #include "dem/system.hpp"
@@ -219,6 +219,7 @@ class FluidParticleCoupler {
   std::vector<std::int32_t> read_list_, alpha_cells_, alpha_cells_prev_, force_cells_, force_cells_prev_, drag_cells_;
   void read_listed_cells(); // two-way: read_fluid_fields at the particles' cells only
   void read_cells(std::size_t marked);  // fields at read_list_, grad p at its first `marked`
+  bool read_all_ = false;       // the last read_fluid_fields() read every cell
   bool force_written_ = false;  // the solver's force field was written whole once
   std::vector<double> alpha_s_, half_width_, volume_;
   std::vector<unsigned char> skip_, needed_;

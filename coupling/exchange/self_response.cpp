@@ -102,7 +102,8 @@ double KernelResponse::kappa(double reynolds) const {
   const double x = std::log1p(std::max(reynolds, 0.0));
   for (std::size_t j = 1; j < m; ++j) {
     const double x1 = std::log1p(kKernelReynolds[j]);
-    if (x <= x1) {
+    if (x == x1) return kappa_[j];  // a grid point: its measured value
+    if (x < x1) {
       const double x0 = std::log1p(kKernelReynolds[j - 1]);
       return kappa_[j - 1] + (kappa_[j] - kappa_[j - 1]) * (x - x0) / (x1 - x0);
     }
