@@ -24,12 +24,13 @@ inline double anti_bounce_back(int q, double bounced, double rho_w, const double
 }
 
 // Pressure outlet by non-equilibrium extrapolation (Guo, Zheng & Shi 2002, Chinese Phys. 11,
-// 366) from the cell itself: the population arriving from the outlet voxel is the equilibrium at
-// the outlet density and the cell's velocity plus the cell's own post-collision non-equilibrium
-// part in that direction, f_q = feq_q(rho_w, u) + f*_q - feq_q(rho, u) = f*_q + (rho_w - rho)
-// feq_q(1, u) (feq is linear in rho), with eps the cell's fluid fraction (ie = 1/eps). Anti-bounce-back reflects the cell's non-equilibrium with the sign
-// flipped and, near tau = 1/2 where it is barely damped, feeds a growing wall-edge mode
-// (docs/stability.md); this copy does not.
+// 366; docs/physics.md section 2): the population arriving from the outlet voxel is the
+// equilibrium at the outlet density and the velocity of the fluid cell s facing that voxel plus
+// s's post-collision non-equilibrium part in that direction, f_q = feq_q(rho_w, u) + f*_q -
+// feq_q(rho, u) = f*_q + (rho_w - rho) feq_q(1, u) (feq is linear in rho), with rho, u, f*_q and
+// eps (ie = 1/eps) those of s. The caller picks s (lbm/solver.cpp build_extrapolation_sources).
+// Anti-bounce-back reflects the cell's non-equilibrium with the sign flipped and, near tau = 1/2
+// where it is barely damped, feeds a growing wall-edge mode (docs/stability.md); this copy does not.
 inline double pressure_extrapolation(int q, double fstar_q, double rho, const double* u, double rho_w,
                                      double ie) {
   return fstar_q + (rho_w - rho) * equilibrium<double>(q, 1.0, u[0], u[1], u[2], ie);

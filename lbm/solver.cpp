@@ -68,6 +68,7 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   if (cfg.force_field) friction_.assign(np, 0.0);
   link_u_.assign(g_.links.size(), Vec3{0, 0, 0});
   outlet_rho_.assign(g_.n_outlets, 1.0);
+  build_extrapolation_sources();
   flux_.assign(g_.n_inlets + g_.n_outlets, 0.0);
   kd_.f = f_.data();
   kd_.addr = g_.addr.data();
@@ -205,6 +206,52 @@ Vec3 Solver<Real>::cell_force(std::size_t x) const {
   return F;
 }
 
+// The extrapolation outlet copies, for each link, the state of the fluid cell that faces the
+// link's outlet voxel across the outlet face (lbm/boundary.hpp): for the link normal to the face
+// that is the cell itself; for a diagonal link, whose outlet voxel lies one cell to the side, it
+// is the neighbour on that side. Taking the cell's own velocity for a diagonal link instead feeds
+// the slow cells next to a wall too much mass and the fast ones too little (the velocity differs
+// across the aperture from one cell to the next): in a developed channel of 8 cells the last
+// cells then sat 4.6 cells' pressure drop off the interior's line and the outlet drove a jet
+// through the centre (tests/lbm/test_solver.cpp). A side neighbour that is not a fluid cell next
+// to the same outlet falls back to the cell itself.
+template <class Real>
+void Solver<Real>::build_extrapolation_sources() {
+  const std::size_t nb = g_.boundary_cells.size();
+  std::vector<std::int64_t> bc_of_cell(g_.n_pad, -1);
+  for (std::size_t b = 0; b < nb; ++b) bc_of_cell[g_.boundary_cells[b].cell] = static_cast<std::int64_t>(b);
+  nee_src_.assign(g_.links.size(), 0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const auto& bc = g_.boundary_cells[b];
+    const std::uint32_t gx = g_.grid_of_cell[bc.cell];
+    const int p[3] = {static_cast<int>(gx % grid_.n[0]), static_cast<int>((gx / grid_.n[0]) % grid_.n[1]),
+                      static_cast<int>(gx / (std::size_t(grid_.n[0]) * grid_.n[1]))};
+    for (std::uint32_t l = bc.first; l < bc.first + bc.count; ++l) {
+      const auto& lk = g_.links[l];
+      nee_src_[l] = static_cast<std::uint32_t>(b);
+      if (!lk.outlet) continue;
+      const Label patch = outlet_label(lk.patch);
+      // The face normal is the axis a for which the voxel straight across, x - c_a e_a, belongs to
+      // the same outlet; the side offset is the rest of c_q.
+      int normal = -1, across = 0;
+      for (int a = 0; a < 3; ++a) {
+        if (kC[lk.q][a] == 0) continue;
+        int v[3] = {p[0], p[1], p[2]};
+        v[a] -= kC[lk.q][a];
+        if (grid_.inside(v[0], v[1], v[2]) && grid_.at(v[0], v[1], v[2]) == patch) { normal = a; ++across; }
+      }
+      if (across != 1) continue;  // straight link, or an edge shared by two outlet faces
+      int s[3] = {p[0], p[1], p[2]};
+      for (int a = 0; a < 3; ++a)
+        if (a != normal) s[a] -= kC[lk.q][a];
+      if (!grid_.inside(s[0], s[1], s[2])) continue;
+      const std::int32_t cell = g_.cell_of_grid[grid_.index(s[0], s[1], s[2])];
+      if (cell < 0 || bc_of_cell[cell] < 0) continue;
+      nee_src_[l] = static_cast<std::uint32_t>(bc_of_cell[cell]);
+    }
+  }
+}
+
 // Inlet/outlet links, after the kernel of step t_-1 (PHYSICS.md section 2, lbm/boundary.hpp).
 // The slot q*np + x holds the bounced value f*_opp(q)(x) on both parities; it is replaced by the
 // patch condition. The cell's post-collision populations fs give rho and u (u = (sum f* c - F/2)/rho)
@@ -220,29 +267,43 @@ void Solver<Real>::apply_boundaries() {
   Real* f = f_.data();
   const std::uint32_t* addr = g_.addr.data();
   const bool nee = cfg_.outlet == OutletScheme::NonEquilibriumExtrapolation;
-#pragma omp parallel for schedule(static) reduction(+ : fl[:nflux]) if (nb >= kParallelCells / 16)
+  // Pass 1: every boundary cell's post-collision state, before any link is rewritten, so that an
+  // extrapolation link can read the state of the cell its outlet voxel faces (nee_src_).
+  bc_state_.resize(nb * kBoundaryState);
+  double* st = bc_state_.data();
+#pragma omp parallel for schedule(static) if (nb >= kParallelCells / 16)
   for (std::size_t b = 0; b < nb; ++b) {
-    const auto& bc = g_.boundary_cells[b];
-    const std::size_t x = bc.cell;
-    double rho = 0, m[3] = {0, 0, 0}, fs[kQ];
+    const std::size_t x = g_.boundary_cells[b].cell;
+    double* s = st + b * kBoundaryState;  // fs[19], rho, u[3], 1/eps
+    double rho = 0, m[3] = {0, 0, 0};
     for (int j = 0; j < kQ; ++j) {
       const std::size_t a = j == 0 ? x : after_odd ? addr[(opposite(j) - 1) * np + x] : opposite(j) * np + x;
       const double v = f[a];
-      fs[j] = v;
+      s[j] = v;
       rho += v;
       for (int c = 0; c < 3; ++c) m[c] += kC[j][c] * v;
     }
     const Vec3 F = cell_force(x);
-    const double ie = eps_.empty() ? 1.0 : 1.0 / eps_[x];
-    const double u[3] = {(m[0] - 0.5 * F[0]) / rho, (m[1] - 0.5 * F[1]) / rho, (m[2] - 0.5 * F[2]) / rho};
+    s[kQ] = rho;
+    for (int c = 0; c < 3; ++c) s[kQ + 1 + c] = (m[c] - 0.5 * F[c]) / rho;
+    s[kQ + 4] = eps_.empty() ? 1.0 : 1.0 / eps_[x];
+  }
+#pragma omp parallel for schedule(static) reduction(+ : fl[:nflux]) if (nb >= kParallelCells / 16)
+  for (std::size_t b = 0; b < nb; ++b) {
+    const auto& bc = g_.boundary_cells[b];
+    const std::size_t x = bc.cell;
+    const double* s = st + b * kBoundaryState;
+    const double* u = s + kQ + 1;
     for (std::uint32_t l = bc.first; l < bc.first + bc.count; ++l) {
       const auto& lk = g_.links[l];
       Real& slot = f[lk.q * np + x];
       const double old = slot;
       double nu;
       if (!lk.outlet) nu = velocity_bounce_back(lk.q, old, link_u_[l].data());
-      else if (nee) nu = pressure_extrapolation(lk.q, fs[lk.q], rho, u, outlet_rho_[lk.patch], ie);
-      else nu = anti_bounce_back(lk.q, old, outlet_rho_[lk.patch], u);
+      else if (nee) {
+        const double* o = st + std::size_t(nee_src_[l]) * kBoundaryState;
+        nu = pressure_extrapolation(lk.q, o[lk.q], o[kQ], o + kQ + 1, outlet_rho_[lk.patch], o[kQ + 4]);
+      } else nu = anti_bounce_back(lk.q, old, outlet_rho_[lk.patch], u);
       slot = Real(nu);
       fl[(lk.outlet ? g_.n_inlets : 0) + lk.patch] += old - nu;
     }

@@ -173,6 +173,7 @@ class Solver {
   void load(std::size_t x, double* f) const;
   void select_kernels();
   void apply_boundaries();
+  void build_extrapolation_sources();
   CellState state_from(std::size_t x, const double* f) const;
   Vec3 cell_force(std::size_t x) const;
 
@@ -192,6 +193,11 @@ class Solver {
   std::vector<Vec3> link_u_;   // per boundary link: inlet velocity
   std::vector<double> outlet_rho_;
   std::vector<double> flux_;   // inlets then outlets
+  // Per boundary link: the boundary cell whose state an extrapolation outlet link copies.
+  std::vector<std::uint32_t> nee_src_;
+  // Scratch of apply_boundaries: each boundary cell's populations, rho, u and 1/eps.
+  static constexpr std::size_t kBoundaryState = kQ + 5;
+  std::vector<double> bc_state_;
   std::int64_t t_ = 0;
   KernelFn<Real> kernel_[2] = {nullptr, nullptr};
   KernelData<Real> kd_;

@@ -187,13 +187,67 @@ TEST_CASE("solver: velocity inlet and pressure outlet carry the prescribed mass 
     // Upstream the density is higher (pressure drop). Anti-bounce-back imposes the outlet density
     // at the half-way face, so the last cell holds it to 2e-3 (the bound this test always had);
     // extrapolation imposes it at the outlet voxel's centre, one cell further, so the last cell
-    // sits above it by at most one cell's pressure drop (mean drop (rho_in - r30) / 29).
+    // sits above it by about one cell's pressure drop (mean drop (rho_in - r30) / 29; measured
+    // 1.07-1.08 of it here, 4 cells across; the developed-channel test below checks the line to
+    // 0.2 of a cell's drop).
     const double r30 = s.cell_state(s.cell_of(g.index(30, 2, 0))).rho;
     const double rho_in = s.cell_state(s.cell_of(g.index(1, 2, 0))).rho;
     CHECK(rho_in > r30);
     if (outlet == OutletScheme::AntiBounceBack) CHECK(std::abs(r30 - 1.0) < 2e-3);
-    else CHECK(std::abs(r30 - 1.0) < (rho_in - r30) / 29);
+    else CHECK(std::abs(r30 - 1.0) < 1.2 * (rho_in - r30) / 29);
     CHECK(s.check().ok);
+  }
+}
+
+TEST_CASE("solver: the extrapolation outlet continues a developed channel's linear pressure to its last cell, in every row") {
+  // Channel of 8 cells across (walls at y = 0 and 9), periodic z, 60 cells long, fed with the
+  // developed (parabolic) profile, so the flow and its pressure gradient are the same all along.
+  // The pressure a row's last cell should hold is the straight line fitted through that row's
+  // cells 20-45 (away from both patches), extended to cell 60. Measured (BGK, tau 0.8): 0.03 of
+  // a cell's pressure drop at worst; copying each cell's own state into its diagonal links
+  // instead (lbm/solver.cpp build_extrapolation_sources) gave 4.6 cells' drop.
+  const int nx = 62, n_across = 8;
+  LabelGrid g({nx, n_across + 2, 1}, 1.0, kSolid);
+  g.periodic = {false, false, true};
+  for (int j = 1; j <= n_across; ++j) {
+    for (int i = 1; i < nx - 1; ++i) g.at(i, j, 0) = kFluid;
+    g.at(0, j, 0) = inlet_label(0);
+    g.at(nx - 1, j, 0) = outlet_label(0);
+  }
+  const double u_mean = 0.05;
+  auto profile = [&](int j) {  // parabola vanishing on the half-way walls y = 0.5 and n + 0.5
+    const double y = (j - 0.5) / n_across;
+    return 6 * u_mean * y * (1 - y);
+  };
+  for (Collision c : {Collision::BGK, Collision::CentralMoment}) {
+    CAPTURE(static_cast<int>(c));
+    SolverConfig cfg;
+    cfg.collision = c;
+    cfg.outlet = OutletScheme::NonEquilibriumExtrapolation;
+    cfg.tau = 0.8;
+    Solver<double> s(g, cfg);
+    s.set_inlet_profile(0, [&](int, int j, int) { return Vec3{profile(j), 0, 0}; });
+    s.set_outlet_density(0, 1.0);
+    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1.0; u = {profile(j), 0, 0}; });
+    s.run(20000);
+    REQUIRE(s.check().ok);
+    double worst = 0, drop_per_cell = 0;
+    for (int j = 1; j <= n_across; ++j) {
+      double sx = 0, sy = 0, sxx = 0, sxy = 0;
+      int n = 0;
+      for (int i = 20; i <= 45; ++i, ++n) {
+        const double r = s.cell_state(s.cell_of(g.index(i, j, 0))).rho;
+        sx += i; sy += r; sxx += double(i) * i; sxy += i * r;
+      }
+      const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), icpt = (sy - slope * sx) / n;
+      const double last = s.cell_state(s.cell_of(g.index(nx - 2, j, 0))).rho;
+      worst = std::max(worst, std::abs(last - (icpt + slope * (nx - 2))));
+      drop_per_cell = std::max(drop_per_cell, -slope);
+    }
+    CAPTURE(worst);
+    CAPTURE(drop_per_cell);
+    CHECK(drop_per_cell > 0);
+    CHECK(worst < 0.2 * drop_per_cell);
   }
 }
 
