@@ -78,20 +78,21 @@ void init_t_flow(lbm::Solver<Real>& s, double u, double n) {
   for (int p = 0; p < s.num_inlets(); ++p) s.set_inlet_velocity(p, {u, 0, 0});
 }
 
-inline constexpr double kTSmagorinsky = 0.1, kTLatticeSpeed = 0.05;
+inline constexpr double kTSmagorinsky = 0.1, kTLatticeSpeed = 0.05, kTShippedLatticeSpeed = 0.1;
 inline constexpr std::int64_t kTMaxStepsPerRepeat = 20;
 
 struct Variant {
   std::string name;
   lbm::Collision c;
   bool power_law, single;
+  double qr = 0;  // QR closure constant (central moment): the T's stable configuration, docs/stability.md
 };
 
 template <class Real>
 std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge, const Variant& v,
                                                lbm::CellOrder order) {
   if (geo == "t1mm") {
-    ThesisT t = thesis_t(0.33, v.c, kTLatticeSpeed, 1e-3);
+    ThesisT t = thesis_t(0.33, v.c, v.qr > 0 ? kTShippedLatticeSpeed : kTLatticeSpeed, 1e-3);
     t.cfg.cell_order = order;
     if (!v.power_law) { t.cfg.power_law = false; t.cfg.tau = 0.6; }
     // The thesis fluid (tau - 1/2 ~ 1e-3) started impulsively at lattice speed 0.1 diverged at
@@ -99,6 +100,9 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
     // timed steps were NaN arithmetic. The power-law scenes run with the Smagorinsky closure at
     // C = 0.1 (the setup that survives the 20 s runs, docs/stability.md) at lattice speed 0.05:
     // no variant diverged within a default bench run.
+    // The QR variant is the configuration the thesis case files ship (central moment, QR at
+    // C = 0.1, trace relaxation 1), at their lattice speed.
+    else if (v.qr > 0) { t.cfg.qr = v.qr; t.cfg.bulk_relaxation = 1; }
     else t.cfg.smagorinsky = kTSmagorinsky;
     auto s = std::make_unique<lbm::Solver<Real>>(t.grid, t.cfg);
     init_t_flow(*s, t.u_lat, v.power_law ? 0.727 : 1.0);
@@ -113,6 +117,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
   // Power law whose Taylor-Green shear rates (~1e-3) sit on the unclamped branch.
   cfg.power_law = v.power_law;
   cfg.power_law_params = {0.01, 0.727, 1e-4, 1.0};
+  if (v.qr > 0) { cfg.qr = v.qr; cfg.bulk_relaxation = 1; }
   auto s = std::make_unique<lbm::Solver<Real>>(g, cfg);
   const double w = 2 * std::numbers::pi / edge, U = 0.05;
   s->initialize([&](int i, int j, int k, double& rho, lbm::Vec3& u) {
@@ -153,7 +158,7 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
       all += std::to_string(m).substr(0, 6);
     }
     const auto d = s->check();
-    const std::string closure = geo == "t1mm" && v.power_law ? "-smag0.1" : "";
+    const std::string closure = geo == "t1mm" && v.power_law && v.qr == 0 ? "-smag0.1" : "";
     if (!d.ok) std::cerr << "bench: " << d.message() << "\n";
     const double roof = bw_of(th) * 1e9 / s->bytes_per_update() / 1e6;
     std::cerr << "  " << v.name << closure << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
@@ -191,6 +196,7 @@ void run_bench(const BenchOpts& o) {
       {"regularized-powerlaw-float", lbm::Collision::Regularized, true, true},
       {"recursive_regularized-powerlaw-double", lbm::Collision::RecursiveRegularized, true, false},
       {"central_moment-powerlaw-double", lbm::Collision::CentralMoment, true, false},
+      {"central_moment-powerlaw-qr0.1-double", lbm::Collision::CentralMoment, true, false, 0.1},
   };
   std::vector<std::string> geos;
   if (o.geometry == "box" || o.geometry == "both") geos.push_back("box" + std::to_string(o.edge));

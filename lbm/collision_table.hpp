@@ -37,8 +37,8 @@ struct CollisionRow {
 // diverged in the T at every tau_min - 1/2 tried up to 1.3e-2; central_moment is right in the
 // developed duct but without a closure has not been seen to survive a T scene, so it gets the
 // conservative limit of BGK and TRT; with the QR closure at C = 0.1 it ran the reduced thesis
-// T (0.03 m tall) for 6 s at 0.33 and 0.44 m/s (tau_min - 1/2 = 9.1e-4 and 6.8e-4;
-// docs/lbm-qr-closure.md).
+// T (0.03 m tall) for 6 s at 0.33 and 0.44 m/s and the thesis T (the shipped case files) for 20 s
+// at both (tau_min - 1/2 = 9.1e-4 and 6.8e-4; docs/lbm-qr-closure.md, docs/stability.md).
 inline constexpr std::array<CollisionRow, 5> kCollisionTable{{
     {"bgk", Collision::BGK, "single relaxation time", {0.1, 0.1, 0.3, 0.1}},
     {"trt", Collision::TRT, "two relaxation times (lattice.trt_magic)", {0.1, 0.1, 0.3, 0.1}},

@@ -7,9 +7,11 @@
 #       symmetry planes (z = H/2, the primary's mid-aperture plane y = e/2) cut out (--symmetry y,z;
 #       `proppant compare` mirrors it back), with cells of --in-plane-cell (default 2 mm) along the
 #       long directions and N across the aperture. The split is then 50/50 by construction; --full
-#       runs the whole T instead (4x the cells).
+#       runs the whole T instead (4x the cells);
+#   (c) the thesis planar slot of cases/case1_planar.toml at 0.33 m/s (plug inlet, outlet face), on
+#       the quarter cut by the same two symmetry planes, at the cells of --cells.
 # Usage: bench/openfoam/run.sh [--proppant BIN] [--out DIR] [--cells "8 12 16"] [--slot-cells "8 12 16 24"]
-#                              [--velocities "0.33 0.44"] [--in-plane-cell M] [--only slot|t] [--iterations N] [--full]
+#                              [--velocities "0.33 0.44"] [--in-plane-cell M] [--only slot|t|planar] [--iterations N] [--full]
 # Coarse meshes run first, each under `nice -n 10` on one core. Every run leaves DIR/NAME/ (the
 # OpenFOAM case, logs, VTK/) and appends a row to DIR/fv_runs.csv; lines.csv of each run (the
 # centreline and the aperture profiles, sampled by `proppant compare CASE VTK`) is in DIR/NAME/compare/.
@@ -94,6 +96,12 @@ if [ -z "$only" ] || [ "$only" = slot ]; then
     COMPARE_ARGS=(--no-plot)
     run_one "slot_n$n" "$here/slot_power_law.toml" 0.33 "$n" --empty-axis z
     python3 "$here/slot_exact.py" "$out/slot_n$n/compare/lines.csv" 0.33 0.727 0.008 | tee "$out/slot_n$n/exact.txt"
+  done
+fi
+if [ -z "$only" ] || [ "$only" = planar ]; then
+  for n in $cells; do
+    COMPARE_ARGS=(--stations 0.05,0.1,0.15)
+    run_one "planar_u0.33_n$n" "$top/cases/case1_planar.toml" 0.33 "$n" --in-plane-cell "$in_plane" "${symmetry[@]}"
   done
 fi
 if [ -z "$only" ] || [ "$only" = t ]; then

@@ -13,6 +13,7 @@
 #include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/self_response.hpp"
 #include "dem/insertion.hpp"
+#include "coupling/app/accuracy_table.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
 #include "verify/report.hpp"  // format_value
@@ -165,6 +166,9 @@ void cost_and_refusals(const Scene& s, Setup& st) {
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   // Cost. Update rates on 2 cores from docs/verification_lbm.md (BGK ~150 MLUPS, the others ~70).
   st.lbm_updates_per_s = (s.lattice.collision == "bgk" ? 150e6 : 70e6);
+  // A configuration measured on a thesis geometry (docs/accuracy.md) brings its own rate.
+  st.accuracy = find_accuracy(s, st.aperture);
+  if (!st.accuracy.empty()) st.lbm_updates_per_s = st.accuracy.front()->mlups * 1e6;
   st.wall_estimate_s = steps_d * double(st.fluid_cells) / st.lbm_updates_per_s;
   st.machine_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   const double need = st.lbm_bytes + st.dem_bytes;
@@ -186,7 +190,8 @@ void cost_and_refusals(const Scene& s, Setup& st) {
                           ") does not fit the aperture e = " + format_value("%.4g", st.aperture * 1e3) +
                           " mm: no particle can enter the fracture; use smaller particles or a wider fracture");
   const auto lim = stability_limits(s.lattice.collision, s.lattice.smagorinsky, s.lattice.qr);
-  if (st.tau_min - 0.5 < lim.tau_minus_half_min)
+  // A relative margin: a value at the limit computed as 0.0999999... is not "below 0.1".
+  if (st.tau_min - 0.5 < lim.tau_minus_half_min * (1 - 1e-9))
     st.refusals.push_back("tau_min - 1/2 = " + format_value("%.3g", st.tau_min - 0.5) + " is below " +
                           format_value("%.3g", lim.tau_minus_half_min) + ", the smallest value the " + s.lattice.collision +
                           " operator has been seen to survive (docs/stability.md); use lattice.collision = \"central_moment\" with "
@@ -293,9 +298,16 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
   for (std::size_t i = 0; i < st.groups.size(); ++i)
     line("  %-12s %12.5g  [%12.5g]  %s", st.groups[i].name.c_str(), st.groups[i].value, st.groups_mu_min[i].value,
          st.groups[i].definition.c_str());
-  line("cost            ~%.3g h wall at ~%.0f MLUPS (%lld steps x %zu cells); memory %.3g GiB of %.3g GiB", st.wall_estimate_s / 3600,
-       st.lbm_updates_per_s / 1e6, st.lbm_steps, st.fluid_cells, (st.lbm_bytes + st.dem_bytes) / 1073741824.0,
+  line("cost            ~%.3g h wall at ~%.0f MLUPS%s (%lld steps x %zu cells); memory %.3g GiB of %.3g GiB", st.wall_estimate_s / 3600,
+       st.lbm_updates_per_s / 1e6, st.accuracy.empty() ? "" : " (measured at these settings, 2 threads, fluid only)", st.lbm_steps, st.fluid_cells, (st.lbm_bytes + st.dem_bytes) / 1073741824.0,
        st.machine_bytes / 1073741824.0);
+  if (st.accuracy.empty())
+    line("accuracy        not measured at these settings (docs/accuracy.md lists the configurations measured against the FV)");
+  for (const auto* r : st.accuracy)
+    line("accuracy        measured on %s: centreline p(0.05 m) - p(0.15 m) %+.1f %%, centreline velocity within %.1f %%, "
+         "aperture profile at x = 0.1 m within %.1f %% of its peak, drop inlet to outlets %+.0f %%; %.3g MLUPS, steady after "
+         "%.2g s (docs/accuracy.md)",
+         std::string(r->scene).c_str(), r->centre_dp, r->centre_u, r->profile, r->drop, r->mlups, r->seconds_to_steady);
   for (const auto& n : s.notes) line("note            %s", n.c_str());
   if (st.refusals.empty()) line("stability       within the stable range of the %s operator", s.lattice.collision.c_str());
   for (const auto& r : st.refusals) line("REFUSED         %s", r.c_str());

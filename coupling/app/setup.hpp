@@ -22,6 +22,8 @@ StabilityLimits stability_limits(const std::string& collision, double smagorinsk
 // operators: lbm/collision_table.hpp; drag laws: coupling/drag/drag_laws.hpp), for --help.
 std::string selectable_models_text();
 
+struct AccuracyRow;  // coupling/app/accuracy_table.hpp
+
 struct Setup {
   Units units{1, 1, 1};
   double u_max = 0;              // m/s, largest expected fluid speed
@@ -53,6 +55,7 @@ struct Setup {
   // 64-bit counter) hold even with --force.
   double lbm_updates_per_s = 0, wall_estimate_s = 0, machine_bytes = 0;
   std::vector<std::string> impossible;
+  std::vector<const AccuracyRow*> accuracy;  // rows of coupling/app/accuracy_table.hpp at these settings
 };
 
 Setup make_setup(const Scene& s);

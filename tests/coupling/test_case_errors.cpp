@@ -97,7 +97,7 @@ TEST_CASE("--set overrides keys, and a bad override is named as a command-line v
   CHECK(msg.find("expected key.path=value") != std::string::npos);
 }
 
-TEST_CASE("all shipped cases load; check passes the quickstart and refuses, with the reason, what is unstable") {
+TEST_CASE("all shipped cases load and pass check unmodified, the thesis cases with the configuration stable in the T") {
   int n = 0;
   for (const auto& entry : fs::directory_iterator(PROPPANT_CASES_DIR)) {
     if (entry.path().extension() != ".toml") continue;
@@ -105,24 +105,17 @@ TEST_CASE("all shipped cases load; check passes the quickstart and refuses, with
     CAPTURE(entry.path().string());
     CHECK(load_error(entry.path().string()).empty());
     auto r = run_cli("check " + entry.path().string());
-    if (entry.path().stem() == "quickstart") {
-      CHECK(r.code == 0);
-    } else {
-      // The thesis cases sit at tau_min - 1/2 ~ 6e-4 (8 cells across 8 mm), below every
-      // operator's observed limit (docs/stability.md): refused with the reason, or accepted.
-      CHECK((r.code == 0 || r.code == 2));
-      if (r.code == 2) CHECK(r.out.find("REFUSED         tau_min - 1/2") != std::string::npos);
-      CHECK(run_cli("check --force " + entry.path().string()).code == 0);
-    }
+    CHECK_MESSAGE(r.code == 0, r.out);
+    CHECK(r.out.find("REFUSED") == std::string::npos);
   }
-  CHECK(n >= 10);
+  CHECK(n >= 11);
 }
 
 TEST_CASE("check accepts the thesis T with recursive regularized plus the Smagorinsky closure at the stability runs' time step, refuses it without") {
   const std::string t = std::string(PROPPANT_CASES_DIR) + "/case2_t.toml";
-  // u_lattice_max 0.142 puts the inlet's mean lattice speed at 0.1, as in the 20 s stability
-  // runs (tau_min - 1/2 = 9.1e-4); the case file's 0.1 on the peak gives 6.4e-4, below them.
-  const std::string rr = " --set lattice.collision=recursive_regularized --set lattice.u_lattice_max=0.142";
+  // u_lattice_max 0.142 (the case file's) puts the inlet's mean lattice speed at 0.1, as in the
+  // 20 s stability runs (tau_min - 1/2 = 9.1e-4); the case file's QR closure is switched off.
+  const std::string rr = " --set lattice.collision=recursive_regularized --set lattice.qr=0 --set lattice.u_lattice_max=0.142";
   auto r = run_cli("check " + t + rr);
   CHECK(r.code == 2);
   CHECK(r.out.find("lattice.smagorinsky = 0.1") != std::string::npos);
@@ -133,12 +126,31 @@ TEST_CASE("check accepts the thesis T with recursive regularized plus the Smagor
 TEST_CASE("check accepts the thesis T with central moment plus the QR closure at the stability runs' time step, and the loader refuses the closure with another operator or with Smagorinsky") {
   const std::string t = std::string(PROPPANT_CASES_DIR) + "/case2_t.toml";
   const std::string cm = " --set lattice.collision=central_moment --set lattice.u_lattice_max=0.142";
-  CHECK(run_cli("check " + t + cm).code == 2);
+  CHECK(run_cli("check " + t + cm + " --set lattice.qr=0").code == 2);
   CHECK(run_cli("check " + t + cm + " --set lattice.qr=0.1").code == 0);
   auto r = run_cli("check " + t + " --set lattice.collision=recursive_regularized --set lattice.qr=0.1");
   CHECK(r.code == 2);
   CHECK(r.out.find("central_moment") != std::string::npos);
   CHECK(run_cli("check " + t + cm + " --set lattice.qr=0.1 --set lattice.smagorinsky=0.1").code == 2);
+}
+
+TEST_CASE("check prints the error measured against the FV at the shipped thesis settings, and says when settings were not measured") {
+  const std::string t = std::string(PROPPANT_CASES_DIR) + "/case2_t.toml";
+  auto r = run_cli("check " + t);
+  REQUIRE(r.code == 0);
+  // Both rows at 0.33 m/s (the T and the planar slot), with the measured speed in the cost line.
+  CHECK(r.out.find("accuracy        measured on thesis case 2") != std::string::npos);
+  CHECK(r.out.find("accuracy        measured on thesis case 1") != std::string::npos);
+  CHECK(r.out.find("MLUPS (measured") != std::string::npos);
+  auto fast = run_cli("check " + std::string(PROPPANT_CASES_DIR) + "/case7_velocity_044.toml");
+  CHECK(fast.out.find("accuracy        measured on thesis case 2 (T) at 0.44 m/s") != std::string::npos);
+  for (const std::string other : {" --set lattice.u_lattice_max=0.12", " --set fluid.mu_min=0.002",
+                                  " --set geometry.voxel_size=0.5e-3", " --set lattice.qr=0.2"}) {
+    CAPTURE(other);
+    auto o = run_cli("check " + t + other + " --force");
+    CHECK(o.out.find("accuracy        not measured at these settings") != std::string::npos);
+    CHECK(o.out.find("accuracy        measured") == std::string::npos);
+  }
 }
 
 TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels") {
