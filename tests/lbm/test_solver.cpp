@@ -219,7 +219,7 @@ TEST_CASE("solver: the extrapolation outlet continues a developed channel's line
     const double y = (j - 0.5) / n_across;
     return 6 * u_mean * y * (1 - y);
   };
-  for (Collision c : {Collision::BGK, Collision::CentralMoment}) {
+  for (Collision c : {Collision::BGK, Collision::RecursiveRegularized}) {
     CAPTURE(static_cast<int>(c));
     SolverConfig cfg;
     cfg.collision = c;
