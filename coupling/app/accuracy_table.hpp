@@ -27,25 +27,26 @@ struct AccuracyRow {
   // x = 0.1 m as a share of the profile's peak; the inlet-to-outlet pressure drop.
   double centre_dp, centre_u, profile, drop;
   double mlups;              // fluid-only `proppant run` of the T, 2 threads, quiet machine
-  double seconds_to_steady;  // simulated time after which the figures change by < 0.1 %
+  double seconds_to_steady;  // simulated time after which the drop changes by < 0.1 %; 0: it does not settle
 };
 
-// Thesis fluid: k = 0.0122 Pa s^n, n = 0.727, mu in [0.001, 0.6] Pa s, rho 1000 kg/m^3.
 // Measured with the commands of docs/accuracy.md (fluid-only `proppant run` of the case file for
 // 20 s, then `proppant compare` against bench/openfoam/run.sh's finest mesh of that scene).
 inline constexpr std::array<AccuracyRow, 3> kAccuracyTable{{
     {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33,
      "thesis case 2 (T) at 0.33 m/s against the 24-cell FV", 2.6, 2.8, 3.8, 29, 17, 8},
     {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.44,
-     "thesis case 2 (T) at 0.44 m/s against the 16-cell FV (drop unsteady by +-0.7 %)", 1.1, 4.1, 5.1, 25, 17, 8},
+     "thesis case 2 (T) at 0.44 m/s against the 16-cell FV", 1.1, 4.1, 5.1, 25, 17, 0},
     {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33,
      "thesis case 1 (planar slot) at 0.33 m/s against the 24-cell FV", 0.95, 3.0, 3.8, 10, 17, 4},
 }};
 
+// The thesis fluid is FluidSpec's default (coupling/scene.hpp).
 inline bool thesis_fluid(const FluidSpec& f) {
+  const FluidSpec t;
   auto near = [](double a, double b) { return std::abs(a - b) <= 1e-3 * std::abs(b); };
-  return f.power_law && near(f.consistency, 0.0122) && near(f.flow_index, 0.727) && near(f.mu_min, 0.001) &&
-         near(f.mu_max, 0.6) && near(f.density, 1000);
+  return f.power_law && near(f.consistency, t.consistency) && near(f.flow_index, t.flow_index) &&
+         near(f.mu_min, t.mu_min) && near(f.mu_max, t.mu_max) && near(f.density, t.density);
 }
 
 // The rows measured at this scene's settings (fluid, operator, closures, cells across the

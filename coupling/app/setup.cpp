@@ -305,9 +305,11 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
     line("accuracy        not measured at these settings (docs/accuracy.md lists the configurations measured against the FV)");
   for (const auto* r : st.accuracy)
     line("accuracy        measured on %s: centreline p(0.05 m) - p(0.15 m) %+.1f %%, centreline velocity within %.1f %%, "
-         "aperture profile at x = 0.1 m within %.1f %% of its peak, drop inlet to outlets %+.0f %%; %.3g MLUPS, steady after "
-         "%.2g s (docs/accuracy.md)",
-         std::string(r->scene).c_str(), r->centre_dp, r->centre_u, r->profile, r->drop, r->mlups, r->seconds_to_steady);
+         "aperture profile at x = 0.1 m within %.1f %% of its peak, drop inlet to outlets %+.0f %%; %.3g MLUPS, %s "
+         "(docs/accuracy.md)",
+         std::string(r->scene).c_str(), r->centre_dp, r->centre_u, r->profile, r->drop, r->mlups,
+         r->seconds_to_steady > 0 ? ("steady after " + format_value("%.2g", r->seconds_to_steady) + " s").c_str()
+                                  : "the drop does not settle to 0.1 % by 20 s");
   for (const auto& n : s.notes) line("note            %s", n.c_str());
   if (st.refusals.empty()) line("stability       within the stable range of the %s operator", s.lattice.collision.c_str());
   for (const auto& r : st.refusals) line("REFUSED         %s", r.c_str());
