@@ -21,6 +21,7 @@ struct AccuracyRow {
   int cells_across;          // aperture / voxel_size
   double u_lattice_max;      // lattice speed of the developed slot peak at this inlet speed
   double inlet_velocity;     // m/s
+  std::string_view inlet_profile;  // the inlet's profile ("plug": its edges are singular, and the drop is measured next to them)
   std::string_view scene;    // what it was measured on, and the reference
   // Errors against the finest FV mesh, in %: centreline p(0.05 m) - p(0.15 m); the largest of
   // the centreline velocities at x = 0.05, 0.10, 0.15 m; the largest aperture-profile error at
@@ -33,11 +34,11 @@ struct AccuracyRow {
 // Measured with the commands of docs/accuracy.md (fluid-only `proppant run` of the case file for
 // 20 s, then `proppant compare` against bench/openfoam/run.sh's finest mesh of that scene).
 inline constexpr std::array<AccuracyRow, 3> kAccuracyTable{{
-    {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33,
+    {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33, "plug",
      "thesis case 2 (T) at 0.33 m/s against the 24-cell FV", 2.6, 2.8, 3.8, 29, 17, 8},
-    {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.44,
+    {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.44, "plug",
      "thesis case 2 (T) at 0.44 m/s against the 16-cell FV", 1.1, 4.1, 5.1, 25, 17, 0},
-    {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33,
+    {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33, "plug",
      "thesis case 1 (planar slot) at 0.33 m/s against the 24-cell FV", 0.95, 3.0, 3.8, 10, 17, 4},
 }};
 
@@ -50,7 +51,7 @@ inline bool thesis_fluid(const FluidSpec& f) {
 }
 
 // The rows measured at this scene's settings (fluid, operator, closures, cells across the
-// aperture, lattice speed, inlet speed), each on its own scene.
+// aperture, lattice speed, inlet speed and profile), each on its own scene.
 inline std::vector<const AccuracyRow*> find_accuracy(const Scene& s, double aperture) {
   std::vector<const AccuracyRow*> found;
   if (!thesis_fluid(s.fluid) || s.lattice.dt || s.lattice.velocity_scale || s.inlets.size() != 1) return found;
@@ -61,7 +62,7 @@ inline std::vector<const AccuracyRow*> find_accuracy(const Scene& s, double aper
         r.bulk_relaxation == s.lattice.bulk_relaxation && r.outlet == s.lattice.outlet && r.cells_across == cells &&
         s.lattice.precision == "double" &&
         std::abs(r.u_lattice_max - s.lattice.u_lattice_max) <= 1e-6 &&
-        std::abs(r.inlet_velocity - inlet_velocity) <= 1e-6)
+        std::abs(r.inlet_velocity - inlet_velocity) <= 1e-6 && r.inlet_profile == s.inlets[0].profile)
       found.push_back(&r);
   return found;
 }

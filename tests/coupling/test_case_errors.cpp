@@ -151,6 +151,18 @@ TEST_CASE("check prints the error measured against the FV at the shipped thesis 
     CHECK(o.out.find("accuracy        not measured at these settings") != std::string::npos);
     CHECK(o.out.find("accuracy        measured") == std::string::npos);
   }
+  // A developed inlet profile removes the plug's singular edges, next to which the drop is measured.
+  std::ifstream in(t);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = text.find("profile = \"plug\"");
+  REQUIRE(at != std::string::npos);
+  text.replace(at, std::string("profile = \"plug\"").size(), "profile = \"power_law\"");
+  const fs::path developed = fs::temp_directory_path() / "proppant_check_developed_inlet.toml";
+  std::ofstream(developed) << text;
+  auto d = run_cli("check " + developed.string());
+  CHECK(d.out.find("accuracy        not measured at these settings") != std::string::npos);
+  CHECK(d.out.find("accuracy        measured") == std::string::npos);
+  fs::remove(developed);
 }
 
 TEST_CASE("a scene read from a .vti voxel file gets its patches from the labels") {
