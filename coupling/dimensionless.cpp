@@ -7,8 +7,7 @@
 namespace proppant {
 
 std::vector<Group> dimensionless_groups(const FlowScales& s) {
-  const double pi = std::numbers::pi;
-  const double m = s.rho_s * pi * s.d * s.d * s.d / 6.0;
+  const double m = s.rho_s * std::numbers::pi * s.d * s.d * s.d / 6.0;
   return {
       {"Re_f", "rho_f v 2e / mu (fracture Reynolds)", s.rho_f * s.v * 2 * s.e / s.mu},
       {"Re_p", "rho_f v d / mu (particle Reynolds)", s.rho_f * s.v * s.d / s.mu},
@@ -16,7 +15,7 @@ std::vector<Group> dimensionless_groups(const FlowScales& s) {
       {"B", "rho_f g e^2 / (mu v) (buoyancy number)", s.rho_f * s.g * s.e * s.e / (s.mu * s.v)},
       {"rho_s/rho_f", "density ratio", s.rho_s / s.rho_f},
       // The thesis's m g / (6 pi d mu) is a velocity; divided by v it is dimensionless.
-      {"St/Fr", "m g / (6 pi d mu v) (thesis's Stokes-to-Froude over v)", m * s.g / (6 * pi * s.d * s.mu * s.v)},
+      {"St/Fr", "m g / (6 pi d mu v) (thesis's Stokes-to-Froude over v)", m * s.g / (6 * std::numbers::pi * s.d * s.mu * s.v)},
       {"H/L", "height / length of the primary fracture", s.H / s.L},
   };
 }

@@ -9,9 +9,8 @@
 namespace proppant::coupling::drag {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
 
-double volume(double d) { return kPi * d * d * d / 6.0; }
+double volume(double d) { return std::numbers::pi * d * d * d / 6.0; }
 
 // Wen-Yu's single-sphere drag in the product form C_D Re (finite at Re = 0):
 // C_D = 24/Re (1 + 0.15 Re^0.687) below Re = 1000, 0.44 above (docs/coupling.md eq. 3.3).
@@ -22,7 +21,7 @@ double cd_re_schiller_naumann(double re) {
 
 double particle_reynolds(const DragInput& in) { return in.eps * in.rho_f * in.slip * in.d / in.mu; }
 
-double stokes(const DragInput& in) { return 3.0 * kPi * in.mu * in.d; }
+double stokes(const DragInput& in) { return 3.0 * std::numbers::pi * in.mu * in.d; }
 
 // Ergun branch (eq. 3.2): beta = 150 alpha_s^2 mu / (eps d^2) + 1.75 alpha_s rho_f |u - v| / d,
 // c = V beta / alpha_s.
@@ -43,7 +42,7 @@ double gidaspow(const DragInput& in) { return 1.0 - in.eps > 0.2 ? ergun(in) : w
 
 // Huilin & Gidaspow (2003) blend (eq. 3.4).
 double gidaspow_blend(const DragInput& in) {
-  const double psi = 0.5 + std::atan(262.5 * (1.0 - in.eps - 0.2)) / kPi;
+  const double psi = 0.5 + std::atan(262.5 * (1.0 - in.eps - 0.2)) / std::numbers::pi;
   return (1.0 - psi) * wen_yu(in) + psi * ergun(in);
 }
 
@@ -57,7 +56,7 @@ double di_felice(const DragInput& in) {
   // chi -> 3.7 as Re -> 0 (the Gaussian term vanishes); below 1e-12 log10 is not worth taking.
   const double l = re > 1e-12 ? 1.5 - std::log10(re) : 1e6;
   const double chi = 3.7 - 0.65 * std::exp(-0.5 * l * l);
-  return kPi / 8.0 * in.rho_f * in.d * in.d * cd_slip * std::pow(in.eps, 2.0 - chi);
+  return std::numbers::pi / 8.0 * in.rho_f * in.d * in.d * cd_slip * std::pow(in.eps, 2.0 - chi);
 }
 
 // Beetstra, van der Hoef & Kuipers (2007), eq. 3.6: F_d = 3 pi mu d eps (u - v) F(phi, Re),
@@ -72,7 +71,7 @@ double beetstra(const DragInput& in) {
     const double den = 1.0 + std::pow(10.0, 3.0 * phi) * std::pow(re, -(1.0 + 4.0 * phi) / 2.0);
     f1 = 0.413 * re / (24.0 * e * e) * num / den;
   }
-  return 3.0 * kPi * in.mu * in.d * e * (f0 + f1);
+  return 3.0 * std::numbers::pi * in.mu * in.d * e * (f0 + f1);
 }
 
 namespace {

@@ -13,8 +13,7 @@
 namespace proppant::coupling::exchange {
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 }  // namespace
 
 template <class Real>
@@ -307,8 +306,8 @@ void FluidParticleCoupler<Real>::linearize_drag() {
         // blob: u = F / (mu sigma_e) * (2/3) / (2 pi^2) * sqrt(pi/2), sigma_e = sqrt(2) sigma_b
         // (deposit and interpolation), sigma_b = h dx sqrt(1/3 - 2/pi^2) the bell's standard
         // deviation (docs/coupling.md 5.5).
-        const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (kPi * kPi));
-        k = (2.0 / 3.0) / (2 * kPi * kPi) * std::sqrt(kPi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
+        const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (std::numbers::pi * std::numbers::pi));
+        k = (2.0 / 3.0) / (2 * std::numbers::pi * std::numbers::pi) * std::sqrt(std::numbers::pi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
       }
       // The lattice's measured response, u = kappa F / (mu dx), at the kernel Reynolds number
       // rho_f w h dx / mu of the undisturbed slip w (docs/coupling.md 5.6).

@@ -174,8 +174,7 @@ TEST_CASE("switching the rheology from the command line keeps the other model's 
 TEST_CASE("thesis loading 0.4 lb/gal at 0.33 m/s through 0.1 m x 8 mm gives the thesis's rate for d ~ 0.65 mm") {
   auto s = load_scene(std::string(PROPPANT_CASES_DIR) + "/case1_planar.toml");
   auto st = proppant::app::make_setup(s);
-  const double pi = std::numbers::pi;
-  const double mass = 2660 * pi / 6 * std::pow(0.65e-3, 3);
+  const double mass = 2660 * std::numbers::pi / 6 * std::pow(0.65e-3, 3);
   CHECK(st.inlet_flow_rate == doctest::Approx(0.33 * 0.1 * 0.008));
   CHECK(st.particle_rate == doctest::Approx(0.4 * 119.83 * 0.33 * 0.1 * 0.008 / mass));
   // The thesis states 33567 /s, which implies d = 0.647 mm: within 1.5 % at 0.65 mm.

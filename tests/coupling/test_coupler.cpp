@@ -20,7 +20,6 @@ using exchange::CouplingMode;
 using exchange::FluidParticleCoupler;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 // A fully periodic box of n^3 cells of 1 mm, fluid of viscosity mu at tau = 0.8; the DEM with
 // no walls at dt_LBM / substeps.
@@ -87,7 +86,7 @@ TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without
       const double u = p.u_f[0];  // the fluid velocity the DEM relaxed toward during this step
       // Never past it: the terminal velocity is u + F_x / c, F_x the (tiny) pressure-gradient
       // force along x.
-      const double Fx = -kPi * d * d * d / 6 * p.grad_p[0];
+      const double Fx = -std::numbers::pi * d * d * d / 6 * p.grad_p[0];
       CHECK(v <= u + std::max(0.0, Fx / p.drag_coefficient) + 1e-12 * u);
       // Monotone in a frozen fluid; two-way, the grain follows the fluid's own small slow-down
       // where its reaction decelerates it.
@@ -99,7 +98,7 @@ TEST_CASE("100 mesh sand in 0.6 Pa s fluid relaxes to the fluid velocity without
     CHECK(std::abs(b.dem->particles().vel[0].x - pf.u_f[0]) < 1e-6 * pf.u_f[0]);
     // Vertically it sits at the balance of drag against weight, buoyancy and the pressure
     // gradient at the fluid velocity interpolated there: v = u_f + F / c.
-    const double m = b.dem->particles().mass[0], V = kPi * d * d * d / 6;
+    const double m = b.dem->particles().mass[0], V = std::numbers::pi * d * d * d / 6;
     const double F = -9.81 * m + 1000 * V * 9.81 - V * pf.grad_p[2];
     CHECK(b.dem->particles().vel[0].z == doctest::Approx(pf.u_f[2] + F / pf.drag_coefficient).epsilon(1e-6));
     // ... close to Stokes's (rho_s - rho_f) g d^2 / (18 mu) = 3.3e-5 m/s relative to the fluid.
@@ -179,7 +178,7 @@ TEST_CASE("coarse-grained parcel: drag is cg^3 times the primary grain's at the 
   cc.mode = CouplingMode::OneWay;
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   cp.step();
-  CHECK(cp.particle_fluid()[0].drag_coefficient == doctest::Approx(8 * 3 * kPi * 0.01 * 0.3e-3).epsilon(1e-12));
+  CHECK(cp.particle_fluid()[0].drag_coefficient == doctest::Approx(8 * 3 * std::numbers::pi * 0.01 * 0.3e-3).epsilon(1e-12));
 }
 
 TEST_CASE("coupler refuses an LBM step that is not a whole number of DEM steps") {
@@ -203,10 +202,10 @@ TEST_CASE("drag stiffness reports beta dt / (eps rho_f) of the explicit fluid-si
   // Centre at a cell corner (4 mm on 1 mm cells): per axis the cell centres lie at 0.5 and 1.5
   // cells on either side, weights bell(0.5) and bell(1.5) = 0, so the 8 cells around the
   // corner share the top weight (bell(0.5) / (2 bell(0.5)))^3 = 1/8.
-  const double w1 = 0.5 * (1 + std::cos(kPi * 0.5 / 1.5)), w2 = 0.5 * (1 + std::cos(kPi * 1.5 / 1.5));
+  const double w1 = 0.5 * (1 + std::cos(std::numbers::pi * 0.5 / 1.5)), w2 = 0.5 * (1 + std::cos(std::numbers::pi * 1.5 / 1.5));
   const double axis_sum = 2 * w1 + 2 * w2;  // cells at -1.5, -0.5, 0.5, 1.5 (w2 = 0)
   const double w_max = std::pow(w1 / axis_sum, 3);
-  const double c = 3 * kPi * 0.01 * 0.65e-3;
+  const double c = 3 * std::numbers::pi * 0.01 * 0.65e-3;
   const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
   const double expect = c * w_max * b.units.dt() / (eps * 1000 * 1e-9);
   CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(expect).epsilon(1e-10));
@@ -226,11 +225,11 @@ TEST_CASE("drag stiffness with the separable scheme: the largest composite weigh
   FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
   cp.step();
   const double w_max = std::pow(5.0 / 12.0, 3);
-  const double c = 3 * kPi * 0.01 * 0.65e-3;
+  const double c = 3 * std::numbers::pi * 0.01 * 0.65e-3;
   const double eps = b.fluid->epsilon()[cp.last_exchange().drag_stiffness_cell];
   CHECK(cp.last_exchange().max_drag_stiffness == doctest::Approx(c * w_max * b.units.dt() / (eps * 1000 * 1e-9)).epsilon(1e-10));
   // The same weights deposit the volume: the cell's solid fraction is V w_max / dx^3.
-  CHECK(cp.last_exchange().max_solid_fraction == doctest::Approx(kPi / 6 * std::pow(0.65e-3, 3) * w_max / 1e-9).epsilon(1e-10));
+  CHECK(cp.last_exchange().max_solid_fraction == doctest::Approx(std::numbers::pi / 6 * std::pow(0.65e-3, 3) * w_max / 1e-9).epsilon(1e-10));
 }
 
 TEST_CASE("cell_moments agrees with cell_state for Newtonian and power-law fluid") {

@@ -11,7 +11,6 @@
 using namespace proppant::coupling::drag;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
 // 0.65 mm sand (the thesis's grain) in water, slip 1 cm/s.
 DragInput sand(double eps) {
   DragInput in;
@@ -57,8 +56,8 @@ TEST_CASE("drag law wen_yu tends to Stokes drag for an isolated sphere at vanish
   // C_D Re -> 24 and eps = 1: c -> V 3/4 * 24 mu / d^2 = 3 pi mu d.
   DragInput in = sand(1.0);
   in.slip = 0;
-  CHECK(wen_yu(in) == doctest::Approx(3 * kPi * in.mu * in.d).epsilon(1e-12));
-  CHECK(gidaspow_blend(in) == doctest::Approx(3 * kPi * in.mu * in.d).epsilon(1e-4));  // psi(0) ~ 3e-4
+  CHECK(wen_yu(in) == doctest::Approx(3 * std::numbers::pi * in.mu * in.d).epsilon(1e-12));
+  CHECK(gidaspow_blend(in) == doctest::Approx(3 * std::numbers::pi * in.mu * in.d).epsilon(1e-4));  // psi(0) ~ 3e-4
 }
 
 TEST_CASE("drag law gidaspow_blend is the mean of the branches at alpha_s = 0.2 and continuous") {
@@ -91,7 +90,7 @@ TEST_CASE("drag law beetstra matches the hand value of the paper's formula") {
   // Isolated sphere in creeping flow: F -> 1.
   DragInput in = sand(1.0);
   in.slip = 0;
-  CHECK(beetstra(in) == doctest::Approx(3 * kPi * in.mu * in.d).epsilon(1e-12));
+  CHECK(beetstra(in) == doctest::Approx(3 * std::numbers::pi * in.mu * in.d).epsilon(1e-12));
 }
 
 TEST_CASE("drag law table has unique names, each found, with summary and reference") {

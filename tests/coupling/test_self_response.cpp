@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 
 #include "coupling/exchange/self_response.hpp"
@@ -30,7 +31,7 @@ TEST_CASE("self response: the periodic images' share follows Hasimoto's 1/L betw
   const auto a = lattice_self_response(q);
   q.period = 24;
   const auto b = lattice_self_response(q);
-  const double ua = a.kappa_box + 2.837 / (6 * M_PI * 16), ub = b.kappa_box + 2.837 / (6 * M_PI * 24);
+  const double ua = a.kappa_box + 2.837 / (6 * std::numbers::pi * 16), ub = b.kappa_box + 2.837 / (6 * std::numbers::pi * 24);
   MESSAGE("kappa_box(16) = " << a.kappa_box << ", kappa_box(24) = " << b.kappa_box << ", unbounded " << ua << " / " << ub);
   CHECK(b.kappa_box > a.kappa_box);
   CHECK(std::abs(ub / ua - 1) < 0.02);

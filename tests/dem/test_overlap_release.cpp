@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "dem/system.hpp"
 #include "dem/timestep.hpp"
@@ -34,7 +35,7 @@ Release release(double youngs, double overlap_over_radius) {
   sys.add_particle({2 * R - delta, 0, 0}, {0, 0, 0}, R);
   const double e_star = youngs / (2 * (1 - sand.poisson * sand.poisson));
   const double stored = 8.0 / 15.0 * e_star * std::sqrt(R / 2) * std::pow(delta, 2.5);
-  const double m = sand.density * 4.0 / 3.0 * M_PI * R * R * R;
+  const double m = sand.density * 4.0 / 3.0 * std::numbers::pi * R * R * R;
   Release r{};
   r.stored_speed = std::sqrt(2 * stored / (m / 2));
   // Long enough for the contact (a Hertz contact at the stored speed lasts far less) and a rebuild.

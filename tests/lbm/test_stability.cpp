@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "bench/fluid/duct_reference.hpp"
 #include "verify/lbm/slot_flow.hpp"
@@ -198,7 +199,7 @@ TEST_CASE("stability: trace relaxation keeps the small thesis T alive where recu
     const std::int64_t steps = 1980, ramp = 66;
     survived[b] = steps;
     for (std::int64_t t = 0; t < steps; ++t) {
-      const double f = 0.5 - 0.5 * std::cos(M_PI * std::min(1.0, double(t + 1) / ramp));
+      const double f = 0.5 - 0.5 * std::cos(std::numbers::pi * std::min(1.0, double(t + 1) / ramp));
       if (t <= ramp) s.set_inlet_velocity(0, {0.1 * f, 0, 0});
       s.step();
       if ((t + 1) % 100 == 0 && !s.check().ok) { survived[b] = t + 1; break; }
@@ -225,7 +226,7 @@ TEST_CASE("stability: the QR closure keeps the small thesis T alive with the cen
     const std::int64_t steps = 1980, ramp = 66;
     survived[b] = steps;
     for (std::int64_t t = 0; t < steps; ++t) {
-      const double f = 0.5 - 0.5 * std::cos(M_PI * std::min(1.0, double(t + 1) / ramp));
+      const double f = 0.5 - 0.5 * std::cos(std::numbers::pi * std::min(1.0, double(t + 1) / ramp));
       if (t <= ramp) s.set_inlet_velocity(0, {0.1 * f, 0, 0});
       s.step();
       if ((t + 1) % 100 == 0 && !s.check().ok) { survived[b] = t + 1; break; }

@@ -33,7 +33,6 @@ namespace {
 using coupling::exchange::CouplerConfig;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
-constexpr double kPi = std::numbers::pi;
 constexpr const char* kProblem = "fluidization";
 constexpr double kKernelWidth = 1.5;  // grain diameters: h = 1 cell at dx = 1.5 d
 
@@ -60,7 +59,7 @@ struct FluidizationResult {
 
 FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool quick) {
   const double d = 0.65e-3, mu = 1e-3, ratio = 1.5, dx = ratio * d;
-  const double V = kPi * d * d * d / 6, drho = kRhoS - kRhoF;
+  const double V = std::numbers::pi * d * d * d / 6, drho = kRhoS - kRhoF;
   const int nxy = 6, nz = quick ? 18 : 22;
   const double Lxy = nxy * dx, A = Lxy * Lxy, Lz = nz * dx, z_wall = 2 * dx;
   // The explicit fluid-side drag of a resting bed (docs/coupling.md 5.4): the LBM step keeps

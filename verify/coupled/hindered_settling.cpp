@@ -37,7 +37,6 @@ using coupling::exchange::CouplerConfig;
 using coupling::exchange::ExchangeScheme;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
-constexpr double kPi = std::numbers::pi;
 constexpr const char* kProblem = "hindered_settling";
 
 // Grains of sand density with a soft Young's modulus: in a suspension the contacts are rare
@@ -112,7 +111,7 @@ struct HinderedResult {
 HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alpha_target, int n_cells, int steps,
                             ExchangeScheme scheme, coupling::exchange::SelfVelocity sv) {
   const double d = 0.65e-3, ratio = 1.5, dx = ratio * d, L = n_cells * dx;
-  const double V = kPi * d * d * d / 6, drho = kRhoS - kRhoF;
+  const double V = std::numbers::pi * d * d * d / 6, drho = kRhoS - kRhoF;
   HinderedResult r;
   r.u_t = law_terminal_velocity(law.fn, d, 1.0, mu);
   r.re_t = kRhoF * r.u_t * d / mu;

@@ -39,8 +39,6 @@ using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
 using namespace coupled_problems;
 
-constexpr double kPi = std::numbers::pi;
-
 struct SettleResult {
   double v = 0, v_law = 0, eps = 1, mu = 0, re = 0, h_cells = 0;
   int steps = 0;
@@ -155,7 +153,7 @@ struct BedResult { double U = 0, U_ergun = 0, re = 0; int steps = 0; bool steady
 BedResult packed_bed(double alpha, double mu, double U_target, bool quick, double jitter, ExchangeScheme scheme,
                      double stiffness, DragReaction reaction) {
   const double d = 0.65e-3, eps = 1 - alpha;
-  const double dx = d * std::cbrt(kPi / (6 * alpha));
+  const double dx = d * std::cbrt(std::numbers::pi / (6 * alpha));
   const double A = 150 * alpha * alpha * mu / (eps * eps * eps * d * d);
   const double B = 1.75 * alpha * kRhoF / (eps * eps * eps * d);
   const double G = A * U_target + B * U_target * U_target;
