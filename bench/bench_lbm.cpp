@@ -14,7 +14,7 @@
 
 #include "verify/report.hpp"
 #include "coupling/geometry.hpp"
-#include "verify/lbm/slot_flow.hpp"
+#include "coupling/dimensionless.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
 
@@ -72,8 +72,9 @@ void init_t_flow(lbm::Solver<Real>& s, double u, double n) {
   s.initialize([&](int i, int j, int k, double& rho, lbm::Vec3& v) {
     const double x = g.origin[0] + (i + 0.5) * g.dx, y = g.origin[1] + (j + 0.5) * g.dx;
     rho = 1.0;
-    if (x < L) v = {lbm::power_law_slot_profile(n, u, 2 * y / e - 1), 0, 0};
-    else v = {0, (y > e / 2 ? 0.5 : -0.5) * lbm::power_law_slot_profile(n, u, 2 * (x - L) / e - 1), 0};
+    const double u_max = slot_peak_velocity(u, n);
+    if (x < L) v = {u_max * power_law_profile_shape(y / e - 0.5, n), 0, 0};
+    else v = {0, (y > e / 2 ? 0.5 : -0.5) * u_max * power_law_profile_shape((x - L) / e - 0.5, n), 0};
   });
   for (int p = 0; p < s.num_inlets(); ++p) s.set_inlet_velocity(p, {u, 0, 0});
 }
@@ -257,9 +258,9 @@ void run_stability(const StabilityOpts& o) {
     auto shape = [&](int j, int k) {
       const double y = g.origin[1] + (j + 0.5) * g.dx, z = g.origin[2] + (k + 0.5) * g.dx;
       if (o.profile == "plug") return 1.0;
-      double v = lbm::power_law_slot_profile(0.727, 1.0, 2 * y / 0.008 - 1);
+      double v = slot_peak_velocity(1.0, 0.727) * power_law_profile_shape(y / 0.008 - 0.5, 0.727);
       const double dz = std::min(z, 0.1 - z) / 0.004;
-      if (o.profile == "tapered" && dz < 1) v *= 1 - std::pow(1 - dz, 1.727 / 0.727);
+      if (o.profile == "tapered" && dz < 1) v *= power_law_profile_shape(0.5 * (1 - dz), 0.727);
       return v;
     };
     double mean = 0;

@@ -20,6 +20,12 @@ std::vector<Group> dimensionless_groups(const FlowScales& s) {
   };
 }
 
+double slot_peak_velocity(double v, double n) { return v * (2 * n + 1) / (n + 1); }
+
+double power_law_profile_shape(double y_over_e, double n) {
+  return std::max(0.0, 1.0 - std::pow(std::abs(2.0 * y_over_e), (n + 1.0) / n));
+}
+
 double slot_wall_shear_rate(double v, double e, double n) { return 2 * v * (2 * n + 1) / (n * e); }
 
 double power_law_viscosity(double k, double n, double gamma, double mu_min, double mu_max) {

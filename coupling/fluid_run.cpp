@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "coupling/checkpoint/schedule.hpp"
+#include "coupling/dimensionless.hpp"
 #include "coupling/driver/patches.hpp"
 #include "coupling/vtk_io.hpp"
 #include "lbm/d3q19.hpp"
@@ -41,10 +42,6 @@ double injected_per_unit_velocity(const lbm::LabelGrid& g, const std::array<int,
 }
 
 }  // namespace
-
-double power_law_profile_shape(double s_over_e, double n) {
-  return std::max(0.0, 1.0 - std::pow(std::abs(2.0 * s_over_e), (n + 1.0) / n));
-}
 
 lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
   lbm::SolverConfig c;

@@ -28,10 +28,6 @@ struct RunResult {
 
 lbm::SolverConfig fluid_config(const Scene& s, const Units& u);
 
-// Developed power-law profile across the thin transverse axis of a patch, plug along the other,
-// normalised so the discrete mean equals the mean velocity: u(s) = u_max (1 - |2s/e|^((n+1)/n)).
-double power_law_profile_shape(double s_over_e, double n);
-
 // Sets inlet velocities (along the inward normal) at simulated time t, following each inlet's
 // start-up ramp, and the outlet densities.
 template <class Real>

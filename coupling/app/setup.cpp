@@ -74,8 +74,8 @@ void fracture_scales(const Scene& s, Setup& st) {
 // Lattice units, Mach number, relaxation times, cells, memory and step count.
 void lattice_scales(const Scene& s, double v_in, double n, Setup& st) {
   const auto& F = s.fluid;
-  // Largest expected speed: the peak of the developed slot profile, u_max = v (2n+1)/(n+1).
-  st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : v_in * (2 * n + 1) / (n + 1);
+  // Largest expected speed: the peak of the developed slot profile.
+  st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : slot_peak_velocity(v_in, n);
   if (s.lattice.dt) st.units = Units(s.voxel_size, *s.lattice.dt, F.density);
   else st.units = Units::from_velocity_cap(s.voxel_size, st.u_max, s.lattice.u_lattice_max, F.density);
   const Units& U = st.units;

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "coupling/dimensionless.hpp"
 #include "coupling/fluid_run.hpp"
 #include "coupling/vtk_io.hpp"
 

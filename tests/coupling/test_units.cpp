@@ -38,6 +38,18 @@ TEST_CASE("thesis case 1 buoyancy number is about 1900 at mu = 1e-3 Pa s") {
   CHECK(Re_f == doctest::Approx(1000 * 0.33 * 0.016 / 1e-3));
 }
 
+TEST_CASE("slot profile: developed power-law profile has the given mean") {
+  CHECK(slot_peak_velocity(0.1, 1.0) == doctest::Approx(0.15));  // plane Poiseuille: 1.5 v
+  for (double n : {0.727, 1.0}) {
+    double s = 0;
+    const int m = 200000;
+    for (int i = 0; i < m; ++i) s += slot_peak_velocity(0.3, n) * power_law_profile_shape(-0.5 + (i + 0.5) / m, n);
+    CHECK(s / m == doctest::Approx(0.3).epsilon(1e-6));
+  }
+  CHECK(power_law_profile_shape(0.5, 0.727) == 0.0);
+  CHECK(power_law_profile_shape(0.6, 0.727) == 0.0);  // beyond the wall
+}
+
 TEST_CASE("power-law slot wall shear rate and clamped viscosity") {
   // n = 1: wall shear rate of plane Poiseuille is 6 v / e.
   CHECK(slot_wall_shear_rate(0.1, 0.01, 1.0) == doctest::Approx(60.0));

@@ -89,14 +89,8 @@ TEST_CASE("power law: clamps select the Newtonian branches") {
   CHECK(tau == doctest::Approx(0.5 + 3 * 2e-3));
 }
 
-TEST_CASE("slot profile: developed power-law profile has the given mean") {
-  for (double n : {0.727, 1.0}) {
-    double s = 0;
-    const int m = 200000;
-    for (int i = 0; i < m; ++i) s += power_law_slot_profile(n, 0.3, -1 + (i + 0.5) * 2.0 / m);
-    CHECK(s / m == doctest::Approx(0.3).epsilon(1e-6));
-  }
-  // The clamped Poiseuille with inactive clamps reduces to the pure power law, u(wall) = 0.
+TEST_CASE("slot profile: the clamped Poiseuille with inactive clamps is the pure power law") {
+  // u(wall) = 0 and the power law's centreline velocity.
   const PowerLawParams p{1.0, 0.727, 0.0, 1e30};
   const ClampedPoiseuille c(p, 2.0, 1.0);
   CHECK(std::abs(c(0.5)) < 1e-14);

@@ -1,7 +1,7 @@
 #pragma once
-// Fully developed power-law flow between parallel plates (docs/physics.md section 8), used for
-// inlet profiles and as the exact answer of the plane Poiseuille verification.
-//   unclamped:  u(s) = u_max (1 - |s|^((n+1)/n)),  u_max = u_mean (2n+1)/(n+1),  s = 2y/e in [-1, 1]
+// Exact answers of the plane Poiseuille verifications: fully developed flow between parallel
+// plates (docs/physics.md section 8). The unclamped power-law profile, which the inlets use too,
+// is coupling/dimensionless.hpp's.
 //   clamped:    with the viscosity clamp [nu_min, nu_max] the stress sigma = G * distance from the
 //               mid-plane is inverted branch by branch (Newtonian - power law - Newtonian) and
 //               integrated in closed form from the wall.
@@ -14,12 +14,6 @@
 #include "lbm/smagorinsky.hpp"
 
 namespace proppant::lbm {
-
-// Velocity at s = 2y/e in [-1, 1] for mean velocity u_mean (unclamped power law).
-inline double power_law_slot_profile(double n, double u_mean, double s) {
-  const double umax = u_mean * (2 * n + 1) / (n + 1);
-  return umax * (1.0 - std::pow(std::abs(s), (n + 1) / n));
-}
 
 // Exact clamped-power-law Poiseuille velocity driven by a body force (per unit mass) G between
 // walls at distance e, at distance d from the mid-plane. Lattice or any consistent units.
