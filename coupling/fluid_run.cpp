@@ -19,11 +19,6 @@ namespace proppant {
 
 namespace {
 
-// Voxels of one patch label facing fluid, the inward normal and the fluid cells behind them:
-// the one patch scan of coupling/driver/patches.hpp.
-using PatchGeometry = driver::Patch;
-PatchGeometry patch_geometry(const lbm::LabelGrid& g, lbm::Label label) { return driver::find_patch(g, label); }
-
 // Mass the velocity bounce-back injects through one inlet voxel per unit normal velocity: the
 // momentum term 6 w_q c_q.u over the voxel's links into fluid. A voxel with all five links gives
 // exactly 1 (one face); at the patch's edges the diagonal links into the walls are missing, so
@@ -78,16 +73,15 @@ void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u,
   const auto& g = s.grid;
   const double n = s.fluid.power_law ? s.fluid.flow_index : 1.0;
   for (std::size_t k = 0; k < s.inlets.size(); ++k) {
-    const auto pg = patch_geometry(g, lbm::inlet_label(int(k)));
+    const auto pg = driver::find_patch(g, lbm::inlet_label(int(k)));
     const double ul = u.velocity_to_lattice(s.inlets[k].velocity) * ramp_factor(t, s.inlets[k].ramp_time);
-    const int axis = pg.normal[0] ? 0 : pg.normal[1] ? 1 : 2;
+    const int axis = pg.axis;
     const double sign = pg.normal[axis];
     // Shape of the profile per voxel: plug, or the developed power law across the thin
     // transverse axis (the aperture), plug along the other.
     const bool plug = s.inlets[k].profile == "plug";
-    int lo[3] = {1 << 30, 1 << 30, 1 << 30}, hi[3] = {-1, -1, -1};
-    for (const auto& v : pg.voxels)
-      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], v[a]), hi[a] = std::max(hi[a], v[a]);
+    const auto& lo = pg.lo;
+    const auto& hi = pg.hi;
     const int t1 = (axis + 1) % 3, t2 = (axis + 2) % 3;
     const int thin = (hi[t1] - lo[t1]) <= (hi[t2] - lo[t2]) ? t1 : t2;
     const double e = hi[thin] - lo[thin] + 1, centre = 0.5 * (lo[thin] + hi[thin]);
@@ -142,9 +136,9 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
   double ramp_end = 0;
   for (const auto& in : s.inlets) ramp_end = std::max(ramp_end, in.ramp_time);
 
-  std::vector<PatchGeometry> in_pg, out_pg;
-  for (std::size_t k = 0; k < s.inlets.size(); ++k) in_pg.push_back(patch_geometry(s.grid, lbm::inlet_label(int(k))));
-  for (std::size_t k = 0; k < s.outlets.size(); ++k) out_pg.push_back(patch_geometry(s.grid, lbm::outlet_label(int(k))));
+  std::vector<driver::Patch> in_pg, out_pg;
+  for (std::size_t k = 0; k < s.inlets.size(); ++k) in_pg.push_back(driver::find_patch(s.grid, lbm::inlet_label(int(k))));
+  for (std::size_t k = 0; k < s.outlets.size(); ++k) out_pg.push_back(driver::find_patch(s.grid, lbm::outlet_label(int(k))));
 
   const long long steps = std::llround(std::ceil(s.run.end_time / u.dt() - 1e-9));
   const double out_dt = s.run.output_interval > 0 ? s.run.output_interval : s.run.end_time;
@@ -196,7 +190,7 @@ RunResult run_fluid_impl(const Scene& s, const Units& u, const std::string& out_
     pvd.add(double(t) * u.dt(), path);
     ++r.outputs;
   };
-  auto mean_pressure = [&](const PatchGeometry& pg) {
+  auto mean_pressure = [&](const driver::Patch& pg) {
     double p = 0;
     for (std::size_t gi : pg.fluid_neighbours) {
       const auto st = solver.cell_state(std::size_t(solver.cell_of(gi)));

@@ -273,20 +273,4 @@ void write_label_vti(const std::string& path, const LabelGrid& grid) {
   io::write_vti(path, grid.n, grid.dx, grid.origin, {f});
 }
 
-std::size_t patch_cells(const LabelGrid& g, Label label) {
-  static constexpr int nb[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::size_t c = 0;
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        if (g.at(i, j, k) != label) continue;
-        for (const auto& d : nb)
-          if (g.inside(i + d[0], j + d[1], k + d[2]) && g.at(i + d[0], j + d[1], k + d[2]) == lbm::kFluid) {
-            ++c;
-            break;
-          }
-      }
-  return c;
-}
-
 }  // namespace proppant::geom

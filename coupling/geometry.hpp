@@ -65,7 +65,4 @@ lbm::LabelGrid read_label_raw(const std::string& path, std::array<int, 3> n, dou
                               std::array<double, 3> origin);
 void write_label_vti(const std::string& path, const lbm::LabelGrid& grid);
 
-// Number of voxels carrying a given label that face at least one fluid voxel.
-std::size_t patch_cells(const lbm::LabelGrid& grid, lbm::Label label);
-
 }  // namespace proppant::geom

@@ -159,11 +159,11 @@ void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
       g.fail("file", e.what());
     }
     for (std::size_t k = 0; k < inlet_r.size(); ++k)
-      if (geom::patch_cells(s.grid, lbm::inlet_label(int(k))) == 0)
+      if (driver::find_patch(s.grid, lbm::inlet_label(int(k))).empty())
         inlet_r[k].fail("", "inlet " + std::to_string(k) + " ('" + s.inlets[k].name + "'): the voxel file has no voxel labelled " +
                                 std::to_string(lbm::inlet_label(int(k))) + " next to fluid");
     for (std::size_t k = 0; k < outlet_r.size(); ++k)
-      if (geom::patch_cells(s.grid, lbm::outlet_label(int(k))) == 0)
+      if (driver::find_patch(s.grid, lbm::outlet_label(int(k))).empty())
         outlet_r[k].fail("", "outlet " + std::to_string(k) + " ('" + s.outlets[k].name + "'): the voxel file has no voxel labelled " +
                                  std::to_string(lbm::outlet_label(int(k))) + " next to fluid");
     for (int k = 0; k < lbm::kMaxPatches; ++k) {

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "coupling/dem_materials.hpp"
+#include "coupling/driver/patches.hpp"
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/self_response.hpp"
@@ -57,6 +58,9 @@ std::string selectable_models_text() {
 }
 
 namespace {
+
+// A patch's area in voxels: those facing fluid, which the inlets drive (coupling/fluid_run.cpp).
+std::size_t patch_voxels(const Scene& s, lbm::Label label) { return driver::find_patch(s.grid, label).voxels.size(); }
 
 // Fracture scales from the first box (or the whole grid): aperture its smallest extent, height its
 // z extent, length its largest horizontal one.
@@ -122,7 +126,7 @@ FlowScales particle_scales(const Scene& s, double v_in, double n, Setup& st) {
     fs.d = dm;
     for (std::size_t k = 0; k < s.inlets.size(); ++k)
       if (s.inlets[k].name == P.inlet)
-        st.inlet_flow_rate = s.inlets[k].velocity * double(s.grid.count(lbm::inlet_label(int(k)))) * s.voxel_size * s.voxel_size;
+        st.inlet_flow_rate = s.inlets[k].velocity * double(patch_voxels(s, lbm::inlet_label(int(k)))) * s.voxel_size * s.voxel_size;
     if (P.rate) st.particle_rate = *P.rate;
     if (P.loading_lb_per_gal)
       st.particle_rate = dem::particle_rate_from_loading(*P.loading_lb_per_gal, st.inlet_flow_rate,
@@ -249,10 +253,10 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
        st.aperture, st.aperture / U.dx());
   for (std::size_t k = 0; k < s.inlets.size(); ++k)
     line("inlet %zu         '%s': %.4g m/s %s, area %.4g m^2", k, s.inlets[k].name.c_str(), s.inlets[k].velocity,
-         s.inlets[k].profile.c_str(), double(s.grid.count(lbm::inlet_label(int(k)))) * U.dx() * U.dx());
+         s.inlets[k].profile.c_str(), double(patch_voxels(s, lbm::inlet_label(int(k)))) * U.dx() * U.dx());
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     line("outlet %zu        '%s': %.4g Pa gauge, area %.4g m^2", k, s.outlets[k].name.c_str(), s.outlets[k].pressure,
-         double(s.grid.count(lbm::outlet_label(int(k)))) * U.dx() * U.dx());
+         double(patch_voxels(s, lbm::outlet_label(int(k)))) * U.dx() * U.dx());
   line("fluid           %s, rho = %.4g kg/m^3", s.fluid.power_law ? "power law" : "Newtonian", s.fluid.density);
   if (s.fluid.power_law)
     line("                eta = %.4g gamma^(%.4g - 1) Pa s, clamped to [%.4g, %.4g] Pa s", s.fluid.consistency,

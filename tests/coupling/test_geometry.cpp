@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "coupling/driver/patches.hpp"
 #include "coupling/geometry.hpp"
 
 using namespace proppant;
@@ -13,8 +14,8 @@ TEST_CASE("planar slot at 1 mm has L*H*e/dx^3 fluid voxels and inlet/outlet of a
   auto g = geom::planar_slot(0.2, 0.1, 0.008, dx);
   CHECK(g.n == std::array<int, 3>{202, 10, 102});
   CHECK(g.count(lbm::kFluid) == 200u * 8u * 100u);
-  CHECK(geom::patch_cells(g, lbm::inlet_label(0)) == 800u);
-  CHECK(geom::patch_cells(g, lbm::outlet_label(0)) == 800u);
+  CHECK(driver::find_patch(g, lbm::inlet_label(0)).voxels.size() == 800u);
+  CHECK(driver::find_patch(g, lbm::outlet_label(0)).voxels.size() == 800u);
   CHECK(g.count(lbm::inlet_label(0)) == 800u);
   // The inlet is the voxel layer just before x = 0.
   CHECK(g.at(0, 1, 1) == lbm::inlet_label(0));
@@ -27,9 +28,9 @@ TEST_CASE("T fracture: primary plus secondary with two wing outlets of area H*e"
   const double dx = 1e-3;
   auto g = geom::t_fracture(0.2, 0.1, 0.008, 0.2, dx);
   CHECK(g.count(lbm::kFluid) == 200u * 8u * 100u + 8u * 408u * 100u);
-  CHECK(geom::patch_cells(g, lbm::inlet_label(0)) == 800u);
-  CHECK(geom::patch_cells(g, lbm::outlet_label(0)) == 800u);
-  CHECK(geom::patch_cells(g, lbm::outlet_label(1)) == 800u);
+  CHECK(driver::find_patch(g, lbm::inlet_label(0)).voxels.size() == 800u);
+  CHECK(driver::find_patch(g, lbm::outlet_label(0)).voxels.size() == 800u);
+  CHECK(driver::find_patch(g, lbm::outlet_label(1)).voxels.size() == 800u);
   CHECK(g.count(lbm::outlet_label(2)) == 0u);
   // Half-scale T at 1 mm: every length halved except e.
   auto h = geom::t_fracture(0.1, 0.05, 0.008, 0.1, dx);
@@ -38,9 +39,9 @@ TEST_CASE("T fracture: primary plus secondary with two wing outlets of area H*e"
 
 TEST_CASE("bypass swaps roles: inlet at a wing end, outlets at the other wing and the primary end") {
   auto g = geom::bypass_fracture(0.2, 0.1, 0.008, 0.2, 1e-3);
-  CHECK(geom::patch_cells(g, lbm::inlet_label(0)) == 800u);
-  CHECK(geom::patch_cells(g, lbm::outlet_label(0)) == 800u);
-  CHECK(geom::patch_cells(g, lbm::outlet_label(1)) == 800u);
+  CHECK(driver::find_patch(g, lbm::inlet_label(0)).voxels.size() == 800u);
+  CHECK(driver::find_patch(g, lbm::outlet_label(0)).voxels.size() == 800u);
+  CHECK(driver::find_patch(g, lbm::outlet_label(1)).voxels.size() == 800u);
 }
 
 TEST_CASE("a patch on a face covered by another fluid box is rejected") {
