@@ -14,6 +14,7 @@
 
 #include "verify/report.hpp"
 #include "coupling/geometry.hpp"
+#include "coupling/units.hpp"
 #include "coupling/dimensionless.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
@@ -43,23 +44,22 @@ double triad_gbs(int threads, std::size_t n, int repeats) {
   return best;
 }
 
-// Thesis fluid (CASES.md) in lattice units for inlet speed u_si at voxel dx and lattice inlet
-// speed u_lat: dt = u_lat dx / u_si, nu_lat = nu dt / dx^2, k_lat = (k/rho) dt^(2-n) / dx^2.
+// Thesis fluid in lattice units for inlet speed u_si at voxel dx and lattice inlet speed u_lat
+// (dt = u_lat dx / u_si); the conversions are coupling/units.hpp's.
 struct ThesisT {
   lbm::LabelGrid grid;
   lbm::SolverConfig cfg;
-  double dt = 0, u_lat = 0;
+  Units units;
+  double u_lat = 0;
 };
 
 ThesisT thesis_t(double u_si, lbm::Collision c, double u_lat, double dx) {
-  ThesisT t;
-  t.grid = geom::t_fracture(0.2, 0.1, 0.008, 0.2, dx);
-  t.dt = u_lat * dx / u_si;
-  t.u_lat = u_lat;
-  const double rho = 1000, k = 0.0122, n = 0.727, s = t.dt / (dx * dx);
+  const double rho = 1000, k = 0.0122, n = 0.727;
+  ThesisT t{geom::t_fracture(0.2, 0.1, 0.008, 0.2, dx), {}, Units::from_velocity_cap(dx, u_si, u_lat, rho), u_lat};
   t.cfg.collision = c;
   t.cfg.power_law = true;
-  t.cfg.power_law_params = {k / rho * std::pow(t.dt, 2 - n) / (dx * dx), n, 0.001 / rho * s, 0.6 / rho * s};
+  t.cfg.power_law_params = {t.units.consistency_to_lattice(k, n), n, t.units.dynamic_viscosity_to_lattice(0.001),
+                            t.units.dynamic_viscosity_to_lattice(0.6)};
   return t;
 }
 
@@ -246,7 +246,7 @@ void run_stability(const StabilityOpts& o) {
     t.cfg.outlet = o.outlet == "abb" ? lbm::OutletScheme::AntiBounceBack : lbm::OutletScheme::NonEquilibriumExtrapolation;
     if (o.newtonian_mu > 0) {
       t.cfg.power_law = false;
-      t.cfg.tau = 0.5 + 3 * o.newtonian_mu / 1000 * t.dt / (o.voxel * o.voxel);
+      t.cfg.tau = t.units.tau_of_viscosity(o.newtonian_mu);
       std::cerr << "Newtonian mu = " << o.newtonian_mu << " Pa s: tau = " << t.cfg.tau << "\n";
     }
     lbm::Solver<double> s(t.grid, t.cfg);
@@ -271,25 +271,25 @@ void run_stability(const StabilityOpts& o) {
       s.set_inlet_profile(0, [&](int, int j, int k) { return lbm::Vec3{factor * t.u_lat * shape(j, k) / mean, 0, 0}; });
     };
     // Inlet gauge pressure (Pa; the outlets are held at 0): mean over the fluid cells next to
-    // the inlet voxels, c_s^2 (rho - 1) in lattice units times rho_f (dx / dt)^2.
+    // the inlet voxels of c_s^2 (rho - 1) in lattice units, converted to SI.
     auto inlet_pressure = [&] {
       double sum = 0;
       int cnt = 0;
       for (auto v : inlet) {
         if (const auto cell = s.cell_of(v + 1); cell >= 0) { sum += s.cell_state(cell).rho - 1; ++cnt; }
       }
-      return sum / std::max(cnt, 1) / 3 * 1000 * std::pow(o.voxel / t.dt, 2);
+      return t.units.pressure_to_si(sum / std::max(cnt, 1) / 3);
     };
     auto split = [&] { return s.outlet_flux(0) / (s.outlet_flux(0) + s.outlet_flux(1)); };
-    const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.dt);
+    const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.units.dt());
     set_inlet(ramp_steps > 0 ? 0.0 : 1.0);
     s.initialize_uniform();
-    const auto steps = static_cast<std::int64_t>(std::ceil(o.time / t.dt));
+    const auto steps = static_cast<std::int64_t>(std::ceil(o.time / t.units.dt()));
     const auto t0 = Clock::now();
     lbm::Diagnosis d, last;
     double tau_min = 1e300, mach_max = 0;
     std::int64_t done = 0;
-    std::cerr << "stability " << name << " Smagorinsky C=" << o.smagorinsky << ", dx=" << o.voxel << " m, u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.dt << " s, "
+    std::cerr << "stability " << name << " Smagorinsky C=" << o.smagorinsky << ", dx=" << o.voxel << " m, u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.units.dt() << " s, "
               << steps << " steps, nu_lat in [" << t.cfg.power_law_params.nu_min << ", "
               << t.cfg.power_law_params.nu_max << "], tau_min bound "
               << 0.5 + 3 * t.cfg.power_law_params.nu_min << "\n";
@@ -310,7 +310,7 @@ void run_stability(const StabilityOpts& o) {
       tau_min = std::min(tau_min, d.min_tau);
       mach_max = std::max(mach_max, d.max_mach);
       if (done % (50 * o.check_every) == 0)
-        std::cerr << "  step " << done << " t=" << done * t.dt << " s: max Mach " << d.max_mach
+        std::cerr << "  step " << done << " t=" << done * t.units.dt() << " s: max Mach " << d.max_mach
                   << ", tau in [" << d.min_tau << ", " << d.max_tau << "], outflow "
                   << s.outlet_flux(0) << " / " << s.outlet_flux(1) << " (split " << split() << "), inlet pressure "
                   << inlet_pressure() << " Pa, wall " << seconds_since(t0) << " s\n";
@@ -318,14 +318,14 @@ void run_stability(const StabilityOpts& o) {
     const double wall = seconds_since(t0);
     const bool survived = d.ok && done == steps;
     std::cerr << "  " << name << ": " << (survived ? "survived" : d.ok ? "stopped (wall limit)" : "DIVERGED")
-              << " after " << done << " steps = " << done * t.dt << " s physical, wall " << wall << " s\n";
+              << " after " << done << " steps = " << done * t.units.dt() << " s physical, wall " << wall << " s\n";
     if (!d.ok) std::cerr << "  " << d.message() << "\n  last good check: max Mach " << last.max_mach
                          << ", tau_min " << last.min_tau << "\n";
     std::string v = name + "-u" + std::to_string(o.velocity).substr(0, 4);
     if (o.smagorinsky > 0) v += "-smag" + std::to_string(o.smagorinsky).substr(0, 4);
     if (o.voxel != 1e-3) v += "-dx" + std::to_string(o.voxel * 1e3).substr(0, 4) + "mm";
     out.push_back({"lbm-stability", v + (survived ? "-survived" : d.ok ? "-incomplete" : "-diverged"), omp_get_max_threads(),
-                   done * t.dt, "s simulated", o.time, done * t.dt / o.time});
+                   done * t.units.dt(), "s simulated", o.time, done * t.units.dt() / o.time});
     out.push_back({"lbm-stability", v + "-tau_min", omp_get_max_threads(), d.ok ? tau_min : std::min(tau_min, d.tau), "lattice", std::nullopt, std::nullopt});
     out.push_back({"lbm-stability", v + "-max_mach", omp_get_max_threads(), d.ok ? mach_max : d.max_mach, "lattice", std::nullopt, std::nullopt});
     if (d.ok) {

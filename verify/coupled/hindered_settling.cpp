@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "coupling/exchange/coupler.hpp"
+#include "coupling/units.hpp"
 #include "dem/timestep.hpp"
 #include "verify/coupled/common.hpp"
 #include "verify/coupled/problems.hpp"
@@ -119,7 +120,7 @@ HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alph
   // The LBM step: the single grain's terminal velocity 0.03 in lattice units, tau - 1/2 kept in
   // [0.02, 0.5] as in settling_sphere.
   double dt = 0.03 * dx / r.u_t;
-  const double nu_lat = mu / kRhoF * dt / (dx * dx);
+  const double nu_lat = Units(dx, dt, kRhoF).dynamic_viscosity_to_lattice(mu);
   if (nu_lat < 0.02 / 3) dt *= (0.02 / 3) / nu_lat;
   if (nu_lat > 0.5 / 3) dt *= (0.5 / 3) / nu_lat;
   const dem::Material grain = soft_grain();

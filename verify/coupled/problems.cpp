@@ -55,7 +55,7 @@ SettleResult settle(const drag::DragLawInfo& law, const FluidChoice& fl, double 
   const double v_est = law_terminal_velocity(law.fn, d, 1.0, mu_est);
   double dt = 0.03 * dx / v_est;
   // Keep tau - 1/2 of the estimate viscosity within [0.02, 0.5] (TRT's accurate range here).
-  const double nu_lat = mu_est / kRhoF * dt / (dx * dx);
+  const double nu_lat = Units(dx, dt, kRhoF).dynamic_viscosity_to_lattice(mu_est);
   if (nu_lat < 0.02 / 3) dt *= (0.02 / 3) / nu_lat;
   if (nu_lat > 0.5 / 3) dt *= (0.5 / 3) / nu_lat;
   // Power law: the quiescent far field sits at the upper clamp; keep its tau at most 2.

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coupling/units.hpp"
 #include "verify/lbm/slot_flow.hpp"
 
 namespace proppant::app::lbm_problems {
@@ -19,11 +20,13 @@ struct PoiseuilleResult { double err; int steps; };
 
 PoiseuilleResult poiseuille(int N, double n, double nu_min, double nu_max, Collision c) {
   const double dx = 1.0 / N, dt = dx * dx / 6.0, G = 2.0, k = 1.0;
+  const Units u(dx, dt, 1.0);  // density 1: k and the clamps are kinematic
   lbm::SolverConfig cfg;
   cfg.collision = c;
   cfg.power_law = true;
-  cfg.power_law_params = {k * std::pow(dt, 2 - n) / (dx * dx), n, nu_min * dt / (dx * dx), nu_max * dt / (dx * dx)};
-  const double G_lat = G * dt * dt / dx;
+  cfg.power_law_params = {u.consistency_to_lattice(k, n), n, u.kinematic_viscosity_to_lattice(nu_min),
+                          u.kinematic_viscosity_to_lattice(nu_max)};
+  const double G_lat = u.acceleration_to_lattice(G);
   cfg.body_force = {G_lat, 0, 0};
   lbm::Solver<double> s(plate_channel(N), cfg);
   const lbm::ClampedPoiseuille exact(cfg.power_law_params, G_lat, N);
