@@ -1,6 +1,7 @@
 #pragma once
 // A validated scene, in SI units, as read from a case file by coupling/app/case_loader (docs/case-format.md). Nothing here is
-// in lattice units; coupling/units.hpp converts.
+// in lattice units; coupling/units.hpp converts. The initializers are the case file's defaults
+// (the loader reads them from here).
 #include <array>
 #include <optional>
 #include <string>
@@ -94,7 +95,7 @@ struct CouplingSpec {
 struct RunSpec {
   double end_time = 0;          // s
   double output_interval = 0;   // s; 0 = only at the end
-  double monitor_interval = 0;  // s; 0 = every output
+  double monitor_interval = 0;  // s; 0 = a tenth of the output interval
   long long seed = 1;
   int threads = 0;
   double checkpoint_interval = 0;  // s of simulated time between checkpoints; 0 = none (docs/robustness.md)

@@ -1,5 +1,7 @@
 // Case file (TOML) -> validated Scene. The schema is written down in docs/case-format.md; every
-// key read here is listed there with its unit, default and range.
+// key read here is listed there with its unit, default and range. A key's default is the Scene
+// member's initializer (coupling/scene.hpp): each reader is handed a fresh Scene and passes the
+// member's value as the default, so the defaults are written once.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -240,8 +242,8 @@ void read_boundaries_and_geometry(TableReader& top, Scene& s, const fs::path& ca
     InletSpec in;
     in.name = patches.back().name;
     in.velocity = p.real("velocity", std::nullopt, 0, 100, "m/s", true);
-    in.profile = p.choice("profile", "plug", {"plug", "power_law"});
-    in.ramp_time = p.real("ramp_time", 0.02, 0, 1e6, "s");
+    in.profile = p.choice("profile", in.profile, {"plug", "power_law"});
+    in.ramp_time = p.real("ramp_time", in.ramp_time, 0, 1e6, "s");
     p.finish();
     s.inlets.push_back(in);
   }
@@ -249,7 +251,7 @@ void read_boundaries_and_geometry(TableReader& top, Scene& s, const fs::path& ca
     read_patch(p, false, with_box, patches, names, "outlet" + std::to_string(s.outlets.size()));
     OutletSpec out;
     out.name = patches.back().name;
-    out.pressure = p.real("pressure", 0.0, -1e7, 1e7, "Pa (gauge)");
+    out.pressure = p.real("pressure", out.pressure, -1e7, 1e7, "Pa (gauge)");
     p.finish();
     s.outlets.push_back(out);
   }
@@ -264,19 +266,19 @@ void read_boundaries_and_geometry(TableReader& top, Scene& s, const fs::path& ca
 // [fluid]: density and the rheology (clamped power law or Newtonian).
 void read_fluid(TableReader& top, Scene& s) {
   if (auto f = top.table("fluid")) {
-    s.fluid.density = f->real("density", 1000.0, 0, 1e5, "kg/m^3", true);
-    const std::string rheo = f->choice("rheology", "power_law", {"power_law", "newtonian"});
+    s.fluid.density = f->real("density", s.fluid.density, 0, 1e5, "kg/m^3", true);
+    const std::string rheo = f->choice("rheology", s.fluid.power_law ? "power_law" : "newtonian", {"power_law", "newtonian"});
     s.fluid.power_law = rheo == "power_law";
     if (s.fluid.power_law) {
-      s.fluid.consistency = f->real("consistency", 0.0122, 0, 1e4, "Pa s^n", true);
-      s.fluid.flow_index = f->real("flow_index", 0.727, 0, 2, "", true);
-      s.fluid.mu_min = f->real("mu_min", 1e-3, 0, 1e4, "Pa s", true);
-      s.fluid.mu_max = f->real("mu_max", 0.6, 0, 1e4, "Pa s", true);
+      s.fluid.consistency = f->real("consistency", s.fluid.consistency, 0, 1e4, "Pa s^n", true);
+      s.fluid.flow_index = f->real("flow_index", s.fluid.flow_index, 0, 2, "", true);
+      s.fluid.mu_min = f->real("mu_min", s.fluid.mu_min, 0, 1e4, "Pa s", true);
+      s.fluid.mu_max = f->real("mu_max", s.fluid.mu_max, 0, 1e4, "Pa s", true);
       if (s.fluid.mu_max < s.fluid.mu_min) f->fail("mu_max", "expected mu_max >= mu_min");
       if (f->has("viscosity")) s.notes.push_back("fluid.viscosity is not used: rheology = \"power_law\"");
       f->finish({"viscosity"});
     } else {
-      s.fluid.viscosity = f->real("viscosity", 1e-3, 0, 1e4, "Pa s", true);
+      s.fluid.viscosity = f->real("viscosity", s.fluid.viscosity, 0, 1e4, "Pa s", true);
       // The power-law keys may stay in a file switched to Newtonian with --set; say they are unused.
       const std::vector<std::string> pl{"consistency", "flow_index", "mu_min", "mu_max"};
       for (const auto& k : pl)
@@ -291,20 +293,20 @@ void read_lattice(TableReader& top, Scene& s) {
   if (auto l = top.table("lattice")) {
     std::vector<std::string> ops;  // the one table of collision operators (lbm/collision_table.hpp)
     for (const auto& r : lbm::kCollisionTable) ops.emplace_back(r.name);
-    s.lattice.collision = l->choice("collision", "trt", ops);
-    s.lattice.trt_magic = l->real("trt_magic", 3.0 / 16.0, 0, 10, "", true);
-    s.lattice.smagorinsky = l->real("smagorinsky", 0.0, 0, 1, "");
-    s.lattice.qr = l->real("qr", 0.0, 0, 1, "");
+    s.lattice.collision = l->choice("collision", s.lattice.collision, ops);
+    s.lattice.trt_magic = l->real("trt_magic", s.lattice.trt_magic, 0, 10, "", true);
+    s.lattice.smagorinsky = l->real("smagorinsky", s.lattice.smagorinsky, 0, 1, "");
+    s.lattice.qr = l->real("qr", s.lattice.qr, 0, 1, "");
     if (s.lattice.qr > 0 && s.lattice.smagorinsky > 0)
       l->fail("qr", "the QR closure and lattice.smagorinsky exclude each other: set one of them to 0");
     if (s.lattice.qr > 0 && s.lattice.collision != "central_moment")
       l->fail("qr", "the QR closure is built for lattice.collision = \"central_moment\" only (docs/lbm-qr-closure.md)");
-    s.lattice.bulk_relaxation = l->real("bulk_relaxation", 0.0, 0, 1.9, "");
-    s.lattice.outlet = l->choice("outlet", "anti_bounce_back", {"anti_bounce_back", "extrapolation"});
-    s.lattice.u_lattice_max = l->real("u_lattice_max", 0.1, 0, 0.5, "", true);
+    s.lattice.bulk_relaxation = l->real("bulk_relaxation", s.lattice.bulk_relaxation, 0, 1.9, "");
+    s.lattice.outlet = l->choice("outlet", s.lattice.outlet, {"anti_bounce_back", "extrapolation"});
+    s.lattice.u_lattice_max = l->real("u_lattice_max", s.lattice.u_lattice_max, 0, 0.5, "", true);
     s.lattice.dt = l->opt_real("dt", 0, 10, "s", true);
     s.lattice.velocity_scale = l->opt_real("velocity_scale", 0, 1e3, "m/s", true);
-    s.lattice.precision = l->choice("precision", "double", {"double", "single"});
+    s.lattice.precision = l->choice("precision", s.lattice.precision, {"double", "single"});
     l->finish();
   }
   if (s.inlets.empty() && !s.lattice.dt && !s.lattice.velocity_scale)
@@ -315,16 +317,16 @@ void read_lattice(TableReader& top, Scene& s) {
 void read_particles(TableReader& top, Scene& s) {
   if (auto p = top.table("particles")) {
     auto& P = s.particles;
-    P.enabled = p->boolean("enabled", true);
+    P.enabled = p->boolean("enabled", true);  // a [particles] table asks for particles unless it says not
     auto& M = P.material;
-    M.density = p->real("density", 2660.0, 0, 1e5, "kg/m^3", true);
-    M.youngs_modulus = p->real("youngs_modulus", 2.5e7, 0, 1e13, "Pa", true);
-    M.poisson_ratio = p->real("poisson_ratio", 0.25, -1, 0.5, "", true);
-    M.restitution = p->real("restitution", 0.5, 0, 1, "", true);
-    M.friction = p->real("friction", 0.1, 0, 10, "");
-    M.rolling_friction = p->real("rolling_friction", 0.01, 0, 10, "");
-    M.cohesion_energy_density = p->real("cohesion_energy_density", 0.0, 0, 1e9, "J/m^3");
-    P.coarse_graining = p->real("coarse_graining", 1.0, 1, 100, "");
+    M.density = p->real("density", M.density, 0, 1e5, "kg/m^3", true);
+    M.youngs_modulus = p->real("youngs_modulus", M.youngs_modulus, 0, 1e13, "Pa", true);
+    M.poisson_ratio = p->real("poisson_ratio", M.poisson_ratio, -1, 0.5, "", true);
+    M.restitution = p->real("restitution", M.restitution, 0, 1, "", true);
+    M.friction = p->real("friction", M.friction, 0, 10, "");
+    M.rolling_friction = p->real("rolling_friction", M.rolling_friction, 0, 10, "");
+    M.cohesion_energy_density = p->real("cohesion_energy_density", M.cohesion_energy_density, 0, 1e9, "J/m^3");
+    P.coarse_graining = p->real("coarse_graining", P.coarse_graining, 1, 100, "");
     auto classes = p->tables("size_class");
     if (!classes.empty()) {
       if (p->has("diameter") || p->has("mesh"))
@@ -360,8 +362,8 @@ void read_particles(TableReader& top, Scene& s) {
 // [walls]: contact properties of the walls (friction and restitution default to the particles').
 void read_walls(TableReader& top, Scene& s) {
   if (auto w = top.table("walls")) {
-    s.walls.shear_modulus = w->real("shear_modulus", 1e10, 0, 1e13, "Pa", true);
-    s.walls.poisson_ratio = w->real("poisson_ratio", 0.25, -1, 0.5, "", true);
+    s.walls.shear_modulus = w->real("shear_modulus", s.walls.shear_modulus, 0, 1e13, "Pa", true);
+    s.walls.poisson_ratio = w->real("poisson_ratio", s.walls.poisson_ratio, -1, 0.5, "", true);
     s.walls.friction = w->real("friction", s.particles.material.friction, 0, 10, "");
     s.walls.rolling_friction = w->real("rolling_friction", s.particles.material.rolling_friction, 0, 10, "");
     s.walls.restitution = w->real("restitution", s.particles.material.restitution, 0, 1, "", true);
@@ -376,10 +378,10 @@ void read_walls(TableReader& top, Scene& s) {
 // [dem]: time step and neighbour-list skin.
 void read_dem(TableReader& top, Scene& s) {
   if (auto d = top.table("dem")) {
-    s.dem.timestep_fraction = d->real("timestep_fraction", 0.2, 0, 1, "", true);
+    s.dem.timestep_fraction = d->real("timestep_fraction", s.dem.timestep_fraction, 0, 1, "", true);
     s.dem.timestep = d->opt_real("timestep", 0, 1, "s", true);
     s.dem.max_impact_speed = d->opt_real("max_impact_speed", 0, 1e3, "m/s", true);
-    s.dem.skin = d->real("skin", 0.3, 0, 10, "diameters", true);
+    s.dem.skin = d->real("skin", s.dem.skin, 0, 10, "diameters", true);
     d->finish();
   }
 }
@@ -389,25 +391,25 @@ void read_coupling(TableReader& top, Scene& s) {
   if (auto c = top.table("coupling")) {
     std::vector<std::string> drags;  // the one table of drag laws (coupling/drag/drag_laws.hpp)
     for (const auto& l : coupling::drag::drag_laws()) drags.emplace_back(l.name);
-    s.coupling.drag = c->choice("drag", "gidaspow", drags);
-    s.coupling.kernel_width = c->real("kernel_width", 3.0, 0.5, 10, "particle diameters");
+    s.coupling.drag = c->choice("drag", s.coupling.drag, drags);
+    s.coupling.kernel_width = c->real("kernel_width", s.coupling.kernel_width, 0.5, 10, "particle diameters");
     std::vector<std::string> schemes;  // the table of exchange schemes (coupling/exchange/scheme.hpp)
     for (const auto& e : coupling::exchange::exchange_schemes()) schemes.emplace_back(e.name);
-    s.coupling.exchange = c->choice("exchange", "separable", schemes);
-    s.coupling.mode = c->choice("mode", "two_way", {"two_way", "one_way"});
-    s.coupling.dem_substeps = int(c->integer("dem_substeps", 0, 0, 100000));
-    s.coupling.relinearize_every = int(c->integer("relinearize_every", 0, 0, 100000));
+    s.coupling.exchange = c->choice("exchange", s.coupling.exchange, schemes);
+    s.coupling.mode = c->choice("mode", s.coupling.mode, {"two_way", "one_way"});
+    s.coupling.dem_substeps = int(c->integer("dem_substeps", s.coupling.dem_substeps, 0, 100000));
+    s.coupling.relinearize_every = int(c->integer("relinearize_every", s.coupling.relinearize_every, 0, 100000));
     std::vector<std::string> reactions;  // the table of drag reactions (coupling/exchange/reaction.hpp)
     for (const auto& r : coupling::exchange::drag_reactions()) reactions.emplace_back(r.name);
-    s.coupling.reaction = c->choice("reaction", "implicit", reactions);
+    s.coupling.reaction = c->choice("reaction", s.coupling.reaction, reactions);
     // The implicit reaction linearizes the drag once per LBM step (docs/coupling.md 5.4).
     if (s.coupling.relinearize_every > 0 && s.coupling.reaction == "implicit")
       c->fail("relinearize_every", "must be 0 with reaction = \"implicit\" (re-linearization within the LBM step needs "
                                    "reaction = \"explicit\")");
     std::vector<std::string> selfv;  // the table of self-velocity corrections (exchange/self_response.hpp)
     for (const auto& m : coupling::exchange::self_velocity_models()) selfv.emplace_back(m.name);
-    s.coupling.self_velocity = c->choice("self_velocity", "none", selfv);
-    s.coupling.slurry_viscosity = c->choice("slurry_viscosity", "none", {"none", "krieger_dougherty"});
+    s.coupling.self_velocity = c->choice("self_velocity", s.coupling.self_velocity, selfv);
+    s.coupling.slurry_viscosity = c->choice("slurry_viscosity", s.coupling.slurry_viscosity, {"none", "krieger_dougherty"});
     c->finish();
   }
 }
@@ -417,11 +419,11 @@ void read_run(TableReader& top, Scene& s) {
   auto run = top.table("run");
   if (!run) top.fail("", "missing required table [run] (at least run.end_time)");
   s.run.end_time = run->real("end_time", std::nullopt, 0, 1e12, "s", true);
-  s.run.output_interval = run->real("output_interval", 0.0, 0, inf, "s");
-  s.run.monitor_interval = run->real("monitor_interval", 0.0, 0, inf, "s");
-  s.run.seed = run->integer("seed", 1, 0, std::numeric_limits<int>::max());
-  s.run.threads = int(run->integer("threads", 0, 0, 1024));
-  s.run.checkpoint_interval = run->real("checkpoint_interval", 0.0, 0, inf, "s");
+  s.run.output_interval = run->real("output_interval", s.run.output_interval, 0, inf, "s");
+  s.run.monitor_interval = run->real("monitor_interval", s.run.monitor_interval, 0, inf, "s");
+  s.run.seed = run->integer("seed", s.run.seed, 0, std::numeric_limits<int>::max());
+  s.run.threads = int(run->integer("threads", s.run.threads, 0, 1024));
+  s.run.checkpoint_interval = run->real("checkpoint_interval", s.run.checkpoint_interval, 0, inf, "s");
   run->finish();
 }
 
@@ -431,9 +433,9 @@ void read_output(TableReader& top, Scene& s) {
   if (auto o = top.table("output")) {
     s.output.dir = o->string("dir", s.output.dir);
     if (s.output.dir.empty()) o->fail("dir", "expected a non-empty directory path");
-    s.output.fluid = o->boolean("fluid", true);
-    s.output.particles = o->boolean("particles", true);
-    s.output.geometry = o->boolean("geometry", true);
+    s.output.fluid = o->boolean("fluid", s.output.fluid);
+    s.output.particles = o->boolean("particles", s.output.particles);
+    s.output.geometry = o->boolean("geometry", s.output.geometry);
     o->finish();
   }
 }
