@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "coupling/format.hpp"
 #include "coupling/vtk_io.hpp"
 
 namespace proppant::geom {
@@ -33,11 +34,7 @@ std::string face_name(int axis, int side) {
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
+std::string num(double v) { return format_value("%.9g", v); }
 
 // Box coordinate -> voxel boundary index; boxes must lie on voxel boundaries so that areas
 // and volumes are exact.

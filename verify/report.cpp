@@ -21,12 +21,6 @@ double time_call(const std::function<void()>& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string format_value(const char* printf_format, double v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, printf_format, v);
-  return buf;
-}
-
 namespace {
 std::string fmt(double v) { return format_value("%.4g", v); }
 }  // namespace

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "coupling/format.hpp"  // format_value, for settings and tables
+
 namespace CLI { class App; }
 
 namespace proppant::app {
@@ -61,8 +63,6 @@ void add_coupling_bench(CLI::App& bench);  // coupling/app/bench_exchange.cpp, c
 void print_verify(std::ostream& os, const std::vector<VerifyRecord>& records, bool json);
 void print_bench(std::ostream& os, const std::vector<BenchRecord>& records, bool json);
 
-// One number in a printf format (e.g. "N=%g"), for settings and tables.
-std::string format_value(const char* printf_format, double v);
 
 // CPU seconds used so far by the whole machine (/proc/stat) and by this process (getrusage):
 // their difference over a timed run is what other processes took of the CPUs meanwhile, which

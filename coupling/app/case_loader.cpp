@@ -17,6 +17,7 @@
 #include "coupling/exchange/self_response.hpp"
 #include "coupling/app/toml_reader.hpp"
 #include "coupling/driver/patches.hpp"
+#include "coupling/format.hpp"
 #include "dem/size_distribution.hpp"
 #include "lbm/collision_table.hpp"
 
@@ -27,11 +28,8 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// As an ostream writes it (precision 6, %g).
+std::string num(double v) { return format_value("%g", v); }
 
 std::string known_meshes() {
   std::string s;

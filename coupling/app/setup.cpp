@@ -17,7 +17,7 @@
 #include "coupling/app/accuracy_table.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
-#include "verify/report.hpp"  // format_value
+#include "coupling/format.hpp"
 
 namespace proppant::app {
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "coupling/app/errors.hpp"
+#include "coupling/format.hpp"
 
 namespace proppant::app {
 
@@ -34,11 +35,8 @@ std::string type_name(const toml::node& n) {
   }
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+// As an ostream writes it (precision 6, %g).
+std::string num(double v) { return format_value("%g", v); }
 
 std::string range_text(double lo, double hi, const std::string& unit, bool open_low) {
   std::string u = unit.empty() ? "" : " " + unit;

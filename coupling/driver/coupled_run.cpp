@@ -11,6 +11,7 @@
 #include "coupling/checkpoint/fluid_state.hpp"
 #include "coupling/checkpoint/schedule.hpp"
 #include "coupling/dem_materials.hpp"
+#include "coupling/format.hpp"
 #include "coupling/monitors/monitor_set.hpp"
 #include "coupling/particle_output.hpp"
 #include "coupling/vtk_io.hpp"
@@ -19,12 +20,6 @@
 namespace proppant::driver {
 
 namespace {
-
-std::string fmt(const char* f, auto... a) {
-  char b[512];
-  std::snprintf(b, sizeof b, f, a...);
-  return b;
-}
 
 // First grain that is not finite, faster than vmax or outside the grid's box; "" if none.
 std::string grain_diagnosis(const dem::DemSystem& dem, const lbm::LabelGrid& g, double vmax) {
@@ -43,10 +38,10 @@ std::string grain_diagnosis(const dem::DemSystem& dem, const lbm::LabelGrid& g, 
     }
     if (finite && speed <= vmax && inside) continue;
     const char* why = !finite ? "is not finite" : speed > vmax ? "is faster than the blow-up speed" : "has left the grid";
-    std::string m = fmt("grain id %u (radius %.4g m) %s: position (%.6g, %.6g, %.6g) m, velocity (%.4g, %.4g, %.4g) m/s, "
+    std::string m = format_value("grain id %u (radius %.4g m) %s: position (%.6g, %.6g, %.6g) m, velocity (%.4g, %.4g, %.4g) m/s, "
                         "|v| = %.4g m/s (limit %.4g m/s)", unsigned(pd.id[i]), pd.radius[i], why, x.x, x.y, x.z,
                         v.x, v.y, v.z, speed, vmax);
-    if (finite && inside) m += fmt(", in cell (%d, %d, %d)", c[0], c[1], c[2]);
+    if (finite && inside) m += format_value(", in cell (%d, %d, %d)", c[0], c[1], c[2]);
     m += "; a DEM step too large for the contacts (dem.timestep_fraction) or a drag too stiff for the sub-step";
     return m;
   }
@@ -175,12 +170,12 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
             if (f.name == "epsilon")
               for (std::size_t gi = 0; gi < solid.size(); ++gi) solid[gi] = s.grid.label[gi] == lbm::kFluid ? 1.0 - f.values[gi] : 0.0;
         fields.push_back({"solid_fraction", 1, std::move(solid)});
-        const std::string path = (fs::path(out_dir) / fmt("fluid_%06d.vti", r.outputs)).string();
+        const std::string path = (fs::path(out_dir) / format_value("fluid_%06d.vti", r.outputs)).string();
         io::write_vti(path, s.grid.n, s.grid.dx, s.grid.origin, fields);
         pvd.add(t, path, 0);
       }
       if (write_grains) {
-        const std::string path = (fs::path(out_dir) / fmt("particles_%06d.vtp", r.outputs)).string();
+        const std::string path = (fs::path(out_dir) / format_value("particles_%06d.vtp", r.outputs)).string();
         write_particles_vtp(path, dem);
         pvd.add(t, path, 1);
       }
@@ -195,7 +190,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
   };
   auto status = [&] {
     const auto c = monitors::particle_counts(dem);
-    return fmt("inside %llu injected %llu removed %llu", (unsigned long long)c.inside,
+    return format_value("inside %llu injected %llu removed %llu", (unsigned long long)c.inside,
                (unsigned long long)c.injected, (unsigned long long)c.removed_total());
   };
   auto finish = [&](long long t) {
@@ -219,7 +214,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     for (std::size_t k = 0; k < mc.segments.size(); ++k) {
       const auto te = mon.equilibrium_time(k);
       r.equilibrium += (k ? "; " : "") + mc.segments[k].name + ": " +
-                       (te ? fmt("%.3g s", *te) : std::string("not reached"));
+                       (te ? format_value("%.3g s", *te) : std::string("not reached"));
     }
     r.wall_s = progress.wall();
   };
@@ -294,7 +289,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     for (std::size_t c = 0; c < sf.size(); ++c)
       if (sf[c] != saved_alpha[c]) ++differ, worst = std::max(worst, std::abs(sf[c] - saved_alpha[c]));
     if (differ)
-      throw checkpoint::CheckpointError(ckpt_path + fmt(": the restored particles deposit a solid fraction that differs "
+      throw checkpoint::CheckpointError(ckpt_path + format_value(": the restored particles deposit a solid fraction that differs "
                                                         "from the saved one in %zu cells (by up to %.3g): the particle and "
                                                         "fluid states do not belong together", differ, worst));
   } else {
@@ -311,7 +306,7 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
     } catch (const std::runtime_error& e) {
       // The DEM refuses to go on with particles that have blown up (dem/neighbor_list.cpp).
       r.diverged = true;
-      r.diagnosis = std::string(e.what()) + fmt(" during t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s)",
+      r.diagnosis = std::string(e.what()) + format_value(" during t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s)",
                                                  double(t) * u.dt(), t, u.dt(), da.substeps, dem.dt());
       finish(t - 1);
       return r;
@@ -338,12 +333,12 @@ CoupledResult run_impl(const Scene& s, const Units& u, const CoupledOptions& o, 
         const auto& ex = stepper->coupler().last_exchange();
         if (ex.drag_stiffness_cell >= 0) {
           const auto ijk = solver.ijk_of(std::size_t(ex.drag_stiffness_cell));
-          why += fmt("; largest drag stiffness of the last step %.3g in cell (%d, %d, %d) (reaction %s; an explicit "
+          why += format_value("; largest drag stiffness of the last step %.3g in cell (%d, %d, %d) (reaction %s; an explicit "
                      "reaction is unstable above 2)",
                      ex.max_drag_stiffness, ijk[0], ijk[1], ijk[2], s.coupling.reaction.c_str());
         }
         r.diverged = true;
-        r.diagnosis = why + fmt(" at t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s, dx = %.4g m)",
+        r.diagnosis = why + format_value(" at t = %.6g s (LBM step %lld, dt = %.4g s, %d DEM sub-steps of %.4g s, dx = %.4g m)",
                                 double(t) * u.dt(), t, u.dt(), da.substeps, dem.dt(), u.dx());
         // Keep every output readable: a last monitor row and output of the state that failed.
         sample(double(t) * u.dt(), t);

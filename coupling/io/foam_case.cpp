@@ -9,6 +9,7 @@
 
 #include "coupling/dimensionless.hpp"
 #include "coupling/fluid_run.hpp"
+#include "coupling/format.hpp"
 #include "coupling/vtk_io.hpp"
 
 namespace proppant::io {
@@ -17,11 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
+std::string num(double v) { return format_value("%.10g", v); }
 
 // Sorted distinct box bounds along one axis (bounds closer than 1e-9 of the extent are one).
 std::vector<double> cuts(const std::vector<geom::Box>& boxes, int a) {

@@ -32,6 +32,7 @@
 #include <sstream>
 
 #include "coupling/driver/patches.hpp"
+#include "coupling/format.hpp"
 #include "coupling/vtk_io.hpp"
 
 namespace proppant::io {
@@ -40,11 +41,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v, const char* fmt = "%.6g") {
-  char b[48];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
+std::string num(double v, const char* fmt = "%.6g") { return format_value(fmt, v); }
 
 // Trailing number of a file or directory stem ("case_1234.vtm" -> 1234), -1 if none.
 double trailing_number(const fs::path& p) {
