@@ -492,18 +492,26 @@ double Solver<Real>::total_mass() const {
 }
 
 template <class Real>
-double Solver<Real>::bytes_per_cell_estimate(bool power_law, bool epsilon_field, bool force_field) {
-  double b = kQ * sizeof(Real) + 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes;
-  if (power_law) b += sizeof(Real);
-  if (epsilon_field) b += sizeof(double);
-  if (force_field) b += 4 * sizeof(double);  // force and friction
-  return b;
+double Solver<Real>::bytes_estimate(std::size_t fluid_cells, std::size_t voxels, bool power_law, bool epsilon_field,
+                                    bool force_field) {
+  // Per cell: populations, 18 addresses, the block table, the mixed blocks' copy of the addresses
+  // (as if every block were mixed), the voxel of each cell, the fields.
+  double cell = kQ * sizeof(Real) + 2 * 18 * sizeof(std::uint32_t) + 18.0 * sizeof(std::uint32_t) / kLanes +
+                sizeof(std::uint32_t);
+  if (power_law) cell += sizeof(Real);
+  if (epsilon_field) cell += sizeof(double);
+  if (force_field) cell += 4 * sizeof(double);  // force and friction
+  // Per voxel: the cell of each voxel and the label grid the solver keeps.
+  const double voxel = sizeof(std::int32_t) + sizeof(Label);
+  return static_cast<double>(fluid_cells) * cell + static_cast<double>(voxels) * voxel;
 }
 
 template <class Real>
-double Solver<Real>::bytes_per_cell() const {
-  const double mixed = static_cast<double>(g_.mixed_addr.size()) * sizeof(std::uint32_t) / g_.n_pad;
-  return bytes_per_cell_estimate(!log_gamma_.empty(), !eps_.empty(), !force_.empty()) + mixed;
+std::size_t Solver<Real>::bytes() const {
+  auto b = [](const auto& v) { return v.size() * sizeof(typename std::decay_t<decltype(v)>::value_type); };
+  return b(f_) + b(log_gamma_) + b(eps_) + b(force_) + b(friction_) + b(link_u_) + b(outlet_rho_) + b(flux_) +
+         b(nee_src_) + b(bc_state_) + b(grid_.label) + b(g_.grid_of_cell) + b(g_.cell_of_grid) + b(g_.addr) +
+         b(g_.block_addr) + b(g_.mixed_blocks) + b(g_.mixed_addr) + b(g_.boundary_cells) + b(g_.links);
 }
 
 // Average over an even and an odd step: both read and write 19 populations; the odd step also

@@ -145,11 +145,17 @@ class Solver {
   // Mass leaving through each patch during the last step (inlets negative when fluid enters).
   double outlet_flux(int patch) const { return flux_[g_.n_inlets + patch]; }
   double inlet_flux(int patch) const { return flux_[patch]; }
-  // Bytes held per fluid cell (populations, addresses, fields), and moved per cell update.
-  double bytes_per_cell() const;
-  // The same before a solver exists (for `proppant check`): everything but the per-cell
-  // addresses of the mixed blocks, which depend on the geometry and add a few bytes per cell.
-  static double bytes_per_cell_estimate(bool power_law, bool epsilon_field, bool force_field);
+  // Bytes the solver holds: populations, addresses, fields, the cell <-> voxel maps, its copy of
+  // the label grid and the boundary links.
+  std::size_t bytes() const;
+  // At most that, before a solver exists (for `proppant check`), from the numbers of fluid cells
+  // and voxels: the mixed blocks' copy of their addresses, which the shape decides (9 B per cell
+  // in the 128^3 box, 49.5 B in the thesis T at 1 mm, docs/lbm.md), is counted for every block
+  // (72 B per cell); the boundary links and padding cells it leaves out are a few percent of
+  // that allowance (tests/lbm/test_solver.cpp).
+  static double bytes_estimate(std::size_t fluid_cells, std::size_t voxels, bool power_law, bool epsilon_field,
+                               bool force_field);
+  // Bytes moved per cell update.
   double bytes_per_update() const;
   // Share of the blocks of 8 cells whose odd step gathers in some direction (fluid_graph.hpp).
   double mixed_block_fraction() const {

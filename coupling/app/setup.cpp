@@ -92,13 +92,16 @@ void lattice_scales(const Scene& s, double v_in, double n, Setup& st) {
   st.tau_max = 3 * st.nu_max_lat + 0.5;
   st.fluid_cells = s.grid.count(lbm::kFluid);
   st.grid_cells = s.grid.size();
-  // The solver's own figure for its layout (one population array, addresses, fields; the
-  // fluid-fraction and force fields come with particles), plus the label grid (1 byte a voxel).
+  // The solver's own bound for its layout (one population array, addresses, fields, the
+  // cell <-> voxel maps; the fluid-fraction and force fields come with particles), plus the
+  // scene's label grid (1 byte a voxel).
+  // The per-cell shear-rate field comes with a power law (n != 1) or a closure.
   const bool single = s.lattice.precision == "single", fields = s.particles.enabled;
-  const double per_cell =
-      single ? lbm::Solver<float>::bytes_per_cell_estimate(F.power_law, fields, fields)
-             : lbm::Solver<double>::bytes_per_cell_estimate(F.power_law, fields, fields);
-  st.lbm_bytes = double(st.fluid_cells) * per_cell + double(st.grid_cells);
+  const bool rate_field = (F.power_law && F.flow_index != 1.0) || s.lattice.smagorinsky > 0 || s.lattice.qr > 0;
+  const double solver =
+      single ? lbm::Solver<float>::bytes_estimate(st.fluid_cells, st.grid_cells, rate_field, fields, fields)
+             : lbm::Solver<double>::bytes_estimate(st.fluid_cells, st.grid_cells, rate_field, fields, fields);
+  st.lbm_bytes = solver + double(st.grid_cells);
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   st.lbm_steps = steps_d < 9e18 ? std::llround(steps_d) : std::numeric_limits<long long>::max();
 }
@@ -291,11 +294,11 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
       line("WARNING         a settled bed whose viscosity exceeds %.3g Pa s may stop the run with the drag-stiffness "
            "diagnosis (docs/stability.md \"Stiff and extreme scenes\"; the fluid-side drag is explicit)",
            mu_lo / std::max(st.bed_stiffness_mu_min, 1e-300));
-    line("memory          LBM %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
+    line("memory          LBM <= %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
          st.lbm_bytes / 1048576.0, st.dem_bytes / 1048576.0, st.particles_estimate);
   } else {
     line("particles       none (fluid only: no DEM objects are built)");
-    line("memory          LBM %.1f MiB", st.lbm_bytes / 1048576.0);
+    line("memory          LBM <= %.1f MiB", st.lbm_bytes / 1048576.0);
   }
   line("groups          (viscosity %.4g Pa s at the slot wall shear rate %.4g 1/s; in brackets at mu_min = %.4g Pa s, the thesis's convention)",
        st.mu_groups, st.wall_shear_rate, s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity);

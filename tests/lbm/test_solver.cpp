@@ -334,3 +334,45 @@ TEST_CASE("solver: power-law viscosity follows the local shear rate") {
   }
   CHECK(checked > 16);
 }
+
+TEST_CASE("solver: bytes_estimate, what proppant check plans with, bounds the memory the solver holds, short by the mixed blocks it does not have") {
+  // A periodic box, a walled slot with an inlet and an outlet, and a T of thin segments across
+  // both axes, with and without the per-cell fields: the estimate counts every block as mixed
+  // (72 B per cell of address copies); without that allowance the rest is within 3 percent.
+  LabelGrid box = periodic_box(32);
+  LabelGrid slot({64, 10, 34}, 1.0, kSolid);
+  for (int k = 1; k < 33; ++k)
+    for (int j = 1; j < 9; ++j) {
+      for (int i = 1; i < 63; ++i) slot.at(i, j, k) = kFluid;
+      slot.at(0, j, k) = inlet_label(0);
+      slot.at(63, j, k) = outlet_label(0);
+    }
+  LabelGrid tee({50, 50, 10}, 1.0, kSolid);
+  for (int k = 1; k < 9; ++k) {
+    for (int i = 1; i < 49; ++i)
+      for (int j = 21; j < 29; ++j) tee.at(i, j, k) = kFluid;
+    for (int j = 1; j < 49; ++j)
+      for (int i = 41; i < 49; ++i) tee.at(i, j, k) = kFluid;
+    for (int j = 21; j < 29; ++j) tee.at(0, j, k) = inlet_label(0);
+    for (int i = 41; i < 49; ++i) tee.at(i, 0, k) = outlet_label(0), tee.at(i, 49, k) = outlet_label(1);
+  }
+  for (const LabelGrid* g : {&box, &slot, &tee})
+    for (bool fields : {false, true}) {
+      SolverConfig cfg;
+      cfg.tau = 0.8;
+      cfg.power_law = fields;
+      cfg.power_law_params = {0.05, 0.727, 1e-3, 0.5};
+      cfg.epsilon_field = cfg.force_field = fields;
+      Solver<double> s(*g, cfg);
+      const double cells = static_cast<double>(s.num_fluid_cells());
+      const double estimate = Solver<double>::bytes_estimate(s.num_fluid_cells(), g->size(), fields, fields, fields);
+      const double held = static_cast<double>(s.bytes());
+      const double not_mixed = (1 - s.mixed_block_fraction()) * 72 * cells;  // allowance the graph did not use
+      CAPTURE(cells);
+      CAPTURE(fields);
+      CAPTURE(s.mixed_block_fraction());
+      CHECK(held <= estimate);
+      CHECK(held >= estimate - not_mixed);
+      CHECK(held <= 1.03 * (estimate - not_mixed));
+    }
+}
