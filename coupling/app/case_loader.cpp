@@ -28,6 +28,11 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+// Keys that only a run with particles reads; a fluid-only case that sets them gets a note.
+void note_without_particles(Scene& s, const std::string& what) {
+  if (!s.particles.enabled) s.notes.push_back(what + " is not used: the case has no particles");
+}
+
 // As an ostream writes it (precision 6, %g).
 std::string num(double v) { return format_value("%g", v); }
 
@@ -360,6 +365,7 @@ void read_particles(TableReader& top, Scene& s) {
 // [walls]: contact properties of the walls (friction and restitution default to the particles').
 void read_walls(TableReader& top, Scene& s) {
   if (auto w = top.table("walls")) {
+    note_without_particles(s, "[walls]");
     s.walls.shear_modulus = w->real("shear_modulus", s.walls.shear_modulus, 0, 1e13, "Pa", true);
     s.walls.poisson_ratio = w->real("poisson_ratio", s.walls.poisson_ratio, -1, 0.5, "", true);
     s.walls.friction = w->real("friction", s.particles.material.friction, 0, 10, "");
@@ -376,6 +382,7 @@ void read_walls(TableReader& top, Scene& s) {
 // [dem]: time step and neighbour-list skin.
 void read_dem(TableReader& top, Scene& s) {
   if (auto d = top.table("dem")) {
+    note_without_particles(s, "[dem]");
     s.dem.timestep_fraction = d->real("timestep_fraction", s.dem.timestep_fraction, 0, 1, "", true);
     s.dem.timestep = d->opt_real("timestep", 0, 1, "s", true);
     s.dem.max_impact_speed = d->opt_real("max_impact_speed", 0, 1e3, "m/s", true);
@@ -387,6 +394,7 @@ void read_dem(TableReader& top, Scene& s) {
 // [coupling]: drag law, exchange scheme and kernel, one- or two-way, DEM substeps.
 void read_coupling(TableReader& top, Scene& s) {
   if (auto c = top.table("coupling")) {
+    note_without_particles(s, "[coupling]");
     std::vector<std::string> drags;  // the one table of drag laws (coupling/drag/drag_laws.hpp)
     for (const auto& l : coupling::drag::drag_laws()) drags.emplace_back(l.name);
     s.coupling.drag = c->choice("drag", s.coupling.drag, drags);
@@ -420,6 +428,7 @@ void read_run(TableReader& top, Scene& s) {
   s.run.output_interval = run->real("output_interval", s.run.output_interval, 0, inf, "s");
   s.run.monitor_interval = run->real("monitor_interval", s.run.monitor_interval, 0, inf, "s");
   s.run.seed = run->integer("seed", s.run.seed, 0, std::numeric_limits<int>::max());
+  if (run->has("seed")) note_without_particles(s, "run.seed");  // seeds the particle insertion only
   s.run.threads = int(run->integer("threads", s.run.threads, 0, 1024));
   s.run.checkpoint_interval = run->real("checkpoint_interval", s.run.checkpoint_interval, 0, inf, "s");
   run->finish();
@@ -433,6 +442,7 @@ void read_output(TableReader& top, Scene& s) {
     if (s.output.dir.empty()) o->fail("dir", "expected a non-empty directory path");
     s.output.fluid = o->boolean("fluid", s.output.fluid);
     s.output.particles = o->boolean("particles", s.output.particles);
+    if (o->has("particles")) note_without_particles(s, "output.particles");
     s.output.geometry = o->boolean("geometry", s.output.geometry);
     o->finish();
   }

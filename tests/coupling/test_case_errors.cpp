@@ -11,6 +11,7 @@
 #include <regex>
 #include <string>
 #include <numbers>
+#include <vector>
 
 #include "coupling/app/errors.hpp"
 #include "run_cli.hpp"
@@ -169,6 +170,22 @@ TEST_CASE("switching the rheology from the command line keeps the other model's 
   CHECK(s.fluid.viscosity == 0.01);
   REQUIRE(s.notes.size() == 4);
   CHECK(s.notes[0] == "fluid.consistency is not used: rheology = \"newtonian\"");
+}
+
+TEST_CASE("a fluid-only case that sets particle-run keys gets a note for each, a case with particles none") {
+  const std::vector<std::string> keys = {"run.seed=7", "output.particles=false", "coupling.drag=\"stokes\"",
+                                         "dem.skin=0.5", "walls.friction=0.2"};
+  auto with = load_scene(data + "/good_small.toml", keys);
+  CHECK(with.notes.empty());
+  auto sets = keys;
+  sets.push_back("particles.enabled=false");
+  auto s = load_scene(data + "/good_small.toml", sets);
+  const std::vector<std::string> expect = {"[walls] is not used: the case has no particles",
+                                           "[dem] is not used: the case has no particles",
+                                           "[coupling] is not used: the case has no particles",
+                                           "run.seed is not used: the case has no particles",
+                                           "output.particles is not used: the case has no particles"};
+  CHECK(s.notes == expect);
 }
 
 TEST_CASE("thesis loading 0.4 lb/gal at 0.33 m/s through 0.1 m x 8 mm gives the thesis's rate for d ~ 0.65 mm") {
