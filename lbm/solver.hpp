@@ -148,11 +148,11 @@ class Solver {
   // Bytes the solver holds: populations, addresses, fields, the cell <-> voxel maps, its copy of
   // the label grid and the boundary links.
   std::size_t bytes() const;
-  // At most that, before a solver exists (for `proppant check`), from the numbers of fluid cells
-  // and voxels: the mixed blocks' copy of their addresses, which the shape decides (9 B per cell
-  // in the 128^3 box, 49.5 B in the thesis T at 1 mm, docs/lbm.md), is counted for every block
-  // (72 B per cell); the boundary links and padding cells it leaves out are a few percent of
-  // that allowance (tests/lbm/test_solver.cpp).
+  // The same before a solver exists (for `proppant check`), from the numbers of fluid cells and
+  // voxels. The mixed blocks' copy of their addresses, which the shape decides (9 B per cell in
+  // the 128^3 box, 49.5 B in the thesis T at 1 mm, docs/lbm.md), is counted for every block
+  // (72 B per cell); that allowance covers the boundary links and padding cells left out, so the
+  // figure is an upper bound unless nearly every block is mixed (tests/lbm/test_solver.cpp).
   static double bytes_estimate(std::size_t fluid_cells, std::size_t voxels, bool power_law, bool epsilon_field,
                                bool force_field);
   // Bytes moved per cell update.
