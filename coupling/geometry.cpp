@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 
+#include "coupling/format.hpp"
 #include "coupling/vtk_io.hpp"
 
 namespace proppant::geom {
@@ -33,11 +34,7 @@ std::string face_name(int axis, int side) {
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
+std::string num(double v) { return format_value("%.9g", v); }
 
 // Box coordinate -> voxel boundary index; boxes must lie on voxel boundaries so that areas
 // and volumes are exact.
@@ -271,22 +268,6 @@ LabelGrid read_label_raw(const std::string& path, std::array<int, 3> n, double d
 void write_label_vti(const std::string& path, const LabelGrid& grid) {
   io::Field f{"labels", 1, std::vector<double>(grid.label.begin(), grid.label.end())};
   io::write_vti(path, grid.n, grid.dx, grid.origin, {f});
-}
-
-std::size_t patch_cells(const LabelGrid& g, Label label) {
-  static constexpr int nb[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  std::size_t c = 0;
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
-        if (g.at(i, j, k) != label) continue;
-        for (const auto& d : nb)
-          if (g.inside(i + d[0], j + d[1], k + d[2]) && g.at(i + d[0], j + d[1], k + d[2]) == lbm::kFluid) {
-            ++c;
-            break;
-          }
-      }
-  return c;
 }
 
 }  // namespace proppant::geom

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "coupling/dem_materials.hpp"
+#include "coupling/driver/patches.hpp"
 #include "coupling/drag/drag_laws.hpp"
 #include "coupling/exchange/reaction.hpp"
 #include "coupling/exchange/self_response.hpp"
@@ -16,7 +17,7 @@
 #include "coupling/app/accuracy_table.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
-#include "verify/report.hpp"  // format_value
+#include "coupling/format.hpp"
 
 namespace proppant::app {
 
@@ -58,6 +59,9 @@ std::string selectable_models_text() {
 
 namespace {
 
+// A patch's area in voxels: those facing fluid, which the inlets drive (coupling/fluid_run.cpp).
+std::size_t patch_voxels(const Scene& s, lbm::Label label) { return driver::find_patch(s.grid, label).voxels.size(); }
+
 // Fracture scales from the first box (or the whole grid): aperture its smallest extent, height its
 // z extent, length its largest horizontal one.
 void fracture_scales(const Scene& s, Setup& st) {
@@ -74,8 +78,8 @@ void fracture_scales(const Scene& s, Setup& st) {
 // Lattice units, Mach number, relaxation times, cells, memory and step count.
 void lattice_scales(const Scene& s, double v_in, double n, Setup& st) {
   const auto& F = s.fluid;
-  // Largest expected speed: the peak of the developed slot profile, u_max = v (2n+1)/(n+1).
-  st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : v_in * (2 * n + 1) / (n + 1);
+  // Largest expected speed: the peak of the developed slot profile.
+  st.u_max = s.lattice.velocity_scale ? *s.lattice.velocity_scale : slot_peak_velocity(v_in, n);
   if (s.lattice.dt) st.units = Units(s.voxel_size, *s.lattice.dt, F.density);
   else st.units = Units::from_velocity_cap(s.voxel_size, st.u_max, s.lattice.u_lattice_max, F.density);
   const Units& U = st.units;
@@ -88,13 +92,16 @@ void lattice_scales(const Scene& s, double v_in, double n, Setup& st) {
   st.tau_max = 3 * st.nu_max_lat + 0.5;
   st.fluid_cells = s.grid.count(lbm::kFluid);
   st.grid_cells = s.grid.size();
-  // The solver's own figure for its layout (one population array, addresses, fields; the
-  // fluid-fraction and force fields come with particles), plus the label grid (1 byte a voxel).
+  // The solver's own bound for its layout (one population array, addresses, fields, the
+  // cell <-> voxel maps; the fluid-fraction and force fields come with particles), plus the
+  // scene's label grid (1 byte a voxel).
+  // The per-cell shear-rate field comes with a power law (n != 1) or a closure.
   const bool single = s.lattice.precision == "single", fields = s.particles.enabled;
-  const double per_cell =
-      single ? lbm::Solver<float>::bytes_per_cell_estimate(F.power_law, fields, fields)
-             : lbm::Solver<double>::bytes_per_cell_estimate(F.power_law, fields, fields);
-  st.lbm_bytes = double(st.fluid_cells) * per_cell + double(st.grid_cells);
+  const bool rate_field = (F.power_law && F.flow_index != 1.0) || s.lattice.smagorinsky > 0 || s.lattice.qr > 0;
+  const double solver =
+      single ? lbm::Solver<float>::bytes_estimate(st.fluid_cells, st.grid_cells, rate_field, fields, fields)
+             : lbm::Solver<double>::bytes_estimate(st.fluid_cells, st.grid_cells, rate_field, fields, fields);
+  st.lbm_bytes = solver + double(st.grid_cells);
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   st.lbm_steps = steps_d < 9e18 ? std::llround(steps_d) : std::numeric_limits<long long>::max();
 }
@@ -122,7 +129,7 @@ FlowScales particle_scales(const Scene& s, double v_in, double n, Setup& st) {
     fs.d = dm;
     for (std::size_t k = 0; k < s.inlets.size(); ++k)
       if (s.inlets[k].name == P.inlet)
-        st.inlet_flow_rate = s.inlets[k].velocity * double(s.grid.count(lbm::inlet_label(int(k)))) * s.voxel_size * s.voxel_size;
+        st.inlet_flow_rate = s.inlets[k].velocity * double(patch_voxels(s, lbm::inlet_label(int(k)))) * s.voxel_size * s.voxel_size;
     if (P.rate) st.particle_rate = *P.rate;
     if (P.loading_lb_per_gal)
       st.particle_rate = dem::particle_rate_from_loading(*P.loading_lb_per_gal, st.inlet_flow_rate,
@@ -249,10 +256,10 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
        st.aperture, st.aperture / U.dx());
   for (std::size_t k = 0; k < s.inlets.size(); ++k)
     line("inlet %zu         '%s': %.4g m/s %s, area %.4g m^2", k, s.inlets[k].name.c_str(), s.inlets[k].velocity,
-         s.inlets[k].profile.c_str(), double(s.grid.count(lbm::inlet_label(int(k)))) * U.dx() * U.dx());
+         s.inlets[k].profile.c_str(), double(patch_voxels(s, lbm::inlet_label(int(k)))) * U.dx() * U.dx());
   for (std::size_t k = 0; k < s.outlets.size(); ++k)
     line("outlet %zu        '%s': %.4g Pa gauge, area %.4g m^2", k, s.outlets[k].name.c_str(), s.outlets[k].pressure,
-         double(s.grid.count(lbm::outlet_label(int(k)))) * U.dx() * U.dx());
+         double(patch_voxels(s, lbm::outlet_label(int(k)))) * U.dx() * U.dx());
   line("fluid           %s, rho = %.4g kg/m^3", s.fluid.power_law ? "power law" : "Newtonian", s.fluid.density);
   if (s.fluid.power_law)
     line("                eta = %.4g gamma^(%.4g - 1) Pa s, clamped to [%.4g, %.4g] Pa s", s.fluid.consistency,
@@ -287,11 +294,11 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
       line("WARNING         a settled bed whose viscosity exceeds %.3g Pa s may stop the run with the drag-stiffness "
            "diagnosis (docs/stability.md \"Stiff and extreme scenes\"; the fluid-side drag is explicit)",
            mu_lo / std::max(st.bed_stiffness_mu_min, 1e-300));
-    line("memory          LBM %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
+    line("memory          LBM <= %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
          st.lbm_bytes / 1048576.0, st.dem_bytes / 1048576.0, st.particles_estimate);
   } else {
     line("particles       none (fluid only: no DEM objects are built)");
-    line("memory          LBM %.1f MiB", st.lbm_bytes / 1048576.0);
+    line("memory          LBM <= %.1f MiB", st.lbm_bytes / 1048576.0);
   }
   line("groups          (viscosity %.4g Pa s at the slot wall shear rate %.4g 1/s; in brackets at mu_min = %.4g Pa s, the thesis's convention)",
        st.mu_groups, st.wall_shear_rate, s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity);

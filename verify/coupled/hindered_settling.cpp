@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "coupling/exchange/coupler.hpp"
+#include "coupling/units.hpp"
 #include "dem/timestep.hpp"
 #include "verify/coupled/common.hpp"
 #include "verify/coupled/problems.hpp"
@@ -37,7 +38,6 @@ using coupling::exchange::CouplerConfig;
 using coupling::exchange::ExchangeScheme;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
-constexpr double kPi = std::numbers::pi;
 constexpr const char* kProblem = "hindered_settling";
 
 // Grains of sand density with a soft Young's modulus: in a suspension the contacts are rare
@@ -112,7 +112,7 @@ struct HinderedResult {
 HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alpha_target, int n_cells, int steps,
                             ExchangeScheme scheme, coupling::exchange::SelfVelocity sv) {
   const double d = 0.65e-3, ratio = 1.5, dx = ratio * d, L = n_cells * dx;
-  const double V = kPi * d * d * d / 6, drho = kRhoS - kRhoF;
+  const double V = std::numbers::pi * d * d * d / 6, drho = kRhoS - kRhoF;
   HinderedResult r;
   r.u_t = law_terminal_velocity(law.fn, d, 1.0, mu);
   r.re_t = kRhoF * r.u_t * d / mu;
@@ -120,7 +120,7 @@ HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alph
   // The LBM step: the single grain's terminal velocity 0.03 in lattice units, tau - 1/2 kept in
   // [0.02, 0.5] as in settling_sphere.
   double dt = 0.03 * dx / r.u_t;
-  const double nu_lat = mu / kRhoF * dt / (dx * dx);
+  const double nu_lat = Units(dx, dt, kRhoF).dynamic_viscosity_to_lattice(mu);
   if (nu_lat < 0.02 / 3) dt *= (0.02 / 3) / nu_lat;
   if (nu_lat > 0.5 / 3) dt *= (0.5 / 3) / nu_lat;
   const dem::Material grain = soft_grain();
