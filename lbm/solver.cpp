@@ -129,12 +129,38 @@ void Solver<Real>::set_inlet_velocity(int patch, const Vec3& u) {
 template <class Real>
 void Solver<Real>::set_inlet_profile(int patch, const std::function<Vec3(int, int, int)>& u_at) {
   if (patch < 0 || patch >= g_.n_inlets) throw std::out_of_range("lbm::Solver: no such inlet patch");
+  // A link carries the inlet velocity where it crosses the inlet face, half-way between the cell
+  // and its inlet voxel x - c_q. For a diagonal link that voxel lies one column to the side, so the
+  // crossing point lies half a column from the cell's own column: the link takes the mean of the
+  // two columns' velocities (docs/physics.md section 2.7). Taking the side voxel's alone shifts
+  // every diagonal's share of a sheared profile by half a cell toward the wall it comes from.
   const std::size_t nx = grid_.n[0], ny = grid_.n[1];
+  const Label label = inlet_label(patch);
   for (std::size_t l = 0; l < g_.links.size(); ++l) {
     const auto& lk = g_.links[l];
     if (lk.outlet || lk.patch != patch) continue;
     const std::size_t v = lk.voxel;
-    link_u_[l] = u_at(static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny)));
+    const int p[3] = {static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny))};
+    Vec3 u = u_at(p[0], p[1], p[2]);
+    // The face normal is the axis a whose voxel straight across the face from the cell,
+    // x - c_a e_a, belongs to the same inlet; the own column's voxel is that one.
+    int normal = -1, across = 0;
+    for (int a = 0; a < 3; ++a) {
+      if (kC[lk.q][a] == 0) continue;
+      int o[3] = {p[0], p[1], p[2]};
+      for (int b = 0; b < 3; ++b)
+        if (b != a) o[b] += kC[lk.q][b];  // the cell is voxel + c_q; step back along a only
+      if (grid_.inside(o[0], o[1], o[2]) && grid_.at(o[0], o[1], o[2]) == label) { normal = a; ++across; }
+    }
+    const int nonzero = (kC[lk.q][0] != 0) + (kC[lk.q][1] != 0) + (kC[lk.q][2] != 0);
+    if (across == 1 && nonzero > 1) {
+      int o[3] = {p[0], p[1], p[2]};
+      for (int b = 0; b < 3; ++b)
+        if (b != normal) o[b] += kC[lk.q][b];
+      const Vec3 w = u_at(o[0], o[1], o[2]);
+      for (int c = 0; c < 3; ++c) u[c] = 0.5 * (u[c] + w[c]);
+    }
+    link_u_[l] = u;
   }
 }
 

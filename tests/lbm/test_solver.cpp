@@ -251,6 +251,59 @@ TEST_CASE("solver: the extrapolation outlet continues a developed channel's line
   }
 }
 
+TEST_CASE("solver: a developed inlet profile enters a channel undisturbed: the first cells hold the profile at a level pressure") {
+  // The developed channel above at tau = 0.52 (where a non-equilibrium is barely damped), fed
+  // with its own parabola. A diagonal inlet link takes the velocity where it crosses the inlet
+  // face, half-way between its two columns (lbm/solver.cpp set_inlet_profile); taking the side
+  // column's alone fed the cells next to the walls too much and the centre too little, and the
+  // first cells' pressure then rang across the channel by 19-131 cells' drop (BGK; 6-29 recursive
+  // regularized) and their velocity was 5-13 % of the peak off the profile; now at most 3.3 and
+  // 1.3 cells' drop and 2 % (the channel's own error at this tau).
+  const int nx = 42, n_across = 8;
+  LabelGrid g({nx, n_across + 2, 1}, 1.0, kSolid);
+  g.periodic = {false, false, true};
+  for (int j = 1; j <= n_across; ++j) {
+    for (int i = 1; i < nx - 1; ++i) g.at(i, j, 0) = kFluid;
+    g.at(0, j, 0) = inlet_label(0);
+    g.at(nx - 1, j, 0) = outlet_label(0);
+  }
+  const double u_mean = 0.05;
+  auto profile = [&](int j) {
+    const double y = (j - 0.5) / n_across;
+    return 6 * u_mean * y * (1 - y);
+  };
+  for (Collision c : {Collision::BGK, Collision::RecursiveRegularized}) {
+    CAPTURE(static_cast<int>(c));
+    SolverConfig cfg;
+    cfg.collision = c;
+    cfg.outlet = OutletScheme::NonEquilibriumExtrapolation;
+    cfg.tau = 0.52;
+    Solver<double> s(g, cfg);
+    s.set_inlet_profile(0, [&](int, int j, int) { return Vec3{profile(j), 0, 0}; });
+    s.set_outlet_density(0, 1.0);
+    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1.0; u = {profile(j), 0, 0}; });
+    s.run(20000);
+    REQUIRE(s.check().ok);
+    auto rho = [&](int i, int j) { return s.cell_state(s.cell_of(g.index(i, j, 0))).rho; };
+    const double drop_per_cell = (rho(10, 4) - rho(30, 4)) / 20;
+    REQUIRE(drop_per_cell > 0);
+    for (int i = 1; i <= 3; ++i) {
+      double lo = 1e9, hi = -1e9, worst_u = 0;
+      for (int j = 1; j <= n_across; ++j) {
+        lo = std::min(lo, rho(i, j));
+        hi = std::max(hi, rho(i, j));
+        const double u = s.cell_state(s.cell_of(g.index(i, j, 0))).u[0];
+        worst_u = std::max(worst_u, std::abs(u - profile(j)) / profile(n_across / 2));
+      }
+      CAPTURE(i);
+      CAPTURE((hi - lo) / drop_per_cell);
+      CAPTURE(worst_u);
+      CHECK(hi - lo < 5 * drop_per_cell);
+      CHECK(worst_u < 0.03);
+    }
+  }
+}
+
 TEST_CASE("solver: inlet profile per voxel, grid fields and writable epsilon") {
   LabelGrid g({6, 5, 1}, 1.0, kSolid);
   g.periodic = {false, false, true};
@@ -274,7 +327,9 @@ TEST_CASE("solver: inlet profile per voxel, grid fields and writable epsilon") {
   CHECK(f.epsilon[g.index(2, 2, 0)] == doctest::Approx(0.9));
   CHECK(f.density[g.index(0, 0, 0)] == 0.0);
   CHECK(f.viscosity[g.index(2, 2, 0)] == doctest::Approx((0.8 - 0.5) / 3));
-  // The inlet flux is the sum over inlet links of 6 w_q c_q . u(voxel of the link).
+  // The inlet flux is the sum over inlet links of 6 w_q c_q . u_link. A diagonal link's u_link is
+  // the mean of its two columns'; with walls at both sides of the patch the diagonals pair up, so
+  // the sum is the same as with each link taking its own voxel's velocity.
   double expect = 0;
   for (const auto& lk : s.graph().links)
     if (!lk.outlet) expect += 6 * kW[lk.q] * kC[lk.q][0] * 0.01 * ((lk.voxel / g.n[0]) % g.n[1]);
