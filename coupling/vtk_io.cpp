@@ -358,6 +358,7 @@ void write_vtp(const std::string& path, const std::vector<double>& xyz,
 }
 
 void set_vti_child_probe(bool on) { g_child_probe = on; }
+bool vti_child_probe() { return g_child_probe; }
 
 ImageRead read_vti(const std::string& path) {
   require_readable(path);

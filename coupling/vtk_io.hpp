@@ -37,6 +37,7 @@ ImageRead read_vti(const std::string& path);
 // becomes an error message (on by default). The fuzz target and the corpus replay turn it off:
 // in-process, any input the checks before VTK let through and VTK crashes on is a finding.
 void set_vti_child_probe(bool on);
+bool vti_child_probe();
 
 struct PolyRead {
   std::vector<double> xyz;

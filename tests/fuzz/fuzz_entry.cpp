@@ -29,9 +29,7 @@ std::string scratch_dir() {
     const fs::path base = fs::exists("/dev/shm") ? fs::path("/dev/shm") : fs::temp_directory_path();
     const fs::path d = base / ("proppant_fuzz_" + std::to_string(::getpid()));
     fs::create_directories(d);
-    // Bound each input's grid so one execution stays fast and within libFuzzer's memory limit;
-    // larger grids take the same code paths.
-    geom::set_voxel_limit(std::size_t(1) << 12);
+    geom::set_voxel_limit(kVoxelLimit);
     // VTK's reader in-process: a crash is a finding, not hidden in a child (coupling/vtk_io.hpp).
     io::set_vti_child_probe(false);
     // A small voxel file next to the fuzzed case, so `geometry.file = "v.raw"` / "v.vti" exercise

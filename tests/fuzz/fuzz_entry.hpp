@@ -9,7 +9,14 @@
 
 namespace proppant::fuzz {
 
-// A per-process scratch directory (created on first use) for the files the readers open.
+// Largest grid an input may build: one execution stays fast and within libFuzzer's memory limit,
+// and larger grids take the same code paths.
+inline constexpr std::size_t kVoxelLimit = std::size_t(1) << 12;
+
+// A per-process scratch directory (created on first use) for the files the readers open. Its
+// first call also sets the process-wide bounds the targets run under: geom::set_voxel_limit(
+// kVoxelLimit) and io::set_vti_child_probe(false). A test that replays inputs in a process that
+// runs other tests restores both afterwards (tests/coupling/test_fuzz_corpus.cpp).
 std::string scratch_dir();
 void write_bytes(const std::string& path, const std::uint8_t* data, std::size_t size);
 
