@@ -56,7 +56,7 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u) {
     c.power_law_params.nu_min = u.dynamic_viscosity_to_lattice(s.fluid.mu_min);
     c.power_law_params.nu_max = u.dynamic_viscosity_to_lattice(s.fluid.mu_max);
   } else {
-    // n = 1 is Newtonian: no shear-rate work at all (PHYSICS.md section 2).
+    // n = 1 is Newtonian: no shear-rate work at all (docs/physics.md section 2.5).
     const double mu = s.fluid.power_law ? std::clamp(s.fluid.consistency, s.fluid.mu_min, s.fluid.mu_max) : s.fluid.viscosity;
     c.tau = u.tau_of_viscosity(mu);
   }

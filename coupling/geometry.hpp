@@ -49,11 +49,11 @@ void set_voxel_limit(std::size_t voxels);
 lbm::LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patch>& patches,
                                 double dx);
 
-// Thesis geometries (CASES.md). Primary slot: x in [0, L] (flow), y in [0, e] (aperture),
-// z in [0, H] (up). T: secondary slot x in [L, L + e], y in [-W, e + W], same H; the primary's
-// x = 0 face is the inlet, the two wing ends (y faces of the secondary) are outlets 0 (y-) and
-// 1 (y+). Bypass: inlet at the y- wing end, outlets at the y+ wing end (0) and the primary's
-// x = 0 face (1).
+// Thesis geometries (docs/physics.md section 5). Primary slot: x in [0, L] (flow), y in [0, e]
+// (aperture), z in [0, H] (up). T: secondary slot x in [L, L + e], y in [-W, e + W], same H; the
+// primary's x = 0 face is the inlet, the two wing ends (y faces of the secondary) are outlets
+// 0 (y-) and 1 (y+). Bypass: inlet at the y- wing end, outlets at the y+ wing end (0) and the
+// primary's x = 0 face (1).
 std::vector<Box> t_boxes(double L, double H, double e, double W);
 lbm::LabelGrid planar_slot(double L, double H, double e, double dx);
 lbm::LabelGrid t_fracture(double L, double H, double e, double W, double dx);

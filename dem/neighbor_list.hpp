@@ -1,6 +1,6 @@
 #pragma once
-// Neighbour search: linked cells + Verlet lists with a skin (docs/physics.md section 3, ARCHITECTURE.md
-// "data layout hints"). At every rebuild the particles are sorted by cell along a Morton
+// Neighbour search: linked cells + Verlet lists with a skin (docs/physics.md section 3.7;
+// docs/dem.md "Neighbour search"). At every rebuild the particles are sorted by cell along a Morton
 // (Z-order) curve, so neighbours in space are neighbours in memory, then a half list (each pair
 // once, owned by the lower index) is built over the 27 surrounding cells. Cells are sized by the
 // largest particle (2 R_max + skin), which keeps the search exact for any size ratio; a 5:1

@@ -1,6 +1,6 @@
 #pragma once
-// Patch boundary conditions on half-way links (PHYSICS.md section 2). For a fluid cell x whose
-// neighbour x - c_q is a patch voxel, `bounced` is the post-collision population f*_opp(q)(x)
+// Patch boundary conditions on half-way links (docs/physics.md section 2.7). For a fluid cell x
+// whose neighbour x - c_q is a patch voxel, `bounced` is the post-collision population f*_opp(q)(x)
 // that half-way bounce-back would return; these give the incoming f_q(x, t+1) instead.
 #include "lbm/d3q19.hpp"
 #include "lbm/equilibrium.hpp"

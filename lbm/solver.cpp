@@ -252,7 +252,7 @@ void Solver<Real>::build_extrapolation_sources() {
   }
 }
 
-// Inlet/outlet links, after the kernel of step t_-1 (PHYSICS.md section 2, lbm/boundary.hpp).
+// Inlet/outlet links, after the kernel of step t_-1 (docs/physics.md section 2.7, lbm/boundary.hpp).
 // The slot q*np + x holds the bounced value f*_opp(q)(x) on both parities; it is replaced by the
 // patch condition. The cell's post-collision populations fs give rho and u (u = (sum f* c - F/2)/rho)
 // and, for the extrapolation outlet, the non-equilibrium part.

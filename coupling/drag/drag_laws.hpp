@@ -1,5 +1,5 @@
 #pragma once
-// Drag laws of the unresolved coupling (docs/coupling.md section 3, PHYSICS.md section 4).
+// Drag laws of the unresolved coupling (docs/coupling.md section 3).
 //
 // Every law is a pure free function with one signature: DragInput -> the per-particle linear
 // drag coefficient c (kg/s), so that the drag force on the particle is F_d = c (u_f - v), with

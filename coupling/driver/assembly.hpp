@@ -1,5 +1,5 @@
 #pragma once
-// Scene -> the objects a run needs (ARCHITECTURE.md "Assembly"): the run mode, the DEM system
+// Scene -> the objects a run needs (docs/coupled-run.md "Assembly"): the run mode, the DEM system
 // (materials, voxel walls, particle inlet, outlet regions, timestep, coarse graining) and the
 // LBM configuration with the fluid-fraction and force fields on. A scene without particles
 // builds no DEM object at all (fluid-only runs stay on coupling/fluid_run).

@@ -1,6 +1,6 @@
 #pragma once
-// A run with particles (ARCHITECTURE.md "One coupled step"): the LBM solver with the fluid
-// fraction and force fields, the DEM system from the scene, a Stepper for the mode, and at
+// A run with particles (docs/coupled-run.md; the step itself: docs/coupling.md 5.1): the LBM
+// solver with the fluid fraction and force fields, the DEM system, a Stepper for the mode, and at
 // intervals the monitors (CSV) and one output per interval in out_dir/run.pvd holding the fluid
 // .vti (part 0, with the solid fraction) and the particle .vtp (part 1). Every check interval
 // the fluid (density, Mach) and the grains (finite, not faster than the blow-up speed, inside

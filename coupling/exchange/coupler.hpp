@@ -1,5 +1,5 @@
 #pragma once
-// The coupled step of the unresolved LBM-DEM (docs/coupling.md section 5; PHYSICS.md section 4).
+// The coupled step of the unresolved LBM-DEM (docs/coupling.md section 5; docs/physics.md 4).
 //
 // FluidParticleCoupler<Real> holds references to the fluid solver, the DEM and the unit
 // converter and advances both by one LBM step per step(). With the implicit reaction (the

@@ -257,7 +257,7 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
   std::ostringstream tp;
   tp << foam_file("dictionary", "constant", "transportProperties");
   // OpenFOAM's incompressible viscosity is kinematic: nu = (k / rho) gamma^(n-1), clamped to
-  // [mu_min, mu_max] / rho (PHYSICS.md section 2, the same law and clamp as the LBM).
+  // [mu_min, mu_max] / rho (docs/physics.md section 2.5, the same law and clamp as the LBM).
   if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
     tp << "// power law k = " << num(s.fluid.consistency) << " Pa s^n, n = " << num(s.fluid.flow_index) << ", clamp ["
        << num(s.fluid.mu_min) << ", " << num(s.fluid.mu_max) << "] Pa s, density " << num(rho) << " kg/m^3\n"

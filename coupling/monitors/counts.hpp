@@ -1,5 +1,5 @@
 #pragma once
-// Particle accounting (PHYSICS.md section 3): injected = inside + removed per outlet, always.
+// Particle accounting (docs/physics.md section 3.8): injected = inside + removed per outlet, always.
 // Counts are in DEM particles (parcels when coarse-grained) and in real grains (x cg^3).
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
-// Equilibrium time of a dune (PHYSICS.md section 7; docs/coupled-run.md "Equilibrium"): the
-// first monitor time t0 with h_max(t0) >= h_floor after which the maximum grows by less than
+// Equilibrium time of a dune (docs/physics.md section 7; docs/coupled-run.md "Equilibrium time"):
+// the first monitor time t0 with h_max(t0) >= h_floor after which the maximum grows by less than
 // rel_tol * h_max(t0) during the following `window` seconds (every sample in [t0, t0 + window]
 // stays below (1 + rel_tol) h_max(t0)). Known only once a full window after t0 has been seen;
 // before that time() is empty ("not reached").

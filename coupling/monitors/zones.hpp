@@ -1,5 +1,5 @@
 #pragma once
-// Zones per grain (PHYSICS.md section 7; criteria in docs/coupled-run.md "Zones"):
+// Zones per grain (docs/physics.md section 7; criteria in docs/coupled-run.md "Zones"):
 //   resting bed  - slower than v_rest AND supported: its bottom is within `contact_gap` radii of
 //                  the top of the bed (or the segment floor) in its own or a neighbouring column,
 //                  taking grains from the bottom up, so a slow grain in mid-fluid is not bed;
