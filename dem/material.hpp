@@ -2,7 +2,7 @@
 // Materials and the pair properties of docs/physics.md section 3, derived once per material pair so
 // that the contact kernels only read a small table.
 //
-// Damping. The spec's coefficient beta = -ln e / sqrt(ln^2 e + pi^2) (EDEM/LIGGGHTS) is exact
+// Damping. The EDEM/LIGGGHTS beta = -ln e / sqrt(ln^2 e + pi^2) (docs/physics.md 3.2) is exact
 // for a linear spring-dashpot. With the Hertz spring and the sqrt(S_n m*) dashpot the collision
 // is self-similar (the restitution depends on beta only, not on speed, size or stiffness), but
 // the restitution it gives is not e. `hertz_restitution(beta)` integrates the dimensionless

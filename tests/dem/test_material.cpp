@@ -28,7 +28,7 @@ TEST_CASE("spec damping ratio: Hertz restitution from the dimensionless contact"
   CHECK(spec_beta(1.0) == 0.0);
   CHECK(spec_beta(0.5) == doctest::Approx(0.2154537619662468).epsilon(1e-12));
   CHECK(hertz_restitution(0.0) == doctest::Approx(1.0).epsilon(1e-6));
-  // The 2 sqrt(5/6) factor makes the spec's beta reproduce e for the Hertz spring closely.
+  // The 2 sqrt(5/6) factor makes EDEM's beta reproduce e for the Hertz spring closely.
   for (double e : {0.3, 0.5, 0.9}) CHECK(hertz_restitution(spec_beta(e)) == doctest::Approx(e).epsilon(1e-4));
   // Calibration inverts the contact ODE.
   for (double e : {0.2, 0.5, 0.9}) CHECK(hertz_restitution(calibrated_beta(e)) == doctest::Approx(e).epsilon(1e-8));

@@ -26,7 +26,7 @@ std::vector<VerifyRecord> binary_and_wall_impact(const VerifyOptions& o, bool wa
       out.push_back(rec(name, s, "restitution_rel_err", res.mean_rel_err, 0.01, w));
       out.push_back(rec(name, s, "restitution_max_rel_err", res.max_rel_err, 0.02, w));
       if (!cal) {
-        // The spec's beta is exact for a linear spring; for Hertz its continuous-time
+        // EDEM's beta is exact for a linear spring; for Hertz its continuous-time
         // restitution (the dimensionless contact ODE) is off by this much.
         VerifyRecord info = rec(name, s, "info:ode_e/set_e-1", hertz_restitution(spec_beta(e)) / e - 1, 1, 0);
         info.tolerance = NAN;
