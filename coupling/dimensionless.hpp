@@ -24,7 +24,7 @@ struct Group {
 std::vector<Group> dimensionless_groups(const FlowScales& s);
 
 // Developed power-law flow between plates a distance e apart, mean velocity v, y from the
-// mid-plane (docs/physics.md section 8):
+// mid-plane (docs/physics.md section 6):
 //   u(y) = u_max (1 - |2y/e|^((n+1)/n)),  u_max = v (2n+1)/(n+1).
 // The one copy of the profile: inlets, the OpenFOAM export, setup's velocity scale and the
 // benchmarks' initial and inlet states take it from here.
