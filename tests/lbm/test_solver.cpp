@@ -24,6 +24,24 @@ LabelGrid closed_box(int n) {
       for (int i = 1; i < n - 1; ++i) g.at(i, j, k) = kFluid;
   return g;
 }
+// A channel of n_across cells between walls at y = 0 and n_across + 1, periodic in z, nx voxels
+// long: inlet at x = 0, outlet at x = nx - 1.
+LabelGrid channel(int nx, int n_across) {
+  LabelGrid g({nx, n_across + 2, 1}, 1.0, kSolid);
+  g.periodic = {false, false, true};
+  for (int j = 1; j <= n_across; ++j) {
+    for (int i = 1; i < nx - 1; ++i) g.at(i, j, 0) = kFluid;
+    g.at(0, j, 0) = inlet_label(0);
+    g.at(nx - 1, j, 0) = outlet_label(0);
+  }
+  return g;
+}
+// The developed (parabolic) channel profile of mean u_mean in row j, vanishing on the half-way
+// walls y = 0.5 and n_across + 0.5.
+double channel_profile(int j, int n_across, double u_mean) {
+  const double y = (j - 0.5) / n_across;
+  return 6 * u_mean * y * (1 - y);
+}
 }  // namespace
 
 TEST_CASE("solver: constant Guo force in a periodic box accelerates uniformly, every operator") {
@@ -207,18 +225,8 @@ TEST_CASE("solver: the extrapolation outlet continues a developed channel's line
   // a cell's pressure drop at worst; copying each cell's own state into its diagonal links
   // instead (lbm/solver.cpp build_extrapolation_sources) gave 4.6 cells' drop.
   const int nx = 62, n_across = 8;
-  LabelGrid g({nx, n_across + 2, 1}, 1.0, kSolid);
-  g.periodic = {false, false, true};
-  for (int j = 1; j <= n_across; ++j) {
-    for (int i = 1; i < nx - 1; ++i) g.at(i, j, 0) = kFluid;
-    g.at(0, j, 0) = inlet_label(0);
-    g.at(nx - 1, j, 0) = outlet_label(0);
-  }
-  const double u_mean = 0.05;
-  auto profile = [&](int j) {  // parabola vanishing on the half-way walls y = 0.5 and n + 0.5
-    const double y = (j - 0.5) / n_across;
-    return 6 * u_mean * y * (1 - y);
-  };
+  const LabelGrid g = channel(nx, n_across);
+  auto profile = [&](int j) { return channel_profile(j, n_across, 0.05); };
   for (Collision c : {Collision::BGK, Collision::RecursiveRegularized}) {
     CAPTURE(static_cast<int>(c));
     SolverConfig cfg;
@@ -260,18 +268,8 @@ TEST_CASE("solver: a developed inlet profile enters a channel undisturbed: the f
   // regularized) and their velocity was 5-13 % of the peak off the profile; now at most 3.3 and
   // 1.3 cells' drop and 2 % (the channel's own error at this tau).
   const int nx = 42, n_across = 8;
-  LabelGrid g({nx, n_across + 2, 1}, 1.0, kSolid);
-  g.periodic = {false, false, true};
-  for (int j = 1; j <= n_across; ++j) {
-    for (int i = 1; i < nx - 1; ++i) g.at(i, j, 0) = kFluid;
-    g.at(0, j, 0) = inlet_label(0);
-    g.at(nx - 1, j, 0) = outlet_label(0);
-  }
-  const double u_mean = 0.05;
-  auto profile = [&](int j) {
-    const double y = (j - 0.5) / n_across;
-    return 6 * u_mean * y * (1 - y);
-  };
+  const LabelGrid g = channel(nx, n_across);
+  auto profile = [&](int j) { return channel_profile(j, n_across, 0.05); };
   for (Collision c : {Collision::BGK, Collision::RecursiveRegularized}) {
     CAPTURE(static_cast<int>(c));
     SolverConfig cfg;
