@@ -12,6 +12,9 @@
 #       the quarter cut by the same two symmetry planes, at the cells of --cells.
 # Usage: bench/openfoam/run.sh [--proppant BIN] [--out DIR] [--cells "8 12 16"] [--slot-cells "8 12 16 24"]
 #                              [--velocities "0.33 0.44"] [--in-plane-cell M] [--only slot|t|planar] [--iterations N] [--full]
+#                              [--inlet-profile plug|power_law]
+# --in-plane-cell other than 2 mm and --inlet-profile power_law (the developed slot profile instead of
+# the case files' plug, for the planar slot and the T) add _h<M> and _dev to the run names.
 # Coarse meshes run first, each under `nice -n 10` on one core. Every run leaves DIR/NAME/ (the
 # OpenFOAM case, logs, VTK/) and appends a row to DIR/fv_runs.csv; lines.csv of each run (the
 # centreline and the aperture profiles, sampled by `proppant compare CASE VTK`) is in DIR/NAME/compare/.
@@ -27,6 +30,7 @@ in_plane=0.002
 symmetry=(--symmetry y,z)
 only=""
 iterations=4000
+profile=plug
 while (($#)); do
   case "$1" in
     --proppant) proppant=$2; shift 2 ;;
@@ -38,6 +42,7 @@ while (($#)); do
     --in-plane-cell) in_plane=$2; shift 2 ;;
     --only) only=$2; shift 2 ;;
     --iterations) iterations=$2; shift 2 ;;
+    --inlet-profile) profile=$2; shift 2 ;;
     *) echo "run.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
@@ -65,7 +70,7 @@ run_one() {  # name, case file, velocity, cells across, extra export args...
   local name=$1 case_file=$2 u=$3 n=$4; shift 4
   local d=$out/$name
   rm -rf "$d"
-  local args=(--cells-across "$n" --iterations "$iterations" --write-interval 500 --set "boundaries.inlet.0.velocity=$u")
+  local args=(--cells-across "$n" --iterations "$iterations" --write-interval 500 --set "boundaries.inlet.0.velocity=$u" "${PROFILE_SET[@]}")
   "$proppant" export-foam "$case_file" "$d" "${args[@]}" "$@" > "$d.export.log" 2>&1 ||
     { cat "$d.export.log" >&2; return 1; }
   mv "$d.export.log" "$d/log.export"
@@ -86,11 +91,15 @@ run_one() {  # name, case file, velocity, cells across, extra export args...
   echo "$name,$case_file,$u,$n,$(grep -o 'in-plane-cell [0-9.e-]*' "$d/log.export" | cut -d' ' -f2 || true),$(grep -o '[0-9]* cells' "$d/log.export" | head -1 | cut -d' ' -f1),$last,$conv,$rx,${ry:-0},${rz:-0},$rp,$tb,$ts,$tv,$load" >> "$csv"
   echo "run.sh: $name: $last iterations, converged $conv, residuals U ($rx ${ry:-0} ${rz:-0}) p $rp; wall blockMesh $tb s, simpleFoam $ts s"
   local mirrors; read -r -a mirrors <<< "$(grep -o -- '--mirror [xyz]=[-0-9.e]*' "$d/log.export" | tr '\n' ' ')"
-  "$proppant" compare "$case_file" "$d/VTK" --set "boundaries.inlet.0.velocity=$u" --out "$d/compare" "${mirrors[@]}" "${COMPARE_ARGS[@]}" > "$d/log.compare" 2>&1 ||
+  "$proppant" compare "$case_file" "$d/VTK" --set "boundaries.inlet.0.velocity=$u" "${PROFILE_SET[@]}" --out "$d/compare" "${mirrors[@]}" "${COMPARE_ARGS[@]}" > "$d/log.compare" 2>&1 ||
     { cat "$d/log.compare" >&2; return 1; }
 }
 
 COMPARE_ARGS=()
+PROFILE_SET=()
+suffix=""
+[ "$in_plane" = 0.002 ] || suffix="_h$in_plane"
+if [ "$profile" != plug ]; then PROFILE_SET=(--set "boundaries.inlet.0.profile=$profile"); suffix="${suffix}_dev"; fi
 if [ -z "$only" ] || [ "$only" = slot ]; then
   for n in $slot_cells; do
     COMPARE_ARGS=(--no-plot)
@@ -101,14 +110,14 @@ fi
 if [ -z "$only" ] || [ "$only" = planar ]; then
   for n in $cells; do
     COMPARE_ARGS=(--stations 0.05,0.1,0.15)
-    run_one "planar_u0.33_n$n" "$top/cases/case1_planar.toml" 0.33 "$n" --in-plane-cell "$in_plane" "${symmetry[@]}"
+    run_one "planar_u0.33_n$n$suffix" "$top/cases/case1_planar.toml" 0.33 "$n" --in-plane-cell "$in_plane" "${symmetry[@]}"
   done
 fi
 if [ -z "$only" ] || [ "$only" = t ]; then
   for n in $cells; do
     for u in $velocities; do
       COMPARE_ARGS=(--stations 0.05,0.1,0.15)
-      run_one "t_u${u}_n$n" "$top/cases/case2_t.toml" "$u" "$n" --in-plane-cell "$in_plane" "${symmetry[@]}"
+      run_one "t_u${u}_n$n$suffix" "$top/cases/case2_t.toml" "$u" "$n" --in-plane-cell "$in_plane" "${symmetry[@]}"
     done
   done
 fi
