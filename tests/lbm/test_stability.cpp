@@ -1,5 +1,5 @@
-// Regression tests of the stability findings in docs/stability.md ("straight slot"): two small
-// wall-bounded channels near tau = 1/2 where one choice diverges and the other does not.
+// Regression tests of the stability findings in docs/journal/stability-s1-s3.md ("Session 2"):
+// two small wall-bounded channels near tau = 1/2 where one choice diverges and the other does not.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -144,7 +144,7 @@ TEST_CASE("stability: trace relaxation leaves the laminar power-law slot at 8 ce
   // trace relaxation must not move this trace-free flow at all. The recursive regularized
   // operator with half-way bounce-back is 2.76 % (L2) off the exact profile at this tau
   // (tau_wall - 1/2 = 2.4e-3): the issue's 1 % is NOT met at 8 cells by the operator itself,
-  // with or without any stabilizer (docs/stability.md, "Accuracy at 8 cells"). The bound below
+  // with or without any stabilizer (docs/stability.md, "What is not right"). The bound below
   // guards that figure against regressions.
   SolverConfig cfg;
   cfg.collision = Collision::RecursiveRegularized;
