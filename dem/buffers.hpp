@@ -1,7 +1,7 @@
 #pragma once
 // Buffers that keep their memory across neighbour-list rebuilds. Why: on this project's virtual
 // machines a first touch of a fresh page costs ~14 us (measured, docs/journal/dem-throughput.md), and a
-// rebuild that reallocates its lists, history and particle arrays touched ~180 fresh pages
+// rebuild that reallocates its lists, history and particle arrays touches ~180 fresh pages
 // (2-3 ms per rebuild, ~25 % of it); a munmap with two threads running also costs a TLB
 // shootdown on the other CPU. So growing buffers grow with headroom and are never freed.
 #include <algorithm>

@@ -27,8 +27,8 @@ namespace {
 // of the most tiles slowest. Computed arithmetically, so the cell sort is a counting sort with
 // no comparison sort. Why the longest axis slowest: the thread chunks are contiguous ranges of
 // this order, so they become slabs across the longest axis with the smallest interfaces (in
-// the 0.2 m x 8 mm slot, x-fastest made them long interleaved strips: ~4 % of the touching
-// pairs crossed a 2-way split, each a reaction queued for the other thread;
+// the 0.2 m x 8 mm slot, x-fastest makes them long interleaved strips: ~4 % of the touching
+// pairs cross a 2-way split, each a reaction queued for the other thread;
 // docs/journal/dem-throughput.md).
 constexpr int kTile = 4;
 std::uint32_t tile_morton(int x, int y, int z) {

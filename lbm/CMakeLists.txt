@@ -29,9 +29,9 @@ set(PROPPANT_KERNEL_OPTIONS -fno-math-errno)
 # pointer or index, and AddressSanitizer reports the access itself, so only these two are left out
 # here; every other UBSan check and all of ASan stay on.
 # The kernels' optimisation level in that tree is a knob: -O2 vectorizes the lane loops, which
-# takes about 8 % more compile time than -O1 for the subset's instances (kernel_recursive 64.6 ->
-# 69.8 s) and saves more in the tests (the two small-T stability tests 95 -> 64 and 73 -> 62
-# CPU s under the sanitizers).
+# costs a little more compile time than -O1 for the subset's instances and saves more in the
+# tests, whose two small-T stability runs are the sanitizer suite's longest (figures:
+# docs/journal/suite-cost.md).
 set(PROPPANT_SANITIZE_KERNEL_OPT -O2 CACHE STRING "Optimisation flag of the LBM kernels in the sanitizer tree")
 if(PROPPANT_SANITIZE)
   list(APPEND PROPPANT_KERNEL_OPTIONS -fno-sanitize=null,pointer-overflow ${PROPPANT_SANITIZE_KERNEL_OPT})

@@ -129,10 +129,9 @@ struct PowerLaw {
   // branch) two Halley steps. Only the first evaluates exponentials: the second gets
   // e^(x - dx1) = e^x e^(-dx1) (and e^(n(x - dx1)) alike) from exp_small, which is exact to
   // round-off when |dx1| <= warm_first_tol, a condition of acceptance; the final gamma =
-  // e^(x - dx2) likewise: two fewer exponentials per cell (docs/verification_lbm.md gives the
-  // measured gain). Returns tau, or 0 when a step was not small enough (or not
-  // finite).
-  // Two steps: with one, 70 % of the cells of the decaying Taylor-Green box (bench lbm) were
+  // e^(x - dx2) likewise: two fewer exponentials per cell (docs/lbm.md "Power law"). Returns
+  // tau, or 0 when a step was not small enough (or not finite).
+  // Two steps: with one, 70 % of the cells of the decaying Taylor-Green box (bench lbm) are
   // rejected (their ln gamma moves by more than 1e-3 per step under its acoustic waves).
   [[gnu::always_inline]] double warm_tau(double A, double& x) const {
     x = vmin(700.0, vmax(-700.0, x));

@@ -150,7 +150,7 @@ class Solver {
   std::size_t bytes() const;
   // The same before a solver exists (for `proppant check`), from the numbers of fluid cells and
   // voxels. The mixed blocks' copy of their addresses, which the shape decides (9 B per cell in
-  // the 128^3 box, 49.5 B in the thesis T at 1 mm, docs/lbm.md), is counted for every block
+  // the 128^3 box, about 4 B in the thesis T at 1 mm, docs/lbm.md), is counted for every block
   // (72 B per cell); that allowance covers the boundary links and padding cells left out, so the
   // figure is an upper bound unless nearly every block is mixed (tests/lbm/test_solver.cpp).
   static double bytes_estimate(std::size_t fluid_cells, std::size_t voxels, bool power_law, bool epsilon_field,

@@ -122,8 +122,8 @@ template <class Real>
 }
 
 // Prefetch distance of the plain passes: 128 bytes (two blocks of doubles) ahead in each of
-// the 19 population streams: the hardware prefetchers alone left the kernel waiting on memory
-// (figures in docs/verification_lbm.md; a longer distance gained nothing).
+// the 19 population streams: the hardware prefetchers alone leave the kernel waiting on memory
+// (docs/lbm.md "Software prefetch"); a longer distance gains nothing.
 template <class Real>
 inline constexpr std::size_t kPrefetchAhead = 128 / sizeof(Real);
 // The mixed pass prefetches this many mixed blocks ahead.
@@ -340,9 +340,9 @@ void stream_collide_pass(const KernelData<Real>& d, std::size_t begin, std::size
 // One step over the cells [begin, end) (multiples of kLanes). The odd step streams the plain
 // blocks first, in order, and the mixed blocks after them. Cells are independent within a
 // step (each reads and writes only its own 19 slots), so the order does not change the
-// result. Interleaved, the mixed blocks (2 of 16 per row of the 128^3 box) made the BGK odd
-// step measurably slower (docs/verification_lbm.md); the cause is not pinned down: neither the
-// gathers nor the per-block branch, each measured on its own.
+// result. Why: interleaved, the mixed blocks (2 of 16 per row of the 128^3 box) slow the plain
+// stream of the whole odd step, for a cause that is neither their gathers nor the per-block
+// branch (docs/lbm.md "Odd step: plain blocks first, mixed blocks after").
 template <class Real, class Op, Viscosity kVisc, ForceMode kFM, bool kEps, bool kOdd>
 void stream_collide(const KernelData<Real>& d, std::size_t begin, std::size_t end) {
   const std::size_t b0 = begin / kLanes, b1 = end / kLanes;
