@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "lbm/d3q19.hpp"
@@ -41,6 +42,22 @@ LabelGrid channel(int nx, int n_across) {
 double channel_profile(int j, int n_across, double u_mean) {
   const double y = (j - 0.5) / n_across;
   return 6 * u_mean * y * (1 - y);
+}
+// The developed channel flow of `channel` at mean velocity 0.05, fed with its own parabola
+// through the inlet, extrapolation outlet at density 1, run for `steps` from the developed state.
+std::unique_ptr<Solver<double>> developed_channel_flow(const LabelGrid& g, int n_across, Collision c, double tau,
+                                                       int steps) {
+  auto profile = [n_across](int j) { return channel_profile(j, n_across, 0.05); };
+  SolverConfig cfg;
+  cfg.collision = c;
+  cfg.outlet = OutletScheme::NonEquilibriumExtrapolation;
+  cfg.tau = tau;
+  auto s = std::make_unique<Solver<double>>(g, cfg);
+  s->set_inlet_profile(0, [&](int, int j, int) { return Vec3{profile(j), 0, 0}; });
+  s->set_outlet_density(0, 1.0);
+  s->initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1.0; u = {profile(j), 0, 0}; });
+  s->run(steps);
+  return s;
 }
 }  // namespace
 
@@ -226,18 +243,10 @@ TEST_CASE("solver: the extrapolation outlet continues a developed channel's line
   // instead (lbm/solver.cpp build_extrapolation_sources) gave 4.6 cells' drop.
   const int nx = 62, n_across = 8;
   const LabelGrid g = channel(nx, n_across);
-  auto profile = [&](int j) { return channel_profile(j, n_across, 0.05); };
   for (Collision c : {Collision::BGK, Collision::RecursiveRegularized}) {
     CAPTURE(static_cast<int>(c));
-    SolverConfig cfg;
-    cfg.collision = c;
-    cfg.outlet = OutletScheme::NonEquilibriumExtrapolation;
-    cfg.tau = 0.8;
-    Solver<double> s(g, cfg);
-    s.set_inlet_profile(0, [&](int, int j, int) { return Vec3{profile(j), 0, 0}; });
-    s.set_outlet_density(0, 1.0);
-    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1.0; u = {profile(j), 0, 0}; });
-    s.run(20000);
+    const auto solver = developed_channel_flow(g, n_across, c, 0.8, 20000);
+    const Solver<double>& s = *solver;
     REQUIRE(s.check().ok);
     double worst = 0, drop_per_cell = 0;
     for (int j = 1; j <= n_across; ++j) {
@@ -272,15 +281,8 @@ TEST_CASE("solver: a developed inlet profile enters a channel undisturbed: the f
   auto profile = [&](int j) { return channel_profile(j, n_across, 0.05); };
   for (Collision c : {Collision::BGK, Collision::RecursiveRegularized}) {
     CAPTURE(static_cast<int>(c));
-    SolverConfig cfg;
-    cfg.collision = c;
-    cfg.outlet = OutletScheme::NonEquilibriumExtrapolation;
-    cfg.tau = 0.52;
-    Solver<double> s(g, cfg);
-    s.set_inlet_profile(0, [&](int, int j, int) { return Vec3{profile(j), 0, 0}; });
-    s.set_outlet_density(0, 1.0);
-    s.initialize([&](int, int j, int, double& rho, Vec3& u) { rho = 1.0; u = {profile(j), 0, 0}; });
-    s.run(20000);
+    const auto solver = developed_channel_flow(g, n_across, c, 0.52, 20000);
+    const Solver<double>& s = *solver;
     REQUIRE(s.check().ok);
     auto rho = [&](int i, int j) { return s.cell_state(s.cell_of(g.index(i, j, 0))).rho; };
     const double drop_per_cell = (rho(10, 4) - rho(30, 4)) / 20;
