@@ -15,6 +15,20 @@ namespace proppant::lbm {
 
 namespace {
 constexpr std::size_t kParallelCells = 4096;
+
+// The face a patch link of fluid cell x crosses: the axis a for which the voxel straight across,
+// x - c_a e_a, belongs to the patch (label). -1 when no axis or two do (an edge shared by two
+// faces of the patch). For a diagonal link the rest of c_q is the side offset of its voxel.
+int link_face_normal(const LabelGrid& grid, const int x[3], int q, Label label) {
+  int normal = -1, across = 0;
+  for (int a = 0; a < 3; ++a) {
+    if (kC[q][a] == 0) continue;
+    int v[3] = {x[0], x[1], x[2]};
+    v[a] -= kC[q][a];
+    if (grid.inside(v[0], v[1], v[2]) && grid.at(v[0], v[1], v[2]) == label) { normal = a; ++across; }
+  }
+  return across == 1 ? normal : -1;
+}
 }  // namespace
 
 std::string Diagnosis::message() const {
@@ -142,21 +156,12 @@ void Solver<Real>::set_inlet_profile(int patch, const std::function<Vec3(int, in
     const std::size_t v = lk.voxel;
     const int p[3] = {static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny))};
     Vec3 u = u_at(p[0], p[1], p[2]);
-    // The face normal is the axis a whose voxel straight across the face from the cell,
-    // x - c_a e_a, belongs to the same inlet; the own column's voxel is that one.
-    int normal = -1, across = 0;
-    for (int a = 0; a < 3; ++a) {
-      if (kC[lk.q][a] == 0) continue;
-      int o[3] = {p[0], p[1], p[2]};
-      for (int b = 0; b < 3; ++b)
-        if (b != a) o[b] += kC[lk.q][b];  // the cell is voxel + c_q; step back along a only
-      if (grid_.inside(o[0], o[1], o[2]) && grid_.at(o[0], o[1], o[2]) == label) { normal = a; ++across; }
-    }
+    const int x[3] = {p[0] + kC[lk.q][0], p[1] + kC[lk.q][1], p[2] + kC[lk.q][2]};  // the cell
+    const int normal = link_face_normal(grid_, x, lk.q, label);
     const int nonzero = (kC[lk.q][0] != 0) + (kC[lk.q][1] != 0) + (kC[lk.q][2] != 0);
-    if (across == 1 && nonzero > 1) {
-      int o[3] = {p[0], p[1], p[2]};
-      for (int b = 0; b < 3; ++b)
-        if (b != normal) o[b] += kC[lk.q][b];
+    if (normal >= 0 && nonzero > 1) {  // the own column's voxel: x - c_normal e_normal
+      int o[3] = {x[0], x[1], x[2]};
+      o[normal] -= kC[lk.q][normal];
       const Vec3 w = u_at(o[0], o[1], o[2]);
       for (int c = 0; c < 3; ++c) u[c] = 0.5 * (u[c] + w[c]);
     }
@@ -256,17 +261,8 @@ void Solver<Real>::build_extrapolation_sources() {
       const auto& lk = g_.links[l];
       nee_src_[l] = static_cast<std::uint32_t>(b);
       if (!lk.outlet) continue;
-      const Label patch = outlet_label(lk.patch);
-      // The face normal is the axis a for which the voxel straight across, x - c_a e_a, belongs to
-      // the same outlet; the side offset is the rest of c_q.
-      int normal = -1, across = 0;
-      for (int a = 0; a < 3; ++a) {
-        if (kC[lk.q][a] == 0) continue;
-        int v[3] = {p[0], p[1], p[2]};
-        v[a] -= kC[lk.q][a];
-        if (grid_.inside(v[0], v[1], v[2]) && grid_.at(v[0], v[1], v[2]) == patch) { normal = a; ++across; }
-      }
-      if (across != 1) continue;  // straight link, or an edge shared by two outlet faces
+      const int normal = link_face_normal(grid_, p, lk.q, outlet_label(lk.patch));
+      if (normal < 0) continue;  // an edge shared by two outlet faces
       int s[3] = {p[0], p[1], p[2]};
       for (int a = 0; a < 3; ++a)
         if (a != normal) s[a] -= kC[lk.q][a];
