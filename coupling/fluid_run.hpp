@@ -33,10 +33,24 @@ lbm::SolverConfig fluid_config(const Scene& s, const Units& u);
 template <class Real>
 void apply_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u, double t);
 double ramp_factor(double t, double ramp_time);
+// Before the step that starts at from_step: while its time from_step x dt is within the inlets'
+// ramp (ramp_end, s), the boundaries at that time, which boundary_time keeps (a checkpoint
+// restores it).
+template <class Real>
+void ramp_boundaries(lbm::Solver<Real>& solver, const Scene& s, const Units& u, long long from_step, double ramp_end,
+                     double& boundary_time);
 
 // The solver's fields in SI for the .vti: velocity, pressure, viscosity, shear rate, epsilon, labels.
 template <class Real>
 std::vector<io::Field> fluid_fields_si(const lbm::Solver<Real>& solver, const Units& u);
+
+// The run's length and its output and monitor intervals in LBM steps (run.end_time,
+// run.output_interval, default the end time, run.monitor_interval, default a tenth of the output
+// interval), shared by the fluid-only and the coupled run.
+struct RunIntervals {
+  long long steps = 0, out_every = 1, mon_every = 1;
+};
+RunIntervals run_intervals(const Scene& s, const Units& u);
 
 // Runs to scene.run.end_time; writes out_dir/fluid_*.vti + fluid.pvd, out_dir/monitors.csv.
 // A divergence stops the run with a diagnosis; everything written so far stays valid. With

@@ -17,6 +17,7 @@
 #include "coupling/app/setup.hpp"
 #include "coupling/driver/coupled_run.hpp"
 #include "coupling/fluid_run.hpp"
+#include "coupling/format.hpp"
 #include "verify/dem/scenes.hpp"
 #include "dem/timestep.hpp"
 
@@ -33,27 +34,98 @@ struct CoupledBenchOptions {
   bool json = false;
 };
 
+// The LBM step's cost, timed apart on a solver of the same configuration (the coupler runs it
+// inside its step): the mean of 40 steps after 10 untimed ones.
+double lbm_step_seconds(const Scene& s, const Setup& st) {
+  lbm::Solver<double> probe(s.grid, driver::coupled_fluid_config(s, st.units));
+  apply_boundaries(probe, s, st.units, 1e9);
+  probe.initialize_uniform();
+  probe.run(10);
+  return time_call([&] { probe.run(40); }) / 40;
+}
+
+// The run's wall time split into its parts (docs/coupled-run.md "Speed"), s: the LBM timed
+// apart, the DEM by its phase clocks, the coupling the rest of the coupled steps; and the costs
+// per fluid-cell update (s) and per particle-step of DEM and coupling together (s).
+struct CoupledSplit {
+  double lbm = 0, dem = 0, coupling = 0, contacts = 0, output = 0;
+  double lbm_cost = 0, dem_cost = 0;
+};
+
+CoupledSplit split_of(const driver::CoupledResult& r, double lbm_step_s) {
+  CoupledSplit c;
+  c.lbm = r.cell_updates > 0 ? lbm_step_s * double(r.steps) : 0;
+  c.dem = r.dem_profiled_s;
+  c.coupling = std::max(0.0, r.times.total - c.lbm - c.dem);
+  c.contacts = std::max(0.0, c.dem - r.neighbour_s);
+  c.output = r.output_s + r.monitor_s;
+  c.lbm_cost = r.cell_updates > 0 ? c.lbm / r.cell_updates : 0;
+  // DEM and coupling together per particle-step: both scale with the grains.
+  c.dem_cost = r.particle_steps > 0 ? (c.dem + c.coupling) / r.particle_steps : 0;
+  return c;
+}
+
+// The DEM rate of a dense case, particle-steps/s: the settling slot of `bench dem` (20000 thesis
+// grains, 0.65 mm, in the 0.2 x 0.1 m x 8 mm slot) on the same threads.
+double dense_dem_rate(int threads) {
+  dem::SlotScene slot;
+  slot.particles = 20000;
+  const dem::MaterialTable table({dem::thesis_sand()}, dem::thesis_wall());
+  dem::DemConfig dcfg;
+  dcfg.dt = dem::auto_timestep(table, 0.325e-3, 0.0).dt_rayleigh;
+  dcfg.threads = threads;
+  auto sys = dem::make_slot_system(slot, table, dcfg);
+  sys.run(100);
+  const int dsteps = 400;
+  const double dwall = time_call([&] { sys.run(dsteps); });
+  return double(slot.particles) * dsteps / dwall;
+}
+
+// Projection of o.project to o.project_time. The quickstart holds few grains, so its DEM cost per
+// particle-step is mostly per-step overhead; the DEM is projected at the dense slot's rate. The
+// coupling is dominated by per-cell work (the fluid fields read and the pressure gradient of
+// every cell once the stencils cover a seventh of the domain), so it is projected per cell and
+// LBM step; its per-grain part at 3e5 grains is not measured here.
+void add_projection(const CoupledBenchOptions& o, const std::string& v, const driver::CoupledResult& r, const CoupledSplit& c,
+                    std::vector<BenchRecord>& out) {
+  const double dense_rate = dense_dem_rate(o.threads);
+  out.push_back({"coupled", v + "-dense-dem-20000", o.threads, dense_rate, "particle-steps/s", {}, {}});
+  const double coupling_cell_cost = r.cell_updates > 0 ? c.coupling / r.cell_updates : 0;  // s per cell and LBM step
+
+  Scene p = load_scene(o.project, {format_value("run.end_time=%.9g", o.project_time)});
+  const Setup ps = make_setup(p);
+  const double cells = double(ps.fluid_cells);
+  const double lbm_steps = o.project_time / ps.units.dt();
+  const double dem_steps = o.project_time / ps.dem_dt.dt;
+  // Grains inside grow as rate x t (none leave: an upper bound), so their mean is rate x T / 2.
+  const double cg = p.particles.coarse_graining;
+  const double mean_inside = ps.particle_rate / (cg * cg * cg) * o.project_time / 2;
+  const double t_lbm = cells * lbm_steps * c.lbm_cost;
+  const double t_cpl = cells * lbm_steps * coupling_cell_cost;
+  const double t_dem = mean_inside * dem_steps / dense_rate;
+  const std::string pv = p.name + "-projected-" + std::to_string(int(o.project_time)) + "s";
+  out.push_back({"coupled", pv + "-total", o.threads, (t_lbm + t_cpl + t_dem) / 3600, "h (projected; target 8)", {}, {}});
+  out.push_back({"coupled", pv + "-lbm", o.threads, t_lbm / 3600, "h (projected)", {}, {}});
+  out.push_back({"coupled", pv + "-coupling-per-cell", o.threads, t_cpl / 3600, "h (projected)", {}, {}});
+  out.push_back({"coupled", pv + "-dem", o.threads, t_dem / 3600, "h (projected)", {}, {}});
+  std::fprintf(stderr,
+               "projection %s to %.3g s: %.0f fluid cells x %.4g LBM steps at %.3g MLUPS (LBM) and %.3g s per "
+               "million cell-steps (coupling); mean %.4g grains inside (rate %.5g /s x T / 2, no removal) x %.4g "
+               "DEM steps of %.3g s at the dense slot's %.4g particle-steps/s\n",
+               p.name.c_str(), o.project_time, cells, lbm_steps, 1e-6 / c.lbm_cost, coupling_cell_cost * 1e6,
+               mean_inside, ps.particle_rate, dem_steps, ps.dem_dt.dt, dense_rate);
+}
+
 std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
   omp_set_num_threads(o.threads);
-  char end[64];
-  std::snprintf(end, sizeof end, "run.end_time=%.9g", o.sim_time);
-  Scene s = load_scene(o.case_file, {end});
+  Scene s = load_scene(o.case_file, {format_value("run.end_time=%.9g", o.sim_time)});
   if (!s.particles.enabled) throw InputError(o.case_file + ": bench coupled needs a scene with particles");
   const Setup st = make_setup(s);
   const auto dir = std::filesystem::temp_directory_path() / ("proppant_bench_coupled_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   driver::CoupledOptions co;
   co.dem = {st.particle_rate, st.dem_dt.dt, o.threads, true};
-  // The LBM step's cost, timed apart on a solver of the same configuration (the coupler runs it
-  // inside its step): the mean of 40 steps after 10 untimed ones.
-  double lbm_step_s = 0;
-  {
-    lbm::Solver<double> probe(s.grid, driver::coupled_fluid_config(s, st.units));
-    apply_boundaries(probe, s, st.units, 1e9);
-    probe.initialize_uniform();
-    probe.run(10);
-    lbm_step_s = time_call([&] { probe.run(40); }) / 40;
-  }
+  const double lbm_step_s = lbm_step_seconds(s, st);
   co.inlet_flow_rate = st.inlet_flow_rate;
   co.profile = true;
   Progress progress(s.run.end_time);
@@ -64,81 +136,29 @@ std::vector<BenchRecord> run_coupled_bench(const CoupledBenchOptions& o) {
   if (r.diverged) throw InputError("bench coupled: the run went unstable: " + r.diagnosis);
 
   const double per = 1.0 / r.sim_time;
-  const double lbm_s = r.cell_updates > 0 ? lbm_step_s * double(r.steps) : 0;
-  const double dem_s = r.dem_profiled_s;
-  const double coupling_s = std::max(0.0, r.times.total - lbm_s - dem_s);
-  const double contacts = std::max(0.0, dem_s - r.neighbour_s);
-  const double output = r.output_s + r.monitor_s;
+  const CoupledSplit c = split_of(r, lbm_step_s);
   const std::string v = s.name;
   std::vector<BenchRecord> out;
   auto rec = [&](const std::string& what, double value, const std::string& unit) {
     out.push_back({"coupled", v + "-" + what, o.threads, value, unit, {}, {}});
   };
   rec("total", r.wall_s * per, "wall s per simulated s");
-  rec("lbm", lbm_s * per, "wall s per simulated s");
-  rec("dem-contacts", contacts * per, "wall s per simulated s");
+  rec("lbm", c.lbm * per, "wall s per simulated s");
+  rec("dem-contacts", c.contacts * per, "wall s per simulated s");
   rec("neighbour-search", r.neighbour_s * per, "wall s per simulated s");
-  rec("coupling", coupling_s * per, "wall s per simulated s");
-  rec("output", output * per, "wall s per simulated s");
+  rec("coupling", c.coupling * per, "wall s per simulated s");
+  rec("output", c.output * per, "wall s per simulated s");
   rec("other-cpu", std::max(0.0, (c1.machine - c0.machine) - (c1.self - c0.self)) / r.wall_s,
       "CPUs used by other processes");
-  const double lbm_cost = r.cell_updates > 0 ? lbm_s / r.cell_updates : 0;                // s per cell update
-  // DEM and coupling together per particle-step: both scale with the grains.
-  const double dem_cost = r.particle_steps > 0 ? (dem_s + coupling_s) / r.particle_steps : 0;
-  rec("lbm-cost", lbm_cost > 0 ? 1e-6 / lbm_cost : 0, "MLUPS");
-  rec("dem+coupling-cost", dem_cost > 0 ? 1 / dem_cost : 0, "particle-steps/s");
-  rec("coupling/dem", dem_s > 0 ? coupling_s / dem_s : 0, "ratio (target <= 0.25)");
+  rec("lbm-cost", c.lbm_cost > 0 ? 1e-6 / c.lbm_cost : 0, "MLUPS");
+  rec("dem+coupling-cost", c.dem_cost > 0 ? 1 / c.dem_cost : 0, "particle-steps/s");
+  rec("coupling/dem", c.dem > 0 ? c.coupling / c.dem : 0, "ratio (target <= 0.25)");
   std::fprintf(stderr,
                "%s: %.3g s simulated in %.1f s wall on %d threads; %llu parcels inside at the end (%llu injected); "
                "stepper: %s\n",
                v.c_str(), r.sim_time, r.wall_s, o.threads, (unsigned long long)r.inside,
                (unsigned long long)r.injected, r.stepper.c_str());
-
-  // Projection. The quickstart holds few grains, so its DEM cost per particle-step is mostly
-  // per-step overhead; the DEM rate of a dense case is measured here on the settling slot of
-  // `bench dem` (20000 thesis grains, 0.65 mm, in the 0.2 x 0.1 m x 8 mm slot) on the same
-  // threads. The coupling is dominated by per-cell work (the fluid fields read and the pressure
-  // gradient of every cell once the stencils cover a seventh of the domain), so it is projected
-  // per cell and LBM step; its per-grain part at 3e5 grains is not measured here.
-  if (!o.project.empty() && lbm_cost > 0) {
-    dem::SlotScene slot;
-    slot.particles = 20000;
-    const dem::MaterialTable table({dem::thesis_sand()}, dem::thesis_wall());
-    dem::DemConfig dcfg;
-    dcfg.dt = dem::auto_timestep(table, 0.325e-3, 0.0).dt_rayleigh;
-    dcfg.threads = o.threads;
-    auto sys = dem::make_slot_system(slot, table, dcfg);
-    sys.run(100);
-    const int dsteps = 400;
-    const double dwall = time_call([&] { sys.run(dsteps); });
-    const double dense_rate = double(slot.particles) * dsteps / dwall;
-    rec("dense-dem-20000", dense_rate, "particle-steps/s");
-    const double coupling_cell_cost = r.cell_updates > 0 ? coupling_s / r.cell_updates : 0;  // s per cell and LBM step
-
-    std::snprintf(end, sizeof end, "run.end_time=%.9g", o.project_time);
-    Scene p = load_scene(o.project, {end});
-    const Setup ps = make_setup(p);
-    const double cells = double(ps.fluid_cells);
-    const double lbm_steps = o.project_time / ps.units.dt();
-    const double dem_steps = o.project_time / ps.dem_dt.dt;
-    // Grains inside grow as rate x t (none leave: an upper bound), so their mean is rate x T / 2.
-    const double cg = p.particles.coarse_graining;
-    const double mean_inside = ps.particle_rate / (cg * cg * cg) * o.project_time / 2;
-    const double t_lbm = cells * lbm_steps * lbm_cost;
-    const double t_cpl = cells * lbm_steps * coupling_cell_cost;
-    const double t_dem = mean_inside * dem_steps / dense_rate;
-    const std::string pv = p.name + "-projected-" + std::to_string(int(o.project_time)) + "s";
-    out.push_back({"coupled", pv + "-total", o.threads, (t_lbm + t_cpl + t_dem) / 3600, "h (projected; target 8)", {}, {}});
-    out.push_back({"coupled", pv + "-lbm", o.threads, t_lbm / 3600, "h (projected)", {}, {}});
-    out.push_back({"coupled", pv + "-coupling-per-cell", o.threads, t_cpl / 3600, "h (projected)", {}, {}});
-    out.push_back({"coupled", pv + "-dem", o.threads, t_dem / 3600, "h (projected)", {}, {}});
-    std::fprintf(stderr,
-                 "projection %s to %.3g s: %.0f fluid cells x %.4g LBM steps at %.3g MLUPS (LBM) and %.3g s per "
-                 "million cell-steps (coupling); mean %.4g grains inside (rate %.5g /s x T / 2, no removal) x %.4g "
-                 "DEM steps of %.3g s at the dense slot's %.4g particle-steps/s\n",
-                 p.name.c_str(), o.project_time, cells, lbm_steps, 1e-6 / lbm_cost, coupling_cell_cost * 1e6,
-                 mean_inside, ps.particle_rate, dem_steps, ps.dem_dt.dt, dense_rate);
-  }
+  if (!o.project.empty() && c.lbm_cost > 0) add_projection(o, v, r, c, out);
   return out;
 }
 

@@ -130,57 +130,56 @@ void check_particles_fit(TableReader& p, const Scene& s, bool injected) {
   }
 }
 
-void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
-                   std::vector<TableReader>& inlet_r, std::vector<TableReader>& outlet_r,
-                   const fs::path& case_dir) {
-  s.voxel_size = g.real("voxel_size", std::nullopt, 0, 1, "m", true);
-  auto boxes = g.tables("box");
-  const bool from_file = g.has("file");
-  if (from_file && !boxes.empty()) g.fail("file", "give either [[geometry.box]] entries or a voxel 'file', not both");
-  if (!from_file && boxes.empty())
-    g.fail("", "no geometry: add [[geometry.box]] entries (fluid boxes) or 'file' (a .vti or .raw voxel file)");
-  if (from_file) {
-    const std::string file = g.string("file", std::nullopt);
-    const std::string path = fs::path(file).is_absolute() ? file : (case_dir / file).string();
-    const std::string format = g.choice("format", fs::path(file).extension() == ".raw" ? "raw" : "vti", {"vti", "raw"});
-    try {
-      if (format == "vti") {
-        s.grid = geom::read_label_vti(path, g.string("label_array", "labels"));
-        g.finish({"dims", "origin"});
-        if (std::abs(s.grid.dx - s.voxel_size) > 1e-9 * s.voxel_size)
-          g.fail("voxel_size", "the voxel file's spacing is " + num(s.grid.dx) + " m but voxel_size = " +
-                                   num(s.voxel_size) + " m");
-      } else {
-        auto dims = g.integers("dims", 3, 1, 100000);
-        std::array<double, 3> origin{0, 0, 0};
-        if (g.has("origin")) {
-          auto o = g.reals("origin", 3, "m");
-          origin = {o[0], o[1], o[2]};
-        }
-        s.grid = geom::read_label_raw(path, {int(dims[0]), int(dims[1]), int(dims[2])}, s.voxel_size, origin);
-        g.finish({"label_array"});
+// geometry.file: a .vti label image or a .raw label volume (docs/case-format.md).
+void read_voxel_file(TableReader& g, Scene& s, const fs::path& case_dir) {
+  const std::string file = g.string("file", std::nullopt);
+  const std::string path = fs::path(file).is_absolute() ? file : (case_dir / file).string();
+  const std::string format = g.choice("format", fs::path(file).extension() == ".raw" ? "raw" : "vti", {"vti", "raw"});
+  try {
+    if (format == "vti") {
+      s.grid = geom::read_label_vti(path, g.string("label_array", "labels"));
+      g.finish({"dims", "origin"});
+      if (std::abs(s.grid.dx - s.voxel_size) > 1e-9 * s.voxel_size)
+        g.fail("voxel_size", "the voxel file's spacing is " + num(s.grid.dx) + " m but voxel_size = " +
+                                 num(s.voxel_size) + " m");
+    } else {
+      auto dims = g.integers("dims", 3, 1, 100000);
+      std::array<double, 3> origin{0, 0, 0};
+      if (g.has("origin")) {
+        auto o = g.reals("origin", 3, "m");
+        origin = {o[0], o[1], o[2]};
       }
-    } catch (const geom::GeometryError& e) {
-      g.fail("file", e.what());
+      s.grid = geom::read_label_raw(path, {int(dims[0]), int(dims[1]), int(dims[2])}, s.voxel_size, origin);
+      g.finish({"label_array"});
     }
-    for (std::size_t k = 0; k < inlet_r.size(); ++k)
-      if (driver::find_patch(s.grid, lbm::inlet_label(int(k))).empty())
-        inlet_r[k].fail("", "inlet " + std::to_string(k) + " ('" + s.inlets[k].name + "'): the voxel file has no voxel labelled " +
-                                std::to_string(lbm::inlet_label(int(k))) + " next to fluid");
-    for (std::size_t k = 0; k < outlet_r.size(); ++k)
-      if (driver::find_patch(s.grid, lbm::outlet_label(int(k))).empty())
-        outlet_r[k].fail("", "outlet " + std::to_string(k) + " ('" + s.outlets[k].name + "'): the voxel file has no voxel labelled " +
-                                 std::to_string(lbm::outlet_label(int(k))) + " next to fluid");
-    for (int k = 0; k < lbm::kMaxPatches; ++k) {
-      if (k >= int(inlet_r.size()) && s.grid.count(lbm::inlet_label(k)))
-        g.fail("file", "the voxel file has inlet voxels (label " + std::to_string(lbm::inlet_label(k)) +
-                           ") but the case defines only " + std::to_string(inlet_r.size()) + " [[boundaries.inlet]]");
-      if (k >= int(outlet_r.size()) && s.grid.count(lbm::outlet_label(k)))
-        g.fail("file", "the voxel file has outlet voxels (label " + std::to_string(lbm::outlet_label(k)) +
-                           ") but the case defines only " + std::to_string(outlet_r.size()) + " [[boundaries.outlet]]");
-    }
-    return;
+  } catch (const geom::GeometryError& e) {
+    g.fail("file", e.what());
   }
+}
+
+// A voxel file's patch labels and the case's [[boundaries.inlet]] / [[boundaries.outlet]] must
+// match one to one: the k-th entry is label 64+k / 128+k, next to fluid.
+void check_voxel_patches(TableReader& g, const Scene& s, std::vector<TableReader>& inlet_r, std::vector<TableReader>& outlet_r) {
+  for (std::size_t k = 0; k < inlet_r.size(); ++k)
+    if (driver::find_patch(s.grid, lbm::inlet_label(int(k))).empty())
+      inlet_r[k].fail("", "inlet " + std::to_string(k) + " ('" + s.inlets[k].name + "'): the voxel file has no voxel labelled " +
+                              std::to_string(lbm::inlet_label(int(k))) + " next to fluid");
+  for (std::size_t k = 0; k < outlet_r.size(); ++k)
+    if (driver::find_patch(s.grid, lbm::outlet_label(int(k))).empty())
+      outlet_r[k].fail("", "outlet " + std::to_string(k) + " ('" + s.outlets[k].name + "'): the voxel file has no voxel labelled " +
+                               std::to_string(lbm::outlet_label(int(k))) + " next to fluid");
+  for (int k = 0; k < lbm::kMaxPatches; ++k) {
+    if (k >= int(inlet_r.size()) && s.grid.count(lbm::inlet_label(k)))
+      g.fail("file", "the voxel file has inlet voxels (label " + std::to_string(lbm::inlet_label(k)) +
+                         ") but the case defines only " + std::to_string(inlet_r.size()) + " [[boundaries.inlet]]");
+    if (k >= int(outlet_r.size()) && s.grid.count(lbm::outlet_label(k)))
+      g.fail("file", "the voxel file has outlet voxels (label " + std::to_string(lbm::outlet_label(k)) +
+                         ") but the case defines only " + std::to_string(outlet_r.size()) + " [[boundaries.outlet]]");
+  }
+}
+
+// [[geometry.box]]: named fluid boxes of positive size.
+void read_boxes(std::vector<TableReader>& boxes, Scene& s) {
   std::set<std::string> names;
   for (auto& b : boxes) {
     geom::Box box;
@@ -197,6 +196,23 @@ void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
     b.finish();
     s.boxes.push_back(box);
   }
+}
+
+void read_geometry(TableReader& g, Scene& s, std::vector<geom::Patch>& patches,
+                   std::vector<TableReader>& inlet_r, std::vector<TableReader>& outlet_r,
+                   const fs::path& case_dir) {
+  s.voxel_size = g.real("voxel_size", std::nullopt, 0, 1, "m", true);
+  auto boxes = g.tables("box");
+  const bool from_file = g.has("file");
+  if (from_file && !boxes.empty()) g.fail("file", "give either [[geometry.box]] entries or a voxel 'file', not both");
+  if (!from_file && boxes.empty())
+    g.fail("", "no geometry: add [[geometry.box]] entries (fluid boxes) or 'file' (a .vti or .raw voxel file)");
+  if (from_file) {
+    read_voxel_file(g, s, case_dir);
+    check_voxel_patches(g, s, inlet_r, outlet_r);
+    return;
+  }
+  read_boxes(boxes, s);
   g.finish();
   try {
     s.grid = geom::build_label_grid(s.boxes, patches, s.voxel_size);

@@ -241,12 +241,25 @@ Setup make_setup(const Scene& s) {
   return st;
 }
 
-void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
-  char b[512];
-  auto line = [&](const char* f, auto... a) {
-    std::snprintf(b, sizeof b, f, a...);
-    os << b << "\n";
-  };
+namespace {
+
+// One printf-formatted line of the setup report (at most 511 characters).
+class SetupLines {
+ public:
+  explicit SetupLines(std::ostream& os) : os_(os) {}
+  template <class... A>
+  void operator()(const char* f, A... a) {
+    std::snprintf(b_, sizeof b_, f, a...);
+    os_ << b_ << "\n";
+  }
+
+ private:
+  std::ostream& os_;
+  char b_[512];
+};
+
+// The scene: case, grid, primary fracture, inlets and outlets, fluid.
+void print_scene(SetupLines& line, const Scene& s, const Setup& st) {
   const Units& U = st.units;
   line("case            %s (%s)", s.name.c_str(), s.file.c_str());
   if (!s.description.empty()) line("                %s", s.description.c_str());
@@ -264,47 +277,63 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
   if (s.fluid.power_law)
     line("                eta = %.4g gamma^(%.4g - 1) Pa s, clamped to [%.4g, %.4g] Pa s", s.fluid.consistency,
          s.fluid.flow_index, s.fluid.mu_min, s.fluid.mu_max);
+}
+
+// The lattice: operator, step, speed, viscosity and tau range, steps.
+void print_lattice(SetupLines& line, const Scene& s, const Setup& st) {
   line("lattice         %s, dt = %.4g s, u_max = %.4g m/s -> %.4g lattice (Mach %.3g)", s.lattice.collision.c_str(),
-       U.dt(), st.u_max, st.u_max_lattice, st.mach);
+       st.units.dt(), st.u_max, st.u_max_lattice, st.mach);
   line("                lattice viscosity [%.4g, %.4g], tau in [%.6g, %.6g] (tau_min - 1/2 = %.3g)", st.nu_min_lat,
        st.nu_max_lat, st.tau_min, st.tau_max, st.tau_min - 0.5);
   line("                %lld LBM steps for end_time = %.4g s", st.lbm_steps, s.run.end_time);
-  if (s.particles.enabled) {
-    line("particles       %zu size class(es), d in [%.4g, %.4g] mm, mass-mean %.4g mm; dx/d = %.3g",
-         s.particles.sizes.size(), st.min_diameter * 1e3, st.max_diameter * 1e3, st.mean_diameter * 1e3,
-         st.cell_to_particle);
-    if (st.particle_rate > 0)
-      line("                %.6g particles/s through '%s' (inlet flow %.4g m^3/s)", st.particle_rate,
-           s.particles.inlet.c_str(), st.inlet_flow_rate);
-    line("DEM             dt = %.4g s (limited by %s): Rayleigh time %.4g s x %.3g = %.4g s; Hertz contact time %.4g s / 20 = %.4g s",
-         st.dem_dt.dt, st.dem_dt.limited_by, st.dem_dt.rayleigh_time, s.dem.timestep_fraction, st.dem_dt.dt_rayleigh,
-         st.dem_dt.contact_time, st.dem_dt.dt_contact);
-    line("                %.0f DEM sub-steps per LBM step; coarse graining %.3g", st.dem_substeps, s.particles.coarse_graining);
-    const double mu_lo = s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity;
-    const double mu_hi = s.fluid.power_law ? s.fluid.mu_max : s.fluid.viscosity;
-    const bool explicit_reaction = s.coupling.reaction == "explicit";
-    line("bed drag        stiffness of a settled bed (alpha_s = 0.6): beta dt / (eps rho_f) = %.3g at mu = %.4g Pa s, "
-         "%.3g at %.4g Pa s (reaction %s: %s, docs/coupling.md 5.4)",
-         st.bed_stiffness_mu_min, mu_lo, st.bed_stiffness_mu_max, mu_hi, s.coupling.reaction.c_str(),
-         explicit_reaction ? "unstable above 2" : "stable for any value");
-    // Ergun's viscous term: the stiffness grows in proportion to the viscosity. The warning starts
-    // at 1: the kernel concentrates a bed's drag, so the measured stiffness can be a few times the
-    // estimate (docs/stability.md "Stiff and extreme scenes").
-    if (explicit_reaction && st.bed_stiffness_mu_max > 1)
-      line("WARNING         a settled bed whose viscosity exceeds %.3g Pa s may stop the run with the drag-stiffness "
-           "diagnosis (docs/stability.md \"Stiff and extreme scenes\"; the fluid-side drag is explicit)",
-           mu_lo / std::max(st.bed_stiffness_mu_min, 1e-300));
-    line("memory          LBM <= %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
-         st.lbm_bytes / 1048576.0, st.dem_bytes / 1048576.0, st.particles_estimate);
-  } else {
+}
+
+// The particles: sizes and rate, the DEM step and sub-steps, the bed's drag stiffness, memory.
+void print_particles(SetupLines& line, const Scene& s, const Setup& st) {
+  if (!s.particles.enabled) {
     line("particles       none (fluid only: no DEM objects are built)");
     line("memory          LBM <= %.1f MiB", st.lbm_bytes / 1048576.0);
+    return;
   }
+  line("particles       %zu size class(es), d in [%.4g, %.4g] mm, mass-mean %.4g mm; dx/d = %.3g",
+       s.particles.sizes.size(), st.min_diameter * 1e3, st.max_diameter * 1e3, st.mean_diameter * 1e3,
+       st.cell_to_particle);
+  if (st.particle_rate > 0)
+    line("                %.6g particles/s through '%s' (inlet flow %.4g m^3/s)", st.particle_rate,
+         s.particles.inlet.c_str(), st.inlet_flow_rate);
+  line("DEM             dt = %.4g s (limited by %s): Rayleigh time %.4g s x %.3g = %.4g s; Hertz contact time %.4g s / 20 = %.4g s",
+       st.dem_dt.dt, st.dem_dt.limited_by, st.dem_dt.rayleigh_time, s.dem.timestep_fraction, st.dem_dt.dt_rayleigh,
+       st.dem_dt.contact_time, st.dem_dt.dt_contact);
+  line("                %.0f DEM sub-steps per LBM step; coarse graining %.3g", st.dem_substeps, s.particles.coarse_graining);
+  const double mu_lo = s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity;
+  const double mu_hi = s.fluid.power_law ? s.fluid.mu_max : s.fluid.viscosity;
+  const bool explicit_reaction = s.coupling.reaction == "explicit";
+  line("bed drag        stiffness of a settled bed (alpha_s = 0.6): beta dt / (eps rho_f) = %.3g at mu = %.4g Pa s, "
+       "%.3g at %.4g Pa s (reaction %s: %s, docs/coupling.md 5.4)",
+       st.bed_stiffness_mu_min, mu_lo, st.bed_stiffness_mu_max, mu_hi, s.coupling.reaction.c_str(),
+       explicit_reaction ? "unstable above 2" : "stable for any value");
+  // Ergun's viscous term: the stiffness grows in proportion to the viscosity. The warning starts
+  // at 1: the kernel concentrates a bed's drag, so the measured stiffness can be a few times the
+  // estimate (docs/stability.md "Stiff and extreme scenes").
+  if (explicit_reaction && st.bed_stiffness_mu_max > 1)
+    line("WARNING         a settled bed whose viscosity exceeds %.3g Pa s may stop the run with the drag-stiffness "
+         "diagnosis (docs/stability.md \"Stiff and extreme scenes\"; the fluid-side drag is explicit)",
+         mu_lo / std::max(st.bed_stiffness_mu_min, 1e-300));
+  line("memory          LBM <= %.1f MiB; DEM <= %.1f MiB (at most %.4g parcels injected by end_time, 1 KiB each)",
+       st.lbm_bytes / 1048576.0, st.dem_bytes / 1048576.0, st.particles_estimate);
+}
+
+// The dimensionless groups (docs/setup.md), at the wall shear rate's viscosity and at mu_min.
+void print_groups(SetupLines& line, const Scene& s, const Setup& st) {
   line("groups          (viscosity %.4g Pa s at the slot wall shear rate %.4g 1/s; in brackets at mu_min = %.4g Pa s, the thesis's convention)",
        st.mu_groups, st.wall_shear_rate, s.fluid.power_law ? s.fluid.mu_min : s.fluid.viscosity);
   for (std::size_t i = 0; i < st.groups.size(); ++i)
     line("  %-12s %12.5g  [%12.5g]  %s", st.groups[i].name.c_str(), st.groups[i].value, st.groups_mu_min[i].value,
          st.groups[i].definition.c_str());
+}
+
+// Cost and the accuracy measured at these settings (docs/accuracy.md).
+void print_cost(SetupLines& line, const Setup& st) {
   line("cost            ~%.3g h wall at ~%.0f MLUPS%s (%lld steps x %zu cells); memory %.3g GiB of %.3g GiB", st.wall_estimate_s / 3600,
        st.lbm_updates_per_s / 1e6, st.accuracy.empty() ? "" : " (measured at these settings, 2 threads, fluid only)", st.lbm_steps, st.fluid_cells, (st.lbm_bytes + st.dem_bytes) / 1073741824.0,
        st.machine_bytes / 1073741824.0);
@@ -317,10 +346,26 @@ void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
          std::string(r->scene).c_str(), r->centre_dp, r->centre_u, r->profile, r->drop, r->mlups,
          r->seconds_to_steady > 0 ? ("steady after " + format_value("%.2g", r->seconds_to_steady) + " s").c_str()
                                   : "the drop does not settle to 0.1 % by 20 s");
+}
+
+// The notes of the loader, and the verdict: within the stable range or each refusal.
+void print_verdict(SetupLines& line, const Scene& s, const Setup& st) {
   for (const auto& n : s.notes) line("note            %s", n.c_str());
   if (st.refusals.empty()) line("stability       within the stable range of the %s operator", s.lattice.collision.c_str());
   for (const auto& r : st.refusals) line("REFUSED         %s", r.c_str());
   for (const auto& r : st.impossible) line("REFUSED         %s (--force does not override this)", r.c_str());
+}
+
+}  // namespace
+
+void print_setup(std::ostream& os, const Scene& s, const Setup& st) {
+  SetupLines line(os);
+  print_scene(line, s, st);
+  print_lattice(line, s, st);
+  print_particles(line, s, st);
+  print_groups(line, s, st);
+  print_cost(line, st);
+  print_verdict(line, s, st);
 }
 
 }  // namespace proppant::app

@@ -58,23 +58,34 @@ long long FoamBlockMesh::cells() const {
   return c;
 }
 
-FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::vector<geom::Patch>& patches,
-                              const FoamMeshOptions& opt) {
+namespace {
+
+void check_mesh_options(const std::vector<geom::Box>& boxes, const FoamMeshOptions& opt) {
   if (boxes.empty()) throw FoamCaseError("the case has no [[geometry.box]] entries (a voxel-file geometry cannot be exported: blockMesh needs boxes)");
   if (opt.cells_across < 1 || opt.cells_across > 1000)
     throw FoamCaseError("--cells-across must be between 1 and 1000, got " + std::to_string(opt.cells_across));
   if (opt.in_plane_cell < 0) throw FoamCaseError("--in-plane-cell must be >= 0 m");
   if (opt.empty_axis < -1 || opt.empty_axis > 2) throw FoamCaseError("empty axis must be x, y or z");
-  FoamBlockMesh m;
-  m.aperture = 1e300;
-  for (const auto& b : boxes)
-    for (int a = 0; a < 3; ++a)
-      if (a != opt.empty_axis) m.aperture = std::min(m.aperture, b.hi[a] - b.lo[a]);
+}
+
+// The block grid: the box bounds along each axis (cut at the middle and the low half kept on a
+// symmetry axis) and the cells of each interval, shared by every block on it so the blocks
+// conform: aperture / cells_across along intervals no longer than the aperture, in_plane_cell
+// along longer ones, one along the empty axis.
+struct BlockGrid {
+  std::array<std::vector<double>, 3> c;
+  std::array<std::vector<int>, 3> count;
+  int n(int a) const { return int(c[a].size()) - 1; }
+  std::array<double, 3> centre(int i, int j, int k) const {
+    return {0.5 * (c[0][i] + c[0][i + 1]), 0.5 * (c[1][j] + c[1][j + 1]), 0.5 * (c[2][k] + c[2][k + 1])};
+  }
+};
+
+BlockGrid block_grid(const std::vector<geom::Box>& boxes, const FoamMeshOptions& opt, FoamBlockMesh& m) {
   const double h = m.aperture / opt.cells_across;
   const double h_long = opt.in_plane_cell > 0 ? opt.in_plane_cell : h;
-
-  std::array<std::vector<double>, 3> c;
-  std::array<std::vector<int>, 3> count;  // cells per interval, shared by every block on it
+  BlockGrid bg;
+  auto& c = bg.c;
   for (int a = 0; a < 3; ++a) {
     c[a] = cuts(boxes, a);
     if (opt.symmetry[a]) {
@@ -92,13 +103,80 @@ FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::ve
     for (std::size_t i = 0; i + 1 < c[a].size(); ++i) {
       const double len = c[a][i + 1] - c[a][i];
       const double cell = len <= m.aperture * (1 + 1e-9) ? h : h_long;
-      count[a].push_back(a == opt.empty_axis ? 1 : std::max(1, int(std::lround(len / cell))));
+      bg.count[a].push_back(a == opt.empty_axis ? 1 : std::max(1, int(std::lround(len / cell))));
     }
   }
-  const int I = int(c[0].size()) - 1, J = int(c[1].size()) - 1, K = int(c[2].size()) - 1;
+  return bg;
+}
+
+// The mesh's patches: the scene's inlets and outlets in scene order, then "walls",
+// "frontAndBack" (2-D) and one planar patch per symmetry cut (a symmetryPlane must be flat).
+std::vector<FoamPatchFaces> patch_slots(const std::vector<geom::Patch>& patches, const FoamMeshOptions& opt) {
+  const std::size_t np = patches.size();
+  std::vector<FoamPatchFaces> v(np + 5);
+  for (std::size_t p = 0; p < np; ++p) {
+    v[p].name = patches[p].name;
+    v[p].type = "patch";
+    if (patches[p].axis == opt.empty_axis)
+      throw FoamCaseError((patches[p].inlet ? "inlet '" : "outlet '") + patches[p].name +
+                          "' lies on a face of the 2-D export's empty axis");
+  }
+  v[np].name = "walls";
+  v[np].type = "wall";
+  v[np + 1].name = "frontAndBack", v[np + 1].type = "empty";
+  for (int a = 0; a < 3; ++a) v[np + 2 + a].name = std::string("symmetry_") + char('x' + a), v[np + 2 + a].type = "symmetryPlane";
+  return v;
+}
+
+// The patch slot of a block's boundary face (axis a, side -1/+1, at `plane`): the empty axis's
+// frontAndBack, the far face of a symmetry axis, an inlet or outlet on its box's face whose box
+// holds the block, else walls.
+std::size_t face_patch(const std::vector<geom::Box>& boxes, const std::vector<geom::Patch>& patches, const FoamMeshOptions& opt,
+                       const BlockGrid& bg, int a, int side, int idx_a, double plane, const std::array<double, 3>& centre) {
+  const std::size_t np = patches.size();
+  std::size_t target = a == opt.empty_axis ? np + 1 : np;
+  if (opt.symmetry[a] && side > 0 && idx_a + 1 == bg.n(a)) target = np + 2 + a;
+  for (std::size_t p = 0; p < np && target == np; ++p) {
+    const auto& pa = patches[p];
+    if (pa.axis != a || pa.side != side) continue;
+    const auto bx = std::find_if(boxes.begin(), boxes.end(), [&](const geom::Box& x) { return x.name == pa.box; });
+    if (bx == boxes.end()) throw FoamCaseError("patch '" + pa.name + "' names box '" + pa.box + "', which does not exist");
+    const double face = side < 0 ? bx->lo[a] : bx->hi[a];
+    if (std::abs(face - plane) > 1e-9 * std::max(1.0, std::abs(plane)) || !contains(*bx, centre)) continue;
+    target = p;
+  }
+  return target;
+}
+
+// Every scene patch must have a face (without a symmetry cut), and an inlet must be left.
+void check_patch_faces(const FoamBlockMesh& m, const std::vector<geom::Patch>& patches, const FoamMeshOptions& opt) {
+  const std::size_t np = patches.size();
+  for (std::size_t p = 0; p < np; ++p)
+    if (m.patches[p].faces.empty() && !opt.symmetry[0] && !opt.symmetry[1] && !opt.symmetry[2])
+      throw FoamCaseError((patches[p].inlet ? "inlet '" : "outlet '") + patches[p].name + "' (box '" + patches[p].box +
+                          "', face " + geom::face_name(patches[p].axis, patches[p].side) +
+                          ") has no boundary face: that face is inside another box");
+  bool inlet_left = false;
+  for (std::size_t p = 0; p < np; ++p) inlet_left |= patches[p].inlet && !m.patches[p].faces.empty();
+  if (!inlet_left) throw FoamCaseError("no inlet face is left in the kept half of the symmetry cut");
+}
+
+}  // namespace
+
+FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::vector<geom::Patch>& patches,
+                              const FoamMeshOptions& opt) {
+  check_mesh_options(boxes, opt);
+  FoamBlockMesh m;
+  m.aperture = 1e300;
+  for (const auto& b : boxes)
+    for (int a = 0; a < 3; ++a)
+      if (a != opt.empty_axis) m.aperture = std::min(m.aperture, b.hi[a] - b.lo[a]);
+  const BlockGrid bg = block_grid(boxes, opt, m);
+  const auto& c = bg.c;
+  const int I = bg.n(0), J = bg.n(1), K = bg.n(2);
   auto fluid = [&](int i, int j, int k) {
     if (i < 0 || j < 0 || k < 0 || i >= I || j >= J || k >= K) return false;
-    const std::array<double, 3> p{0.5 * (c[0][i] + c[0][i + 1]), 0.5 * (c[1][j] + c[1][j + 1]), 0.5 * (c[2][k] + c[2][k + 1])};
+    const auto p = bg.centre(i, j, k);
     for (const auto& b : boxes)
       if (contains(b, p)) return true;
     return false;
@@ -109,20 +187,7 @@ FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::ve
     if (fresh) m.vertices.push_back({c[0][i], c[1][j], c[2][k]});
     return it->second;
   };
-  const std::size_t np = patches.size();
-  m.patches.resize(np + 5);
-  for (std::size_t p = 0; p < np; ++p) {
-    m.patches[p].name = patches[p].name;
-    m.patches[p].type = "patch";
-    if (patches[p].axis == opt.empty_axis)
-      throw FoamCaseError((patches[p].inlet ? "inlet '" : "outlet '") + patches[p].name +
-                          "' lies on a face of the 2-D export's empty axis");
-  }
-  m.patches[np].name = "walls";
-  m.patches[np].type = "wall";
-  m.patches[np + 1].name = "frontAndBack", m.patches[np + 1].type = "empty";
-  // One planar patch per cut (a symmetryPlane must be flat).
-  for (int a = 0; a < 3; ++a) m.patches[np + 2 + a].name = std::string("symmetry_") + char('x' + a), m.patches[np + 2 + a].type = "symmetryPlane";
+  m.patches = patch_slots(patches, opt);
   // Hex vertex order and its outward faces (OpenFOAM's hex cell model).
   static constexpr int kFaces[6][4] = {{0, 4, 7, 3}, {1, 2, 6, 5}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 3, 2, 1}, {4, 5, 6, 7}};
   for (int k = 0; k < K; ++k)
@@ -132,27 +197,16 @@ FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::ve
         FoamBlockMesh::Block b;
         b.v = {vertex(i, j, k), vertex(i + 1, j, k), vertex(i + 1, j + 1, k), vertex(i, j + 1, k),
                vertex(i, j, k + 1), vertex(i + 1, j, k + 1), vertex(i + 1, j + 1, k + 1), vertex(i, j + 1, k + 1)};
-        b.cells = {count[0][i], count[1][j], count[2][k]};
+        b.cells = {bg.count[0][i], bg.count[1][j], bg.count[2][k]};
         const int idx[3] = {i, j, k};
-        const std::array<double, 3> centre{0.5 * (c[0][i] + c[0][i + 1]), 0.5 * (c[1][j] + c[1][j + 1]), 0.5 * (c[2][k] + c[2][k + 1])};
+        const std::array<double, 3> centre = bg.centre(i, j, k);
         for (int f = 0; f < 6; ++f) {
           const int a = f / 2, side = f % 2 ? 1 : -1;
           int nb[3] = {i, j, k};
           nb[a] += side;
           if (fluid(nb[0], nb[1], nb[2])) continue;
           const double plane = c[a][idx[a] + (side > 0 ? 1 : 0)];
-          std::size_t target = a == opt.empty_axis ? np + 1 : np;
-          if (opt.symmetry[a] && side > 0 && idx[a] + 1 == int(c[a].size()) - 1) target = np + 2 + a;
-          for (std::size_t p = 0; p < np && target == np; ++p) {
-            const auto& pa = patches[p];
-            if (pa.axis != a || pa.side != side) continue;
-            const auto bx = std::find_if(boxes.begin(), boxes.end(), [&](const geom::Box& x) { return x.name == pa.box; });
-            if (bx == boxes.end()) throw FoamCaseError("patch '" + pa.name + "' names box '" + pa.box + "', which does not exist");
-            const double face = side < 0 ? bx->lo[a] : bx->hi[a];
-            if (std::abs(face - plane) > 1e-9 * std::max(1.0, std::abs(plane)) || !contains(*bx, centre)) continue;
-            target = p;
-          }
-          auto& P = m.patches[target];
+          auto& P = m.patches[face_patch(boxes, patches, opt, bg, a, side, idx[a], plane, centre)];
           P.faces.push_back({b.v[kFaces[f][0]], b.v[kFaces[f][1]], b.v[kFaces[f][2]], b.v[kFaces[f][3]]});
           const int t1 = (a + 1) % 3, t2 = (a + 2) % 3;
           P.cells_faces += 1LL * b.cells[t1] * b.cells[t2];
@@ -160,14 +214,7 @@ FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::ve
         }
         m.blocks.push_back(b);
       }
-  for (std::size_t p = 0; p < np; ++p)
-    if (m.patches[p].faces.empty() && !opt.symmetry[0] && !opt.symmetry[1] && !opt.symmetry[2])
-      throw FoamCaseError((patches[p].inlet ? "inlet '" : "outlet '") + patches[p].name + "' (box '" + patches[p].box +
-                          "', face " + geom::face_name(patches[p].axis, patches[p].side) +
-                          ") has no boundary face: that face is inside another box");
-  bool inlet_left = false;
-  for (std::size_t p = 0; p < np; ++p) inlet_left |= patches[p].inlet && !m.patches[p].faces.empty();
-  if (!inlet_left) throw FoamCaseError("no inlet face is left in the kept half of the symmetry cut");
+  check_patch_faces(m, patches, opt);
   return m;
 }
 
@@ -194,21 +241,12 @@ std::string block_mesh_dict(const FoamBlockMesh& m) {
   return o.str();
 }
 
-FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const FoamCaseOptions& opt) {
-  if (s.boxes.empty() || s.patches.empty())
-    throw FoamCaseError(s.file + ": export-foam needs a box geometry with box-face inlets/outlets; this case reads a voxel file");
-  for (const auto& in : s.inlets)
-    if (in.velocity <= 0) throw FoamCaseError(s.file + ": inlet '" + in.name + "' has velocity <= 0");
-  const FoamBlockMesh m = foam_block_mesh(s.boxes, s.patches, opt.mesh);
-  const double rho = s.fluid.density;
-  fs::create_directories(fs::path(dir) / "system");
-  fs::create_directories(fs::path(dir) / "constant");
-  fs::create_directories(fs::path(dir) / "0");
-  auto put = [&](const std::string& rel, const std::string& text) { write_text_atomic((fs::path(dir) / rel).string(), text); };
-  put("system/blockMeshDict", block_mesh_dict(m));
+namespace {
 
-  std::vector<std::string> inlets, outlets;
-  for (const auto& p : s.patches) (p.inlet ? inlets : outlets).push_back(p.name);
+// system/controlDict: simpleFoam to opt.iterations, and the flow rate and mean kinematic pressure
+// on every inlet and outlet patch every 10 iterations, so the pressure drop and the outflow split
+// read off postProcessing/ without sampling.
+std::string control_dict(const Scene& s, const FoamBlockMesh& m, const FoamCaseOptions& opt) {
   std::ostringstream cd;
   const int write_every = opt.write_interval > 0 ? opt.write_interval : opt.iterations;
   cd << foam_file("dictionary", "system", "controlDict")
@@ -218,8 +256,6 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
      << "timeFormat      general;\ntimePrecision   8;\nrunTimeModifiable false;\n\nfunctions\n{\n"
      << "    residuals\n    {\n        type            solverInfo;\n        libs            (\"libutilityFunctionObjects.so\");\n"
      << "        fields          (U p);\n        writeResidualFields no;\n    }\n";
-  // Flow rate and mean kinematic pressure on every inlet and outlet patch, every iteration: the
-  // pressure drop and the outflow split read off postProcessing/ without sampling.
   for (std::size_t q = 0; q < s.patches.size(); ++q) {
     const auto& p = s.patches[q];
     if (m.patches[q].faces.empty()) continue;
@@ -233,16 +269,23 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
        << ";\n        operation       areaAverage;\n        fields          (p);\n    }\n";
   }
   cd << "}\n";
-  put("system/controlDict", cd.str());
+  return cd.str();
+}
 
-  put("system/fvSchemes", foam_file("dictionary", "system", "fvSchemes") +
-      "ddtSchemes\n{\n    default         steadyState;\n}\n\n"
-      "gradSchemes\n{\n    default         Gauss linear;\n}\n\n"
-      "divSchemes\n{\n    default         none;\n    div(phi,U)      bounded Gauss linearUpwind grad(U);\n"
-      "    div((nuEff*dev2(T(grad(U))))) Gauss linear;\n}\n\n"
-      "laplacianSchemes\n{\n    default         Gauss linear corrected;\n}\n\n"
-      "interpolationSchemes\n{\n    default         linear;\n}\n\n"
-      "snGradSchemes\n{\n    default         corrected;\n}\n");
+// system/fvSchemes: second order, steady.
+std::string fv_schemes() {
+  return foam_file("dictionary", "system", "fvSchemes") +
+         "ddtSchemes\n{\n    default         steadyState;\n}\n\n"
+         "gradSchemes\n{\n    default         Gauss linear;\n}\n\n"
+         "divSchemes\n{\n    default         none;\n    div(phi,U)      bounded Gauss linearUpwind grad(U);\n"
+         "    div((nuEff*dev2(T(grad(U))))) Gauss linear;\n}\n\n"
+         "laplacianSchemes\n{\n    default         Gauss linear corrected;\n}\n\n"
+         "interpolationSchemes\n{\n    default         linear;\n}\n\n"
+         "snGradSchemes\n{\n    default         corrected;\n}\n";
+}
+
+// system/fvSolution: SIMPLEC with GAMG for p, stopped by the residual targets.
+std::string fv_solution(const FoamCaseOptions& opt) {
   std::ostringstream sol;
   sol << foam_file("dictionary", "system", "fvSolution")
       << "solvers\n{\n    p\n    {\n        solver          GAMG;\n        smoother        GaussSeidel;\n"
@@ -252,12 +295,16 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
       << "SIMPLE\n{\n    nNonOrthogonalCorrectors 0;\n    consistent      yes;\n    residualControl\n    {\n"
       << "        p               " << num(opt.residual_p) << ";\n        U               " << num(opt.residual_U) << ";\n    }\n}\n\n"
       << "relaxationFactors\n{\n    equations\n    {\n        U               0.9;\n    }\n}\n";
-  put("system/fvSolution", sol.str());
+  return sol.str();
+}
 
+// constant/transportProperties. OpenFOAM's incompressible viscosity is kinematic:
+// nu = (k / rho) gamma^(n-1), clamped to [mu_min, mu_max] / rho (docs/physics.md section 2.5, the
+// same law and clamp as the LBM).
+std::string transport_properties(const Scene& s) {
+  const double rho = s.fluid.density;
   std::ostringstream tp;
   tp << foam_file("dictionary", "constant", "transportProperties");
-  // OpenFOAM's incompressible viscosity is kinematic: nu = (k / rho) gamma^(n-1), clamped to
-  // [mu_min, mu_max] / rho (docs/physics.md section 2.5, the same law and clamp as the LBM).
   if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
     tp << "// power law k = " << num(s.fluid.consistency) << " Pa s^n, n = " << num(s.fluid.flow_index) << ", clamp ["
        << num(s.fluid.mu_min) << ", " << num(s.fluid.mu_max) << "] Pa s, density " << num(rho) << " kg/m^3\n"
@@ -271,14 +318,56 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
     tp << "// Newtonian, mu = " << num(mu) << " Pa s, density " << num(rho) << " kg/m^3\n"
        << "transportModel  Newtonian;\n\nnu              [0 2 -1 0 0 0 0] " << num(mu / rho) << ";\n";
   }
-  put("constant/transportProperties", tp.str());
-  put("constant/turbulenceProperties", foam_file("dictionary", "constant", "turbulenceProperties") + "simulationType  laminar;\n");
+  return tp.str();
+}
 
+// The 0/U entry of an inlet: a plug at the case's mean velocity, or the developed power-law
+// profile across the patch's thin transverse extent, plug along the other (as
+// coupling/fluid_run.cpp), tabulated at the face centres of this mesh and scaled so that the
+// face-area mean is the case's velocity.
+void inlet_velocity(std::ostream& U, const Scene& s, const geom::Patch& pa, const InletSpec& in, const FoamBlockMesh& m,
+                    const FoamCaseOptions& opt) {
+  const double n_pl = s.fluid.power_law ? s.fluid.flow_index : 1.0;
+  std::array<double, 3> w{0, 0, 0};
+  w[pa.axis] = -pa.side * in.velocity;  // into the domain
+  if (in.profile == "plug") {
+    U << "        // plug at the case's mean velocity " << num(in.velocity) << " m/s (the LBM's inlet at ramp end)\n"
+      << "        type            fixedValue;\n        value           uniform " << vec(w) << ";\n";
+    return;
+  }
+  const auto bx = *std::find_if(s.boxes.begin(), s.boxes.end(), [&](const geom::Box& b) { return b.name == pa.box; });
+  int t1 = (pa.axis + 1) % 3, t2 = (pa.axis + 2) % 3;
+  if (t1 == opt.mesh.empty_axis) std::swap(t1, t2);
+  const int thin = t2 == opt.mesh.empty_axis ? t1 : (bx.hi[t1] - bx.lo[t1] <= bx.hi[t2] - bx.lo[t2] ? t1 : t2);
+  const double e = bx.hi[thin] - bx.lo[thin];
+  const int nf = std::max(1, int(std::lround(e / (m.aperture / opt.mesh.cells_across))));
+  double mean = 0;
+  for (int f = 0; f < nf; ++f) mean += power_law_profile_shape((f + 0.5) / nf - 0.5, n_pl) / nf;
+  std::array<double, 3> dir{0, 0, 0};
+  dir[thin] = 1;
+  U << "        // developed power-law profile across " << char('x' + thin) << " (n = " << num(n_pl)
+    << "), face-mean " << num(in.velocity) << " m/s\n"
+    << "        type            fixedProfile;\n        direction       " << vec(dir) << ";\n        origin          "
+    << num(bx.lo[thin]) << ";\n        profile         table\n        (\n";
+  auto row = [&](double sv, double shape) {
+    std::array<double, 3> v = w;
+    v[pa.axis] *= shape / mean;
+    U << "            (" << num(sv) << " " << vec(v) << ")\n";
+  };
+  row(0, 0);
+  for (int f = 0; f < nf; ++f) row((f + 0.5) / nf * e, power_law_profile_shape((f + 0.5) / nf - 0.5, n_pl));
+  row(e, 0);
+  U << "        );\n        value           uniform " << vec(w) << ";\n";
+}
+
+// 0/U and 0/p: inlets (velocity, zero-gradient pressure), outlets (zero-gradient velocity, the
+// case's gauge pressure / rho), walls, the empty faces and the symmetry planes.
+std::pair<std::string, std::string> initial_fields(const Scene& s, const FoamBlockMesh& m, const FoamCaseOptions& opt) {
+  const double rho = s.fluid.density;
   std::ostringstream U, p;
   U << foam_file("volVectorField", "0", "U") << "dimensions      [0 1 -1 0 0 0 0];\n\ninternalField   uniform (0 0 0);\n\nboundaryField\n{\n";
   p << foam_file("volScalarField", "0", "p") << "// kinematic pressure p / rho (m^2/s^2)\n"
     << "dimensions      [0 2 -2 0 0 0 0];\n\ninternalField   uniform 0;\n\nboundaryField\n{\n";
-  const double n_pl = s.fluid.power_law ? s.fluid.flow_index : 1.0;
   std::size_t in_k = 0, out_k = 0;
   for (std::size_t q = 0; q < s.patches.size(); ++q) {
     const auto& pa = s.patches[q];
@@ -289,40 +378,7 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
     U << "    " << pa.name << "\n    {\n";
     p << "    " << pa.name << "\n    {\n";
     if (pa.inlet) {
-      const auto& in = s.inlets.at(in_k++);
-      std::array<double, 3> w{0, 0, 0};
-      w[pa.axis] = -pa.side * in.velocity;  // into the domain
-      if (in.profile == "plug") {
-        U << "        // plug at the case's mean velocity " << num(in.velocity) << " m/s (the LBM's inlet at ramp end)\n"
-          << "        type            fixedValue;\n        value           uniform " << vec(w) << ";\n";
-      } else {
-        // Developed power-law profile across the patch's thin transverse extent, plug along the
-        // other (as coupling/fluid_run.cpp), tabulated at the face centres of this mesh and
-        // scaled so that the face-area mean is the case's velocity.
-        const auto bx = *std::find_if(s.boxes.begin(), s.boxes.end(), [&](const geom::Box& b) { return b.name == pa.box; });
-        int t1 = (pa.axis + 1) % 3, t2 = (pa.axis + 2) % 3;
-        if (t1 == opt.mesh.empty_axis) std::swap(t1, t2);
-        const int thin = t2 == opt.mesh.empty_axis ? t1 : (bx.hi[t1] - bx.lo[t1] <= bx.hi[t2] - bx.lo[t2] ? t1 : t2);
-        const double e = bx.hi[thin] - bx.lo[thin];
-        const int nf = std::max(1, int(std::lround(e / (m.aperture / opt.mesh.cells_across))));
-        double mean = 0;
-        for (int f = 0; f < nf; ++f) mean += power_law_profile_shape((f + 0.5) / nf - 0.5, n_pl) / nf;
-        std::array<double, 3> dir{0, 0, 0};
-        dir[thin] = 1;
-        U << "        // developed power-law profile across " << char('x' + thin) << " (n = " << num(n_pl)
-          << "), face-mean " << num(in.velocity) << " m/s\n"
-          << "        type            fixedProfile;\n        direction       " << vec(dir) << ";\n        origin          "
-          << num(bx.lo[thin]) << ";\n        profile         table\n        (\n";
-        auto row = [&](double sv, double shape) {
-          std::array<double, 3> v = w;
-          v[pa.axis] *= shape / mean;
-          U << "            (" << num(sv) << " " << vec(v) << ")\n";
-        };
-        row(0, 0);
-        for (int f = 0; f < nf; ++f) row((f + 0.5) / nf * e, power_law_profile_shape((f + 0.5) / nf - 0.5, n_pl));
-        row(e, 0);
-        U << "        );\n        value           uniform " << vec(w) << ";\n";
-      }
+      inlet_velocity(U, s, pa, s.inlets.at(in_k++), m, opt);
       p << "        type            zeroGradient;\n";
     } else {
       const auto& out = s.outlets.at(out_k++);
@@ -347,8 +403,30 @@ FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const Foam
     }
   U << "}\n";
   p << "}\n";
-  put("0/U", U.str());
-  put("0/p", p.str());
+  return {U.str(), p.str()};
+}
+
+}  // namespace
+
+FoamBlockMesh write_foam_case(const Scene& s, const std::string& dir, const FoamCaseOptions& opt) {
+  if (s.boxes.empty() || s.patches.empty())
+    throw FoamCaseError(s.file + ": export-foam needs a box geometry with box-face inlets/outlets; this case reads a voxel file");
+  for (const auto& in : s.inlets)
+    if (in.velocity <= 0) throw FoamCaseError(s.file + ": inlet '" + in.name + "' has velocity <= 0");
+  const FoamBlockMesh m = foam_block_mesh(s.boxes, s.patches, opt.mesh);
+  fs::create_directories(fs::path(dir) / "system");
+  fs::create_directories(fs::path(dir) / "constant");
+  fs::create_directories(fs::path(dir) / "0");
+  auto put = [&](const std::string& rel, const std::string& text) { write_text_atomic((fs::path(dir) / rel).string(), text); };
+  put("system/blockMeshDict", block_mesh_dict(m));
+  put("system/controlDict", control_dict(s, m, opt));
+  put("system/fvSchemes", fv_schemes());
+  put("system/fvSolution", fv_solution(opt));
+  put("constant/transportProperties", transport_properties(s));
+  put("constant/turbulenceProperties", foam_file("dictionary", "constant", "turbulenceProperties") + "simulationType  laminar;\n");
+  const auto [U, p] = initial_fields(s, m, opt);
+  put("0/U", U);
+  put("0/p", p);
   return m;
 }
 
