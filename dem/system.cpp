@@ -257,116 +257,142 @@ bool DemSystem::serial_work_due(double t) const {
   return false;
 }
 
+struct DemSystem::Region {
+  explicit Region(int threads) : barrier(threads), drift_q(threads), force_q(threads) {}
+  YieldBarrier barrier;
+  ChunkQueue drift_q, force_q;  // the chunks of the two phases
+  bool prof = false;
+};
+
 template <bool Rolling, bool Cohesion>
 void DemSystem::run_steps(std::uint64_t steps) {
   if (!forces_valid_) refresh();
-  const bool prof = cfg_.profile;
-  if (prof && profile_.threads.size() < static_cast<std::size_t>(threads_)) profile_.reset(threads_);
+  if (cfg_.profile && profile_.threads.size() < static_cast<std::size_t>(threads_)) profile_.reset(threads_);
   std::uint64_t done = 0;
   // The step that left the region for serial work still needs its forces: the next region
   // starts with them (its first iteration skips the drift), instead of a region of its own.
   bool forces_first = false;
   while (done < steps) {
-    std::uint64_t in_region = 0;
-    bool serial = false;
-    YieldBarrier barrier(threads_);
-    ChunkQueue drift_q(threads_), force_q(threads_);  // the chunks of the two phases
-    drift_q.reset(chunks(), threads_);
-    force_q.reset(chunks(), threads_);
-    const double t_region = prof ? PhaseProfile::now() : 0;
-#pragma omp parallel num_threads(threads_)
-    {
-      const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
-      if (nth != barrier.threads()) {  // OpenMP gave fewer threads than asked for
-#pragma omp barrier
-#pragma omp master
-        {
-          barrier.reset(nth);
-          drift_q.reset(chunks(), nth);
-          force_q.reset(chunks(), nth);
-        }
-#pragma omp barrier
-      }
-      const int nc = chunks();
-      // Every thread takes the same decisions from the same shared data, so all leave together.
-      double time = time_;
-      std::uint64_t mine = 0;
-      bool leave = false, close_first = false, skip_drift = forces_first;
-      PhaseProfile::Thread tp;
-      PhaseProfile::Lap lap(prof);
-      while (!leave) {
-        if (!skip_drift) {
-          for (int c; (c = drift_q.take(tid)) >= 0; ++tp.chunks)
-            drift_chunk(c, close_first);
-          lap(tp.drift);
-          barrier.wait();
-          lap(tp.drift_wait);
-          time += cfg_.dt;
-          leave = serial_work_due(time);
-#pragma omp master
-          {
-            // Counters are reset in the phase that does not use them (a barrier on each side).
-            drift_q.reset(nc, nth);
-            fold_slots();
-            time_ = time;
-            if (!leave) check_accounting();
-          }
-          if (leave) break;
-        }
-        skip_drift = false;
-        for (int c; (c = force_q.take(tid)) >= 0; ++tp.chunks)
-          force_chunk<Rolling, Cohesion>(c, tid);
-        lap(tp.force);
-        barrier.wait();
-        lap(tp.force_wait);
-#pragma omp master
-        force_q.reset(nc, nth);
-        ++mine;
-        leave = done + mine == steps;
-        close_first = !leave;
-        if (leave)
-          for (int c = tid; c < nc; c += nth) close_chunk(c);
-      }
-      lap(tp.drift);
-      if (prof) {
-        auto& p = profile_.threads[tid];
-        p.drift += tp.drift; p.drift_wait += tp.drift_wait;
-        p.force += tp.force; p.force_wait += tp.force_wait;
-        p.chunks += tp.chunks;
-      }
-#pragma omp master
-      {
-        in_region = mine;
-        serial = done + mine < steps;
-      }
-    }
-    if (prof) {
-      const double t = PhaseProfile::now();
-      profile_.region += t - t_region;
-      ++profile_.regions;
-    }
+    const std::uint64_t in_region = run_region<Rolling, Cohesion>(steps - done, forces_first);
     done += in_region;
-    counters_.steps += in_region;
-    if (in_region > 0) {
-      counters_.pair_contacts = counters_.wall_contacts = 0;
-      for (const auto& s : slots_) {
-        counters_.pair_contacts += s.pair_contacts;
-        counters_.wall_contacts += s.wall_contacts;
-      }
-    }
-    forces_first = serial;
-    if (serial) {
-      // The step whose drift asked for serial work: insertion and rebuild here, its forces and
-      // closing kick in the next region.
-      PhaseProfile::Lap lap(prof);
-      insert_due();
-      lap(profile_.other_serial);
-      if (lists_stale()) rebuild();
-      lap(profile_.rebuild);
-      check_accounting();
-      ++profile_.serial_steps;
-    }
+    tally_region(in_region);
+    forces_first = done < steps;
+    // The step whose drift asked for serial work: insertion and rebuild here, its forces and
+    // closing kick in the next region.
+    if (forces_first) serial_step();
   }
+}
+
+template <bool Rolling, bool Cohesion>
+std::uint64_t DemSystem::run_region(std::uint64_t budget, bool forces_first) {
+  Region r(threads_);
+  r.prof = cfg_.profile;
+  r.drift_q.reset(chunks(), threads_);
+  r.force_q.reset(chunks(), threads_);
+  std::uint64_t in_region = 0;
+  const double t_region = r.prof ? PhaseProfile::now() : 0;
+#pragma omp parallel num_threads(threads_)
+  {
+    const std::uint64_t mine = region_thread<Rolling, Cohesion>(r, budget, forces_first);
+#pragma omp master
+    in_region = mine;
+  }
+  if (r.prof) {
+    profile_.region += PhaseProfile::now() - t_region;
+    ++profile_.regions;
+  }
+  return in_region;
+}
+
+void DemSystem::fit_team(Region& r, int nth) {
+#pragma omp barrier
+#pragma omp master
+  {
+    r.barrier.reset(nth);
+    r.drift_q.reset(chunks(), nth);
+    r.force_q.reset(chunks(), nth);
+  }
+#pragma omp barrier
+}
+
+template <bool Rolling, bool Cohesion>
+std::uint64_t DemSystem::region_thread(Region& r, std::uint64_t budget, bool forces_first) {
+  const int tid = omp_get_thread_num(), nth = omp_get_num_threads();
+  if (nth != r.barrier.threads()) fit_team(r, nth);
+  // Every thread takes the same decisions from the same shared data, so all leave together.
+  double time = time_;
+  std::uint64_t mine = 0;
+  bool close_first = false, skip_drift = forces_first;
+  PhaseProfile::Thread tp;
+  PhaseProfile::Lap lap(r.prof);
+  while (true) {
+    if (!skip_drift && drift_phase(r, tid, close_first, time, tp, lap)) break;
+    skip_drift = false;
+    force_phase<Rolling, Cohesion>(r, tid, tp, lap);
+    ++mine;
+    if (mine == budget) {
+      for (int c = tid; c < chunks(); c += nth) close_chunk(c);
+      break;
+    }
+    close_first = true;
+  }
+  lap(tp.drift);
+  if (r.prof) {
+    auto& p = profile_.threads[tid];
+    p.drift += tp.drift; p.drift_wait += tp.drift_wait;
+    p.force += tp.force; p.force_wait += tp.force_wait;
+    p.chunks += tp.chunks;
+  }
+  return mine;
+}
+
+bool DemSystem::drift_phase(Region& r, int tid, bool close_first, double& time,
+                            PhaseProfile::Thread& tp, PhaseProfile::Lap& lap) {
+  for (int c; (c = r.drift_q.take(tid)) >= 0; ++tp.chunks) drift_chunk(c, close_first);
+  lap(tp.drift);
+  r.barrier.wait();
+  lap(tp.drift_wait);
+  time += cfg_.dt;
+  const bool leave = serial_work_due(time);
+#pragma omp master
+  {
+    // Counters are reset in the phase that does not use them (a barrier on each side).
+    r.drift_q.reset(chunks(), omp_get_num_threads());
+    fold_slots();
+    time_ = time;
+    if (!leave) check_accounting();
+  }
+  return leave;
+}
+
+template <bool Rolling, bool Cohesion>
+void DemSystem::force_phase(Region& r, int tid, PhaseProfile::Thread& tp, PhaseProfile::Lap& lap) {
+  for (int c; (c = r.force_q.take(tid)) >= 0; ++tp.chunks) force_chunk<Rolling, Cohesion>(c, tid);
+  lap(tp.force);
+  r.barrier.wait();
+  lap(tp.force_wait);
+#pragma omp master
+  r.force_q.reset(chunks(), omp_get_num_threads());
+}
+
+void DemSystem::tally_region(std::uint64_t steps) {
+  counters_.steps += steps;
+  if (steps == 0) return;
+  counters_.pair_contacts = counters_.wall_contacts = 0;
+  for (const auto& s : slots_) {
+    counters_.pair_contacts += s.pair_contacts;
+    counters_.wall_contacts += s.wall_contacts;
+  }
+}
+
+void DemSystem::serial_step() {
+  PhaseProfile::Lap lap(cfg_.profile);
+  insert_due();
+  lap(profile_.other_serial);
+  if (lists_stale()) rebuild();
+  lap(profile_.rebuild);
+  check_accounting();
+  ++profile_.serial_steps;
 }
 
 void DemSystem::run(std::uint64_t steps) {

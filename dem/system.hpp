@@ -118,7 +118,27 @@ class DemSystem {
     std::uint64_t pair_contacts = 0, wall_contacts = 0;
   };
 
+  // The step loop (docs/dem.md, "Neighbour search": one parallel region over the steps that
+  // need no serial work, two barriers per step, serial insertion and rebuild in between).
   template <bool Rolling, bool Cohesion> void run_steps(std::uint64_t steps);
+  struct Region;  // the barrier and chunk queues the threads of one parallel region share
+  // One parallel region of at most `budget` steps; returns the steps it completed.
+  // forces_first: the previous step's drift is done, its forces are not.
+  template <bool Rolling, bool Cohesion>
+  std::uint64_t run_region(std::uint64_t budget, bool forces_first);
+  // One thread's part of a region (called inside it); returns the steps completed.
+  template <bool Rolling, bool Cohesion>
+  std::uint64_t region_thread(Region& r, std::uint64_t budget, bool forces_first);
+  void fit_team(Region& r, int nth);  // OpenMP gave fewer threads than asked for
+  // Phase 1 of a step: fused closing kick, opening kick and drift of the chunks, barrier, and
+  // the decision to leave for serial work; returns that decision (the same in every thread).
+  bool drift_phase(Region& r, int tid, bool close_first, double& time, PhaseProfile::Thread& tp,
+                   PhaseProfile::Lap& lap);
+  // Phase 2: contact forces of the chunks, barrier.
+  template <bool Rolling, bool Cohesion>
+  void force_phase(Region& r, int tid, PhaseProfile::Thread& tp, PhaseProfile::Lap& lap);
+  void tally_region(std::uint64_t steps);  // step and contact counters after a region
+  void serial_step();  // insertion and rebuild between regions
   void rebuild();
   // Forces, then (kick) the closing half kick, in one parallel region (serial entry).
   void compute_forces(bool kick);
