@@ -238,31 +238,15 @@ void FluidParticleCoupler<Real>::linearize_drag() {
   auto& coeff = dem_.drag_coefficient();
   auto& uvel = dem_.drag_velocity();
   auto& fext = dem_.external_force();
+  const DemFluidForces out{coeff, uvel, fext, dem_.config().gravity};
   at_particle_.resize(n);
   std::uint32_t max_id = 0;
   for (std::size_t i = 0; i < n; ++i) max_id = std::max(max_id, pd.id[i]);
   if (explicit_force_by_id_.size() <= max_id) explicit_force_by_id_.resize(max_id + 1, {0, 0, 0});
-  const dem::Vec3 g = dem_.config().gravity;
-  const double cg = cfg_.coarse_graining, cg3 = cg * cg * cg;
-  const double rho_f = units_.rho();
   const double gp_scale = units_.pressure_to_si(1.0) / units_.dx();
-  if (separable_) {
-    for (auto& v : interp_) v.resize(n);
-    const std::span<const double> f[8] = {fields_.u[0], fields_.u[1], fields_.u[2], fields_.eps,
-                                          fields_.grad_p[0], fields_.grad_p[1], fields_.grad_p[2], fields_.nu};
-    const std::span<double> o[8] = {interp_[0], interp_[1], interp_[2], interp_[3],
-                                    interp_[4], interp_[5], interp_[6], interp_[7]};
-    sep_.interpolate(f, o);
-  }
+  if (separable_) interpolate_separable(n);
   const bool lattice_response = cfg_.self_velocity == SelfVelocity::LatticeResponse;
-  if (lattice_response) {
-    // The responses are measured before the particles' loop, up to the kernel Reynolds numbers
-    // the last step needed (a particle beyond them uses the last measured point for this step).
-    for (std::size_t r = 0; r < kappa_.size(); ++r) kappa_[r].measure_up_to(kappa_wanted_[r]);
-    response_at_.resize(n);
-    reynolds_at_.assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) response_at_[i] = response_of(half_width_[i]);
-  }
+  if (lattice_response) measure_lattice_response(n);
 #pragma omp parallel for schedule(dynamic, 16) if (n > 64)
   for (std::size_t i = 0; i < n; ++i) {
     ParticleFluid& pf = at_particle_[i];
@@ -273,82 +257,129 @@ void FluidParticleCoupler<Real>::linearize_drag() {
       explicit_force_by_id_[pd.id[i]] = {0, 0, 0};
       continue;
     }
-    FluidAtParticle f;
-    if (separable_) {
-      f.eps = interp_[3][i];
-      for (int a = 0; a < 3; ++a) {
-        f.u_f[a] = interp_[a][i] / f.eps;
-        f.grad_p[a] = interp_[4 + a][i];
-      }
-      f.nu = interp_[7][i];
-    } else {
-      f = interpolate(stencils_[i], packed_);
-    }
-    for (int a = 0; a < 3; ++a) {
-      pf.u_f[a] = units_.velocity_to_si(f.u_f[a]);
-      pf.grad_p[a] = f.grad_p[a] * gp_scale + cfg_.imposed_pressure_gradient[a];
-    }
-    pf.mu = units_.dynamic_viscosity_to_si(f.nu);
-    pf.eps = std::clamp(f.eps, cfg_.eps_min_drag, 1.0);
-    const dem::Vec3 v = pd.vel[i];
-    const double sx = pf.u_f[0] - v.x, sy = pf.u_f[1] - v.y, sz = pf.u_f[2] - v.z;
-    drag::DragInput in;
-    in.d = 2 * pd.radius[i] / cg;  // the primary grain (docs/coupling.md 5.3)
-    in.slip = std::sqrt(sx * sx + sy * sy + sz * sz);
-    in.eps = pf.eps;
-    in.mu = pf.mu;
-    in.rho_f = rho_f;
-    pf.drag_coefficient = cg3 * cfg_.drag(in);
-    if (cfg_.self_velocity != SelfVelocity::None) {
-      double k = 0;
-      if (cfg_.self_velocity == SelfVelocity::StokesGaussian) {
-        // Steady Stokes velocity at the centre of a Gaussian force blob, seen through the same
-        // blob: u = F / (mu sigma_e) * (2/3) / (2 pi^2) * sqrt(pi/2), sigma_e = sqrt(2) sigma_b
-        // (deposit and interpolation), sigma_b = h dx sqrt(1/3 - 2/pi^2) the bell's standard
-        // deviation (docs/coupling.md 5.5).
-        const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (std::numbers::pi * std::numbers::pi));
-        k = (2.0 / 3.0) / (2 * std::numbers::pi * std::numbers::pi) * std::sqrt(std::numbers::pi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
-      }
-      // The lattice's measured response, u = kappa F / (mu dx), at the kernel Reynolds number
-      // rho_f w h dx / mu of the undisturbed slip w (docs/coupling.md 5.6).
-      const auto lattice_k = [&](double slip) {
-        const double re = rho_f * slip * half_width_[i] * fc_.dx / pf.mu;
-        reynolds_at_[i] = re;
-        return kappa_[response_at_[i]].kappa(re) / (pf.mu * fc_.dx);
-      };
-      const double slip = std::sqrt(sx * sx + sy * sy + sz * sz);
-      if (lattice_response) k = lattice_k(slip);
-      // Capped at k c = 1/2.
-      for (int it = 0; it < 3; ++it) {
-        const double kc = std::min(k * pf.drag_coefficient, 0.5);
-        in.slip = slip / (1 - kc);
-        const double c0 = cg3 * cfg_.drag(in);
-        if (lattice_response) k = lattice_k(in.slip);
-        pf.drag_coefficient = c0 / (1 - std::min(k * c0, 0.5));
-      }
-    }
-    const double V = sphere_volume(pd.radius[i]);
-    dem::Vec3 fp{0, 0, 0};
-    if (cfg_.pressure_gradient) fp = {-V * pf.grad_p[0], -V * pf.grad_p[1], -V * pf.grad_p[2]};
-    dem::Vec3 fb{0, 0, 0};
-    if (cfg_.buoyancy) fb = (-rho_f * V) * g;
-    if (pd.inv_mass[i] == 0) {  // fixed: not integrated by the DEM; drag evaluated here
-      coeff[i] = 0;
-      fext[i] = fp + fb;
-      // With the implicit reaction the drag of the step is known after the fluid step (drag_targets()).
-      const double c = implicit_reaction() ? 0.0 : pf.drag_coefficient;
-      explicit_force_by_id_[pd.id[i]] = {fp.x + c * (pf.u_f[0] - v.x), fp.y + c * (pf.u_f[1] - v.y),
-                                         fp.z + c * (pf.u_f[2] - v.z)};
-    } else {
-      explicit_force_by_id_[pd.id[i]] = {fp.x, fp.y, fp.z};
-      coeff[i] = pf.drag_coefficient;
-      uvel[i] = {pf.u_f[0], pf.u_f[1], pf.u_f[2]};
-      fext[i] = fp + fb;
-    }
+    fluid_at_particle(i, gp_scale, pf);
+    pf.drag_coefficient = drag_coefficient_at(i, pf, lattice_response);
+    apply_fluid_forces(i, pf, out);
   }
   if (lattice_response)
     for (std::size_t i = 0; i < n; ++i)
       kappa_wanted_[response_at_[i]] = std::max(kappa_wanted_[response_at_[i]], reynolds_at_[i]);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::interpolate_separable(std::size_t n) {
+  for (auto& v : interp_) v.resize(n);
+  const std::span<const double> f[8] = {fields_.u[0], fields_.u[1], fields_.u[2], fields_.eps,
+                                        fields_.grad_p[0], fields_.grad_p[1], fields_.grad_p[2], fields_.nu};
+  const std::span<double> o[8] = {interp_[0], interp_[1], interp_[2], interp_[3],
+                                  interp_[4], interp_[5], interp_[6], interp_[7]};
+  sep_.interpolate(f, o);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::measure_lattice_response(std::size_t n) {
+  // The responses are measured before the particles' loop, up to the kernel Reynolds numbers
+  // the last step needed (a particle beyond them uses the last measured point for this step).
+  for (std::size_t r = 0; r < kappa_.size(); ++r) kappa_[r].measure_up_to(kappa_wanted_[r]);
+  response_at_.resize(n);
+  reynolds_at_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) response_at_[i] = response_of(half_width_[i]);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::fluid_at_particle(std::size_t i, double gp_scale, ParticleFluid& pf) const {
+  FluidAtParticle f;
+  if (separable_) {
+    f.eps = interp_[3][i];
+    for (int a = 0; a < 3; ++a) {
+      f.u_f[a] = interp_[a][i] / f.eps;
+      f.grad_p[a] = interp_[4 + a][i];
+    }
+    f.nu = interp_[7][i];
+  } else {
+    f = interpolate(stencils_[i], packed_);
+  }
+  for (int a = 0; a < 3; ++a) {
+    pf.u_f[a] = units_.velocity_to_si(f.u_f[a]);
+    pf.grad_p[a] = f.grad_p[a] * gp_scale + cfg_.imposed_pressure_gradient[a];
+  }
+  pf.mu = units_.dynamic_viscosity_to_si(f.nu);
+  pf.eps = std::clamp(f.eps, cfg_.eps_min_drag, 1.0);
+}
+
+template <class Real>
+double FluidParticleCoupler<Real>::drag_coefficient_at(std::size_t i, const ParticleFluid& pf, bool lattice_response) {
+  const auto& pd = dem_.particles();
+  const double cg = cfg_.coarse_graining, cg3 = cg * cg * cg;
+  const double rho_f = units_.rho();
+  const dem::Vec3 v = pd.vel[i];
+  const double sx = pf.u_f[0] - v.x, sy = pf.u_f[1] - v.y, sz = pf.u_f[2] - v.z;
+  drag::DragInput in;
+  in.d = 2 * pd.radius[i] / cg;  // the primary grain (docs/coupling.md 5.3)
+  in.slip = std::sqrt(sx * sx + sy * sy + sz * sz);
+  in.eps = pf.eps;
+  in.mu = pf.mu;
+  in.rho_f = rho_f;
+  double c = cg3 * cfg_.drag(in);
+  if (cfg_.self_velocity == SelfVelocity::None) return c;
+  double k = 0;
+  if (cfg_.self_velocity == SelfVelocity::StokesGaussian) {
+    // Steady Stokes velocity at the centre of a Gaussian force blob, seen through the same
+    // blob: u = F / (mu sigma_e) * (2/3) / (2 pi^2) * sqrt(pi/2), sigma_e = sqrt(2) sigma_b
+    // (deposit and interpolation), sigma_b = h dx sqrt(1/3 - 2/pi^2) the bell's standard
+    // deviation (docs/coupling.md 5.5).
+    const double sigma_b = half_width_[i] * fc_.dx * std::sqrt(1.0 / 3.0 - 2.0 / (std::numbers::pi * std::numbers::pi));
+    k = (2.0 / 3.0) / (2 * std::numbers::pi * std::numbers::pi) * std::sqrt(std::numbers::pi / 2) / (pf.mu * std::sqrt(2.0) * sigma_b);
+  }
+  // The lattice's measured response, u = kappa F / (mu dx), at the kernel Reynolds number
+  // rho_f w h dx / mu of the undisturbed slip w (docs/coupling.md 5.6).
+  const auto lattice_k = [&](double slip) {
+    const double re = rho_f * slip * half_width_[i] * fc_.dx / pf.mu;
+    reynolds_at_[i] = re;
+    return kappa_[response_at_[i]].kappa(re) / (pf.mu * fc_.dx);
+  };
+  const double slip = std::sqrt(sx * sx + sy * sy + sz * sz);
+  if (lattice_response) k = lattice_k(slip);
+  // Capped at k c = 1/2.
+  for (int it = 0; it < 3; ++it) {
+    const double kc = std::min(k * c, 0.5);
+    in.slip = slip / (1 - kc);
+    const double c0 = cg3 * cfg_.drag(in);
+    if (lattice_response) k = lattice_k(in.slip);
+    c = c0 / (1 - std::min(k * c0, 0.5));
+  }
+  return c;
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::apply_fluid_forces(std::size_t i, const ParticleFluid& pf, const DemFluidForces& out) {
+  // Pressure-gradient force and buoyancy to the DEM's external force; the drag as the DEM's
+  // linear drag (c, u_f), or applied here for a fixed particle (docs/coupling.md 5.2).
+  const auto& pd = dem_.particles();
+  auto& coeff = out.coeff;
+  auto& uvel = out.u_f;
+  auto& fext = out.force;
+  const dem::Vec3 g = out.gravity;
+  const double rho_f = units_.rho();
+  const dem::Vec3 v = pd.vel[i];
+  const double V = sphere_volume(pd.radius[i]);
+  dem::Vec3 fp{0, 0, 0};
+  if (cfg_.pressure_gradient) fp = {-V * pf.grad_p[0], -V * pf.grad_p[1], -V * pf.grad_p[2]};
+  dem::Vec3 fb{0, 0, 0};
+  if (cfg_.buoyancy) fb = (-rho_f * V) * g;
+  if (pd.inv_mass[i] == 0) {  // fixed: not integrated by the DEM; drag evaluated here
+    coeff[i] = 0;
+    fext[i] = fp + fb;
+    // With the implicit reaction the drag of the step is known after the fluid step (drag_targets()).
+    const double c = implicit_reaction() ? 0.0 : pf.drag_coefficient;
+    explicit_force_by_id_[pd.id[i]] = {fp.x + c * (pf.u_f[0] - v.x), fp.y + c * (pf.u_f[1] - v.y),
+                                       fp.z + c * (pf.u_f[2] - v.z)};
+  } else {
+    explicit_force_by_id_[pd.id[i]] = {fp.x, fp.y, fp.z};
+    coeff[i] = pf.drag_coefficient;
+    uvel[i] = {pf.u_f[0], pf.u_f[1], pf.u_f[2]};
+    fext[i] = fp + fb;
+  }
 }
 
 template <class Real>
@@ -503,19 +534,39 @@ void FluidParticleCoupler<Real>::step() {
   const bool two_way = cfg_.mode == CouplingMode::TwoWay;
   // The parts of the coupling, timed for `bench exchange` (CouplerTimes).
   StepClock clock;
-  const auto lap = [&clock](double& into) { clock.lap(into); };
+  prepare_fields(two_way, clock);
+  clear_force_accumulator();
+  t_dem += run_dem_segments(two_way, clock);
+  // Deposition at the new positions and the last segment's reactions, in one pass.
+  record_deposit(deposit_current(two_way));
+  if (two_way) {
+    write_fluid_forcing();
+    clock.lap(times_.deposit);
+    const auto t0 = std::chrono::steady_clock::now();
+    fluid_.step();
+    t_lbm += seconds_since(t0);
+  }
+  accumulate(t_step, t_dem, t_lbm);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::prepare_fields(bool two_way, StepClock& clock) {
   if (first_) {
     refresh_solid_fraction();
-    lap(times_.deposit);
+    clock.lap(times_.deposit);
     read_fluid_fields();
     first_ = false;
   } else {
     // Particles added or moved by hand since the last step: stencils at their positions.
     if (placed_ != dem_.particles().size()) update_stencils();
-    lap(times_.place);
+    clock.lap(times_.place);
     if (two_way) read_fluid_fields();
   }
-  lap(times_.read);
+  clock.lap(times_.read);
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::clear_force_accumulator() {
   if (separable_) {  // force_acc_ is zero outside the cells of last step's depositions
     force_cells_prev_.swap(force_cells_);
     force_cells_.clear();
@@ -524,12 +575,19 @@ void FluidParticleCoupler<Real>::step() {
   } else {
     for (auto& f : force_acc_) std::fill(f.begin(), f.end(), 0.0);
   }
+}
+
+template <class Real>
+double FluidParticleCoupler<Real>::run_dem_segments(bool two_way, StepClock& clock) {
+  // The DEM sub-steps of the LBM step in segments of relinearize_every, each linearized at
+  // its start (docs/coupling.md 5.1).
+  double t_dem = 0;
   const int every = cfg_.relinearize_every > 0 ? std::min(cfg_.relinearize_every, substeps_) : substeps_;
   for (int done = 0; done < substeps_;) {
     linearize_drag();
-    lap(times_.interpolate);
+    clock.lap(times_.interpolate);
     if (two_way) drag_stiffness();
-    lap(times_.stiffness);
+    clock.lap(times_.stiffness);
     const int k = std::min(every, substeps_ - done);
     const auto t0 = std::chrono::steady_clock::now();
     dem_.run(static_cast<std::uint64_t>(k));
@@ -538,52 +596,51 @@ void FluidParticleCoupler<Real>::step() {
     clock.restart();
     give_removed_momentum();
     update_stencils();  // positions after the segment: the reactions and the next linearization
-    lap(times_.place);
+    clock.lap(times_.place);
     collect_reactions(k * dem_.dt(), done < substeps_);
-    lap(times_.deposit);
+    clock.lap(times_.deposit);
   }
-  // Deposition at the new positions and the last segment's reactions, in one pass.
-  record_deposit(deposit_current(two_way));
-  if (two_way) {
-    const double nf = static_cast<double>(fc_.n_fluid);
-    std::array<double, 3> add{};
+  return t_dem;
+}
+
+template <class Real>
+void FluidParticleCoupler<Real>::write_fluid_forcing() {
+  // eps and the force density of the explicit reaction to the solver (docs/coupling.md 5.2),
+  // with the uniform force density of the imposed pressure gradient and, for a periodic
+  // suspension, minus the mean reaction.
+  const double nf = static_cast<double>(fc_.n_fluid);
+  std::array<double, 3> add{};
+  for (int a = 0; a < 3; ++a) {
+    add[a] = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
+    if (cfg_.remove_mean_reaction && nf > 0) add[a] -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
+  }
+  if (!separable_) {
+    fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
     for (int a = 0; a < 3; ++a) {
-      add[a] = units_.force_density_to_lattice(-cfg_.imposed_pressure_gradient[a]);
-      if (cfg_.remove_mean_reaction && nf > 0) add[a] -= last_.to_fluid[a] * units_.force_to_lattice(1.0 / units_.dt()) / nf;
+      auto out = fluid_.force(a);
+      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add[a];
     }
-    if (separable_) {
-      // eps and force change only where this step's or the last step's depositions wrote; a
-      // uniform added force density, or the first step (the solver's force field may hold
-      // values the lists do not know, e.g. after a restart), needs every cell.
-      auto eps = fluid_.epsilon();
-      const double lo = cfg_.eps_min_fluid;
-      for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
-        for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
-      const auto& G = cfg_.imposed_pressure_gradient;
-      const bool uniform_zero = !cfg_.remove_mean_reaction && G[0] == 0 && G[1] == 0 && G[2] == 0;
-      for (int a = 0; a < 3; ++a) {
-        auto out = fluid_.force(a);
-        if (uniform_zero && force_written_) {
-          for (const auto* list : {&force_cells_prev_, &force_cells_})
-            for (auto c : *list) out[c] = force_acc_[a][c];
-        } else {
-          for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add[a];
-        }
-      }
-      force_written_ = true;
-    } else {
-      fluid_fraction(alpha_s_, cfg_.eps_min_fluid, fluid_.epsilon());
-      for (int a = 0; a < 3; ++a) {
-        auto out = fluid_.force(a);
-        for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = (force_acc_[a][c] + acc4_[4 * c + 1 + a]) + add[a];
-      }
-    }
-    lap(times_.deposit);
-    const auto t0 = std::chrono::steady_clock::now();
-    fluid_.step();
-    t_lbm += seconds_since(t0);
+    return;
   }
-  accumulate(t_step, t_dem, t_lbm);
+  // eps and force change only where this step's or the last step's depositions wrote; a
+  // uniform added force density, or the first step (the solver's force field may hold
+  // values the lists do not know, e.g. after a restart), needs every cell.
+  auto eps = fluid_.epsilon();
+  const double lo = cfg_.eps_min_fluid;
+  for (const auto* list : {&alpha_cells_prev_, &alpha_cells_})
+    for (auto c : *list) eps[c] = std::max(1.0 - alpha_s_[c], lo);
+  const auto& G = cfg_.imposed_pressure_gradient;
+  const bool uniform_zero = !cfg_.remove_mean_reaction && G[0] == 0 && G[1] == 0 && G[2] == 0;
+  for (int a = 0; a < 3; ++a) {
+    auto out = fluid_.force(a);
+    if (uniform_zero && force_written_) {
+      for (const auto* list : {&force_cells_prev_, &force_cells_})
+        for (auto c : *list) out[c] = force_acc_[a][c];
+    } else {
+      for (std::size_t c = 0; c < fc_.n_fluid; ++c) out[c] = force_acc_[a][c] + add[a];
+    }
+  }
+  force_written_ = true;
 }
 
 template <class Real>

@@ -52,6 +52,8 @@
 
 namespace proppant::coupling::exchange {
 
+struct StepClock;  // coupling/exchange/step_clock.hpp
+
 enum class CouplingMode { OneWay, TwoWay };
 enum class SelfVelocity { None, StokesGaussian, LatticeResponse };  // table: exchange/self_response.hpp
 
@@ -171,11 +173,19 @@ class FluidParticleCoupler {
 
  private:
   void step_implicit();
+  // The parts of the explicit-reaction step (docs/coupling.md 5.1), in their order.
+  void prepare_fields(bool two_way, StepClock& clock);  // stencils, solid fraction, fluid fields
+  void clear_force_accumulator();                       // force_acc_ to zero where it was written
+  double run_dem_segments(bool two_way, StepClock& clock);  // returns the DEM's wall time, s
+  void write_fluid_forcing();                           // eps and the force density to the solver
   // End of a step: last_ into total_, the step's times.
   void accumulate(std::chrono::steady_clock::time_point t_step, double t_dem, double t_lbm);     // two-way with DragReaction::Implicit (exchange/implicit_reaction.cpp)
   // Implicit reaction, before the fluid step: the friction and explicit force of every particle
   // deposited at the current stencils and written to the solver.
   void deposit_friction();
+  void slip_masses();       // its parts: per particle a, v0 and the values to deposit (5.4a, b)
+  void spread_friction(std::span<const std::span<const double>> v, std::span<const std::span<double>> o);
+  void write_friction();    // friction and force density to the solver
   // Implicit reaction, after the fluid step: the cell velocities the collision used, their
   // interpolation (the drag target of every particle) and the momentum the fluid received.
   void drag_targets();
@@ -183,6 +193,22 @@ class FluidParticleCoupler {
   void read_fluid_fields();
   void update_stencils();   // stencils (and volumes, skip flags) at the current positions
   void linearize_drag();    // c, u_f and the pressure-gradient force at the current stencils
+  // The parts of linearize_drag, per particle i (docs/coupling.md sections 3 to 5).
+  struct DemFluidForces {   // the DEM's arrays the linearization writes
+    std::vector<double>& coeff;
+    std::vector<dem::Vec3>& u_f;
+    std::vector<dem::Vec3>& force;
+    dem::Vec3 gravity;
+  };
+  void interpolate_separable(std::size_t n);     // interp_: the fields at the particles
+  void measure_lattice_response(std::size_t n);  // kappa_ up to need, response_at_ (5.6)
+  // The fluid at the particle (section 4) in SI units, into pf (all but the drag coefficient).
+  void fluid_at_particle(std::size_t i, double gp_scale, ParticleFluid& pf) const;
+  // The drag law's coefficient (section 3) of the primary grain times cg^3 (5.3), corrected
+  // for the particle's own disturbance (5.5, 5.6; records reynolds_at_[i]).
+  double drag_coefficient_at(std::size_t i, const ParticleFluid& pf, bool lattice_response);
+  // Pressure-gradient force and buoyancy, the drag of a fixed particle (5.2).
+  void apply_fluid_forces(std::size_t i, const ParticleFluid& pf, const DemFluidForces& out);
   // Reactions of the segment just run (duration h): drag impulse, pressure-gradient force,
   // explicit drag of fixed particles; added into the solver's force field (two-way).
   // spread_now: spread them now (false for the last segment, whose reactions step() spreads in

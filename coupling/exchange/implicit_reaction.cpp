@@ -18,6 +18,25 @@ namespace proppant::coupling::exchange {
 // of the last step), both in lattice units (5.4b).
 template <class Real>
 void FluidParticleCoupler<Real>::deposit_friction() {
+  const std::size_t n = dem_.particles().size();
+  slip_masses();
+  const std::size_t nf = fc_.n_fluid;
+  if (friction_.size() != nf) {
+    friction_.assign(nf, 0.0);
+    for (auto& e : explicit_) e.assign(nf, 0.0);
+  }
+  const std::span<const double> all(scratch_);
+  const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
+  const std::span<double> o[4] = {friction_, explicit_[0], explicit_[1], explicit_[2]};
+  spread_friction(v, o);
+  write_friction();
+}
+
+// Per particle: a (slip_mass_), the start velocity (v0_), and into scratch_ the values to
+// deposit, a and a v0 - h f_p - r in lattice units (5.4a, 5.4b); the remainder r is taken out of
+// the DEM's impulse array.
+template <class Real>
+void FluidParticleCoupler<Real>::slip_masses() {
   auto& pd = dem_.particles();
   const std::size_t n = pd.size();
   auto& coeff = dem_.drag_coefficient();
@@ -48,14 +67,14 @@ void FluidParticleCoupler<Real>::deposit_friction() {
     const double rr[3] = {r.x, r.y, r.z};
     for (int k = 0; k < 3; ++k) scratch_[(1 + k) * n + i] = (a * v0_[i][k] - h * fp[k] - rr[k]) * fscale;
   }
-  const std::size_t nf = fc_.n_fluid;
-  if (friction_.size() != nf) {
-    friction_.assign(nf, 0.0);
-    for (auto& e : explicit_) e.assign(nf, 0.0);
-  }
-  const std::span<const double> all(scratch_);
-  const std::span<const double> v[4] = {all.subspan(0, n), all.subspan(n, n), all.subspan(2 * n, n), all.subspan(3 * n, n)};
-  const std::span<double> o[4] = {friction_, explicit_[0], explicit_[1], explicit_[2]};
+}
+
+// The particles' values v deposited into o (friction_, explicit_) at the current stencils;
+// solver_cells_ becomes the distinct cells written, and the cells of the last step are reset.
+template <class Real>
+void FluidParticleCoupler<Real>::spread_friction(std::span<const std::span<const double>> v,
+                                                 std::span<const std::span<double>> o) {
+  const std::size_t n = dem_.particles().size(), nf = fc_.n_fluid;
   // The cells written this step (the deposition's) and last step's, whose values are reset.
   solver_cells_prev_.swap(solver_cells_);
   for (auto c : solver_cells_prev_) {
@@ -80,6 +99,13 @@ void FluidParticleCoupler<Real>::deposit_friction() {
         for (int f = 0; f < 4; ++f) o[f][st.cell[k]] += v[f][i] * st.weight[k];
     }
   }
+}
+
+// The friction K / eps and the force density F' + uniform to the solver, at the cells written
+// this step and last step, or at every cell when a uniform force density is added.
+template <class Real>
+void FluidParticleCoupler<Real>::write_friction() {
+  const std::size_t nf = fc_.n_fluid;
   // The uniform force density: the imposed pressure gradient, and for a periodic suspension
   // minus the mean reaction of the last step (that of this step depends on the fluid's response;
   // the fluid's net momentum stays bounded by one step's change of it).

@@ -26,98 +26,124 @@ std::int32_t SeparableExchange::fluid_cell(const Group& g, int i, int j, int k) 
                           nx * (static_cast<std::size_t>(g.lo[1] + j) + ny * static_cast<std::size_t>(g.lo[2] + k))];
 }
 
+bool SeparableExchange::fluid_at(int i, int j, int k) const {
+  const std::size_t nx = fc_.n[0], ny = fc_.n[1];
+  return fc_.cell_of_grid[static_cast<std::size_t>(i) + nx * (static_cast<std::size_t>(j) + ny * static_cast<std::size_t>(k))] >= 0;
+}
+
 void SeparableExchange::set_particles(std::span<const std::array<double, 3>> pos, std::span<const double> half_width,
                                       std::span<const unsigned char> skip) {
   const std::size_t n = pos.size();
   part_.assign(n, Particle{});
   corners_.resize(n);
-  const auto& F = fc_;
-  const std::size_t nx = F.n[0], ny = F.n[1];
-  const auto fluid_at = [&](int i, int j, int k) {
-    return F.cell_of_grid[static_cast<std::size_t>(i) + nx * (static_cast<std::size_t>(j) + ny * static_cast<std::size_t>(k))] >= 0;
-  };
   // 1. Trilinear corners, renormalized over the fluid ones.
 #pragma omp parallel for schedule(static) if (n > 4096)
-  for (std::size_t p = 0; p < n; ++p) {
-    Corners& C = corners_[p];
-    C = Corners{};
-    if (!skip.empty() && skip[p]) continue;
-    double xl[3], f[3];
-    bool inside = true;
-    for (int a = 0; a < 3; ++a) {
-      xl[a] = (pos[p][a] - F.origin[a]) / F.dx;
-      if (!std::isfinite(xl[a]) || (!F.periodic[a] && (xl[a] < 0 || xl[a] > F.n[a]))) inside = false;
+  for (std::size_t p = 0; p < n; ++p)
+    corners_[p] = !skip.empty() && skip[p] ? Corners{} : trilinear_corners(pos[p], half_width[p]);
+  // 2. Groups of equal half-width.
+  form_groups(half_width);
+  // 3. Regions, local corner indices, normalization.
+  bool changed = groups_.size() != region_groups_;
+  region_groups_ = groups_.size();
+  for (auto& g : groups_) {
+    build_region(g, corners_);
+    set_local_corners(g);
+    if (!g.cache_valid) {
+      build_normalization(g);
+      changed = true;
     }
-    if (!inside) continue;
-    bool valid0[3], valid1[3];
-    for (int a = 0; a < 3; ++a) {
-      const double t = xl[a] - 0.5;
-      const int c = static_cast<int>(std::floor(t));
-      f[a] = t - c;
-      int c0 = c, c1 = c + 1;
-      if (F.periodic[a]) {
-        c0 = wrap_index(c0, F.n[a]);
-        c1 = wrap_index(c1, F.n[a]);
-      }
-      valid0[a] = c0 >= 0 && c0 < F.n[a];
-      valid1[a] = c1 >= 0 && c1 < F.n[a];
-      C.c0[a] = valid0[a] ? c0 : 0;
-      C.c1[a] = valid1[a] ? c1 : 0;
-    }
-    double sum = 0;
-    for (int q = 0; q < 8; ++q) {
-      double w = 1;
-      int ijk[3];
-      bool ok = true;
-      for (int a = 0; a < 3; ++a) {
-        const bool hi = (q >> a) & 1;
-        w *= hi ? f[a] : 1 - f[a];
-        ok = ok && (hi ? valid1[a] : valid0[a]);
-        ijk[a] = hi ? C.c1[a] : C.c0[a];
-      }
-      if (!ok || w <= 0 || !fluid_at(ijk[0], ijk[1], ijk[2])) w = 0;
-      C.w[q] = w;
-      sum += w;
-    }
-    if (sum > 0) {
-      for (double& w : C.w) w /= sum;
-      C.ok = true;
-      continue;
-    }
-    // No fluid corner (centre inside a wall voxel): the nearest fluid cell within the kernel's
-    // reach takes the whole weight.
-    const int R = std::max(1, static_cast<int>(std::ceil(std::min(half_width[p], 31.5))));
-    double best = INFINITY;
-    int bc[3] = {0, 0, 0};
-    const int base[3] = {static_cast<int>(std::floor(xl[0])), static_cast<int>(std::floor(xl[1])),
-                         static_cast<int>(std::floor(xl[2]))};
-    for (int dk = -R; dk <= R; ++dk)
-      for (int dj = -R; dj <= R; ++dj)
-        for (int di = -R; di <= R; ++di) {
-          int q[3] = {base[0] + di, base[1] + dj, base[2] + dk};
-          bool ok = true;
-          for (int a = 0; a < 3; ++a) {
-            if (F.periodic[a]) q[a] = wrap_index(q[a], F.n[a]);
-            else if (q[a] < 0 || q[a] >= F.n[a]) ok = false;
-          }
-          if (!ok || !fluid_at(q[0], q[1], q[2])) continue;
-          const double d2 = (base[0] + di + 0.5 - xl[0]) * (base[0] + di + 0.5 - xl[0]) +
-                            (base[1] + dj + 0.5 - xl[1]) * (base[1] + dj + 0.5 - xl[1]) +
-                            (base[2] + dk + 0.5 - xl[2]) * (base[2] + dk + 0.5 - xl[2]);
-          if (d2 < best) {
-            best = d2;
-            bc[0] = q[0];
-            bc[1] = q[1];
-            bc[2] = q[2];
-          }
-        }
-    if (!(best < INFINITY)) continue;
-    C.w = {1, 0, 0, 0, 0, 0, 0, 0};
-    for (int a = 0; a < 3; ++a) C.c0[a] = C.c1[a] = bc[a];
-    C.ok = true;
   }
+  if (changed) collect_region_fluid();
+}
 
-  // 2. Groups of equal half-width (sorted, so the order does not depend on the particles').
+SeparableExchange::Corners SeparableExchange::trilinear_corners(const std::array<double, 3>& x,
+                                                                double half_width) const {
+  const auto& F = fc_;
+  Corners C{};
+  double xl[3], f[3];
+  bool inside = true;
+  for (int a = 0; a < 3; ++a) {
+    xl[a] = (x[a] - F.origin[a]) / F.dx;
+    if (!std::isfinite(xl[a]) || (!F.periodic[a] && (xl[a] < 0 || xl[a] > F.n[a]))) inside = false;
+  }
+  if (!inside) return C;
+  bool valid0[3], valid1[3];
+  for (int a = 0; a < 3; ++a) {
+    const double t = xl[a] - 0.5;
+    const int c = static_cast<int>(std::floor(t));
+    f[a] = t - c;
+    int c0 = c, c1 = c + 1;
+    if (F.periodic[a]) {
+      c0 = wrap_index(c0, F.n[a]);
+      c1 = wrap_index(c1, F.n[a]);
+    }
+    valid0[a] = c0 >= 0 && c0 < F.n[a];
+    valid1[a] = c1 >= 0 && c1 < F.n[a];
+    C.c0[a] = valid0[a] ? c0 : 0;
+    C.c1[a] = valid1[a] ? c1 : 0;
+  }
+  double sum = 0;
+  for (int q = 0; q < 8; ++q) {
+    double w = 1;
+    int ijk[3];
+    bool ok = true;
+    for (int a = 0; a < 3; ++a) {
+      const bool hi = (q >> a) & 1;
+      w *= hi ? f[a] : 1 - f[a];
+      ok = ok && (hi ? valid1[a] : valid0[a]);
+      ijk[a] = hi ? C.c1[a] : C.c0[a];
+    }
+    if (!ok || w <= 0 || !fluid_at(ijk[0], ijk[1], ijk[2])) w = 0;
+    C.w[q] = w;
+    sum += w;
+  }
+  if (sum > 0) {
+    for (double& w : C.w) w /= sum;
+    C.ok = true;
+    return C;
+  }
+  nearest_fluid_corner(xl, half_width, C);
+  return C;
+}
+
+void SeparableExchange::nearest_fluid_corner(const double (&xl)[3], double half_width, Corners& C) const {
+  // No fluid corner (centre inside a wall voxel): the nearest fluid cell within the kernel's
+  // reach takes the whole weight.
+  const auto& F = fc_;
+  const int R = std::max(1, static_cast<int>(std::ceil(std::min(half_width, 31.5))));
+  double best = INFINITY;
+  int bc[3] = {0, 0, 0};
+  const int base[3] = {static_cast<int>(std::floor(xl[0])), static_cast<int>(std::floor(xl[1])),
+                       static_cast<int>(std::floor(xl[2]))};
+  for (int dk = -R; dk <= R; ++dk)
+    for (int dj = -R; dj <= R; ++dj)
+      for (int di = -R; di <= R; ++di) {
+        int q[3] = {base[0] + di, base[1] + dj, base[2] + dk};
+        bool ok = true;
+        for (int a = 0; a < 3; ++a) {
+          if (F.periodic[a]) q[a] = wrap_index(q[a], F.n[a]);
+          else if (q[a] < 0 || q[a] >= F.n[a]) ok = false;
+        }
+        if (!ok || !fluid_at(q[0], q[1], q[2])) continue;
+        const double d2 = (base[0] + di + 0.5 - xl[0]) * (base[0] + di + 0.5 - xl[0]) +
+                          (base[1] + dj + 0.5 - xl[1]) * (base[1] + dj + 0.5 - xl[1]) +
+                          (base[2] + dk + 0.5 - xl[2]) * (base[2] + dk + 0.5 - xl[2]);
+        if (d2 < best) {
+          best = d2;
+          bc[0] = q[0];
+          bc[1] = q[1];
+          bc[2] = q[2];
+        }
+      }
+  if (!(best < INFINITY)) return;
+  C.w = {1, 0, 0, 0, 0, 0, 0, 0};
+  for (int a = 0; a < 3; ++a) C.c0[a] = C.c1[a] = bc[a];
+  C.ok = true;
+}
+
+void SeparableExchange::form_groups(std::span<const double> half_width) {
+  // Sorted widths, so the order of the groups does not depend on the particles'.
+  const std::size_t n = corners_.size();
   std::vector<double> hs;
   for (std::size_t p = 0; p < n; ++p)
     if (corners_[p].ok) {
@@ -148,31 +174,26 @@ void SeparableExchange::set_particles(std::span<const std::array<double, 3>> pos
     part_[p].group = gi;
     groups_[gi].members.push_back(static_cast<std::uint32_t>(p));
   }
-  // 3. Regions, local corner indices, normalization.
-  bool changed = groups_.size() != region_groups_;
-  region_groups_ = groups_.size();
-  for (auto& g : groups_) {
-    build_region(g, corners_);
-    for (std::uint32_t p : g.members) {
-      const Corners& C = corners_[p];
-      Particle& P = part_[p];
-      for (int q = 0; q < 8; ++q) {
-        P.w[q] = C.w[q];
-        if (C.w[q] <= 0) {
-          P.local[q] = 0;
-          continue;
-        }
-        int l[3];
-        for (int a = 0; a < 3; ++a) l[a] = (((q >> a) & 1) ? C.c1[a] : C.c0[a]) - g.lo[a];
-        P.local[q] = static_cast<std::int32_t>(index(g, l[0], l[1], l[2]));
+}
+
+void SeparableExchange::set_local_corners(const Group& g) {
+  for (std::uint32_t p : g.members) {
+    const Corners& C = corners_[p];
+    Particle& P = part_[p];
+    for (int q = 0; q < 8; ++q) {
+      P.w[q] = C.w[q];
+      if (C.w[q] <= 0) {
+        P.local[q] = 0;
+        continue;
       }
-    }
-    if (!g.cache_valid) {
-      build_normalization(g);
-      changed = true;
+      int l[3];
+      for (int a = 0; a < 3; ++a) l[a] = (((q >> a) & 1) ? C.c1[a] : C.c0[a]) - g.lo[a];
+      P.local[q] = static_cast<std::int32_t>(index(g, l[0], l[1], l[2]));
     }
   }
-  if (!changed) return;
+}
+
+void SeparableExchange::collect_region_fluid() {
   region_fluid_.clear();
   for (const auto& g : groups_)
     for (int k = 0; k < g.len[2]; ++k)
@@ -183,7 +204,9 @@ void SeparableExchange::set_particles(std::span<const std::array<double, 3>> pos
         }
 }
 
-void SeparableExchange::build_region(Group& g, std::span<const Corners> corners) {
+SeparableExchange::Extent SeparableExchange::region_box(const Group& g, std::span<const Corners> corners) const {
+  // The bounding box of the group's corners, grown by H; a periodic axis it would cross is
+  // covered whole.
   const int H = g.H;
   std::array<int, 3> mn{INT_MAX, INT_MAX, INT_MAX}, mx{INT_MIN, INT_MIN, INT_MIN};
   for (std::uint32_t p : g.members)
@@ -195,26 +218,33 @@ void SeparableExchange::build_region(Group& g, std::span<const Corners> corners)
         mx[a] = std::max(mx[a], c);
       }
     }
-  std::array<int, 3> lo{}, len{};
-  std::array<bool, 3> wrap{};
+  Extent e;
   for (int a = 0; a < 3; ++a) {
     const int n = fc_.n[a];
     if (g.members.empty()) {
-      lo[a] = 0;
-      len[a] = 0;
+      e.lo[a] = 0;
+      e.len[a] = 0;
       continue;
     }
     if (fc_.periodic[a] && (mn[a] - H < 0 || mx[a] + H > n - 1)) {
-      wrap[a] = true;
-      lo[a] = 0;
-      len[a] = n;
+      e.wrap[a] = true;
+      e.lo[a] = 0;
+      e.len[a] = n;
     } else {
-      lo[a] = std::max(0, mn[a] - H);
-      len[a] = std::min(n - 1, mx[a] + H) - lo[a] + 1;
+      e.lo[a] = std::max(0, mn[a] - H);
+      e.len[a] = std::min(n - 1, mx[a] + H) - e.lo[a] + 1;
     }
   }
+  return e;
+}
+
+void SeparableExchange::layer_rectangles(const Group& g, std::span<const Corners> corners, Extent& e) const {
   // Per z layer: the box of the corners in it, grown by H in x and y, then the union over the
   // layers within H.
+  const int H = g.H;
+  const auto& lo = e.lo;
+  const auto& len = e.len;
+  const auto& wrap = e.wrap;
   const int nz = len[2];
   std::vector<int> cx0(nz, INT_MAX), cx1(nz, INT_MIN), cy0(nz, INT_MAX), cy1(nz, INT_MIN);
   for (std::uint32_t p : g.members)
@@ -227,7 +257,14 @@ void SeparableExchange::build_region(Group& g, std::span<const Corners> corners)
       cy0[l[2]] = std::min(cy0[l[2]], l[1]);
       cy1[l[2]] = std::max(cy1[l[2]], l[1]);
     }
-  std::vector<int> x0(nz, INT_MAX), x1(nz, INT_MIN), y0(nz, INT_MAX), y1(nz, INT_MIN);
+  auto& x0 = e.x0;
+  auto& x1 = e.x1;
+  auto& y0 = e.y0;
+  auto& y1 = e.y1;
+  x0.assign(nz, INT_MAX);
+  x1.assign(nz, INT_MIN);
+  y0.assign(nz, INT_MAX);
+  y1.assign(nz, INT_MIN);
   for (int kc = 0; kc < nz; ++kc) {
     if (cx1[kc] < cx0[kc]) continue;
     const int bx0 = wrap[0] ? 0 : std::max(0, cx0[kc] - H), bx1 = wrap[0] ? len[0] : std::min(len[0], cx1[kc] + H + 1);
@@ -244,17 +281,22 @@ void SeparableExchange::build_region(Group& g, std::span<const Corners> corners)
   }
   for (int k = 0; k < nz; ++k)
     if (x1[k] <= x0[k]) x0[k] = x1[k] = y0[k] = y1[k] = 0;
-  const bool same = g.cache_valid && lo == g.lo && len == g.len && wrap == g.wrap && x0 == g.x0 && x1 == g.x1 &&
-                    y0 == g.y0 && y1 == g.y1;
+}
+
+void SeparableExchange::build_region(Group& g, std::span<const Corners> corners) {
+  Extent e = region_box(g, corners);
+  layer_rectangles(g, corners, e);
+  const bool same = g.cache_valid && e.lo == g.lo && e.len == g.len && e.wrap == g.wrap && e.x0 == g.x0 &&
+                    e.x1 == g.x1 && e.y0 == g.y0 && e.y1 == g.y1;
   if (same) return;
-  g.lo = lo;
-  g.len = len;
-  g.wrap = wrap;
-  g.x0 = std::move(x0);
-  g.x1 = std::move(x1);
-  g.y0 = std::move(y0);
-  g.y1 = std::move(y1);
-  g.cells = static_cast<std::size_t>(len[0]) * len[1] * len[2];
+  g.lo = e.lo;
+  g.len = e.len;
+  g.wrap = e.wrap;
+  g.x0 = std::move(e.x0);
+  g.x1 = std::move(e.x1);
+  g.y0 = std::move(e.y0);
+  g.y1 = std::move(e.y1);
+  g.cells = static_cast<std::size_t>(e.len[0]) * e.len[1] * e.len[2];
   g.cache_valid = false;
   g.mask.resize(g.cells);
   for (auto& v : g.inv_n) v.resize(g.cells);

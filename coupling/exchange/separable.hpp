@@ -90,6 +90,21 @@ class SeparableExchange {
     return static_cast<std::size_t>(i) + g.len[0] * (static_cast<std::size_t>(j) + g.len[1] * static_cast<std::size_t>(k));
   }
   std::int32_t fluid_cell(const Group& g, int i, int j, int k) const;
+  struct Extent {                         // a group's region: box and per-layer rectangles
+    std::array<int, 3> lo{}, len{};
+    std::array<bool, 3> wrap{};
+    std::vector<int> x0, x1, y0, y1;
+  };
+  bool fluid_at(int i, int j, int k) const;  // global cell coordinates
+  // Step 1 (docs/coupling.md section 6.2): the trilinear corners of a particle at x (SI),
+  // renormalized over the fluid ones; all solid: the nearest fluid cell within the reach.
+  Corners trilinear_corners(const std::array<double, 3>& x, double half_width) const;
+  void nearest_fluid_corner(const double (&xl)[3], double half_width, Corners& C) const;
+  void form_groups(std::span<const double> half_width);  // groups_ and part_[p].group
+  void set_local_corners(const Group& g);  // part_ of the members: corners in the region
+  void collect_region_fluid();             // region_fluid_ from all groups' regions
+  Extent region_box(const Group& g, std::span<const Corners> corners) const;
+  void layer_rectangles(const Group& g, std::span<const Corners> corners, Extent& e) const;
   void build_region(Group& g, std::span<const Corners> corners);
   void build_normalization(Group& g) const;
   // buf[1 - src] = post .* conv_axis(buf[src]) over the region's rectangles; called inside a
