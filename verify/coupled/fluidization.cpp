@@ -57,129 +57,184 @@ struct FluidizationResult {
   std::vector<Level> levels;
 };
 
-FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool quick) {
-  const double d = 0.65e-3, mu = 1e-3, ratio = 1.5, dx = ratio * d;
-  const double V = std::numbers::pi * d * d * d / 6, drho = kRhoS - kRhoF;
-  const int nxy = 6, nz = quick ? 18 : 22;
-  const double Lxy = nxy * dx, A = Lxy * Lxy, Lz = nz * dx, z_wall = 2 * dx;
+// The column: grains, fluid, lattice and the LBM step.
+struct Column {
+  double d = 0.65e-3, mu = 1e-3, dx = 1.5 * 0.65e-3;
+  double V = std::numbers::pi * d * d * d / 6, drho = kRhoS - kRhoF;
+  int nxy = 6, nz = 22;
+  double Lxy = 0, A = 0, Lz = 0, z_wall = 0, dt = 0;
+};
+
+Column column(bool quick) {
+  Column c;
+  c.nz = quick ? 18 : 22;
+  c.Lxy = c.nxy * c.dx;
+  c.A = c.Lxy * c.Lxy;
+  c.Lz = c.nz * c.dx;
+  c.z_wall = 2 * c.dx;
   // The explicit fluid-side drag of a resting bed (docs/coupling.md 5.4): the LBM step keeps
   // beta dt / (eps rho_f) at 0.6 for a bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6).
   const double a_max = 0.64, e_max = 1 - a_max;
-  const double u_est = drho * kG * d * d * std::pow(0.4, 3) / (150 * 0.6 * mu);
-  const double beta = 150 * a_max * a_max * mu / (e_max * d * d) + 1.75 * a_max * kRhoF * 3 * u_est / d;
-  const double dt = 0.6 * e_max * kRhoF / beta;
+  const double u_est = c.drho * kG * c.d * c.d * std::pow(0.4, 3) / (150 * 0.6 * c.mu);
+  const double beta = 150 * a_max * a_max * c.mu / (e_max * c.d * c.d) + 1.75 * a_max * kRhoF * 3 * u_est / c.d;
+  c.dt = 0.6 * e_max * kRhoF / beta;
+  return c;
+}
+
+dem::Material soft_grain() {
   dem::Material grain = dem::thesis_sand();
   grain.name = "soft sand";
   grain.youngs = 2.5e5;  // softer than the thesis sand (2.5e7): ~10 DEM steps per LBM step
-  const dem::MaterialTable table({grain}, dem::thesis_wall());
-  FluidizationResult r;
-  r.substeps = std::max(1, static_cast<int>(std::ceil(dt / dem::auto_timestep(table, d / 2, 0.05).dt)));
+  return grain;
+}
+
+// The periodic fluid box with the DEM's bottom wall (the distributor) and side walls.
+PeriodicBox make_column(const Column& c, const dem::Material& grain, int substeps) {
   dem::WallSet walls;
-  walls.add_plane({0, 0, z_wall}, {0, 0, 1});
+  walls.add_plane({0, 0, c.z_wall}, {0, 0, 1});
   // Side walls for the grains only (the DEM has no periodic images): the fluid stays periodic.
   walls.add_plane({0, 0, 0}, {1, 0, 0});
-  walls.add_plane({Lxy, 0, 0}, {-1, 0, 0});
+  walls.add_plane({c.Lxy, 0, 0}, {-1, 0, 0});
   walls.add_plane({0, 0, 0}, {0, 1, 0});
-  walls.add_plane({0, Lxy, 0}, {0, -1, 0});
+  walls.add_plane({0, c.Lxy, 0}, {0, -1, 0});
   FluidChoice fl;
-  fl.mu = mu;
-  auto b = make_box({nxy, nxy, nz}, dx, dt, fl, r.substeps, {0, 0, -kG}, grain, std::move(walls));
-  // A loose jittered lattice above the wall, settled under gravity with the flow held at zero.
+  fl.mu = c.mu;
+  return make_box({c.nxy, c.nxy, c.nz}, c.dx, c.dt, fl, substeps, {0, 0, -kG}, grain, std::move(walls));
+}
+
+// A loose jittered lattice above the wall, to be settled under gravity; returns the grains.
+std::size_t place_grains(const Column& c, dem::DemSystem& dem, bool quick) {
+  const double d = c.d;
   const double bed_d = quick ? 8 : 10;  // settled height aimed at, in d
-  const int per_row = static_cast<int>(std::floor(Lxy / (1.1 * d)));
-  const double s = Lxy / per_row;
-  const auto n = static_cast<std::size_t>(std::lround(0.6 * A * bed_d * d / V));
+  const int per_row = static_cast<int>(std::floor(c.Lxy / (1.1 * d)));
+  const double s = c.Lxy / per_row;
+  const auto n = static_cast<std::size_t>(std::lround(0.6 * c.A * bed_d * d / c.V));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> J(-0.04 * d, 0.04 * d);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t layer = i / (per_row * per_row), k = i % (per_row * per_row);
-    b.dem->add_particle({(k % per_row + 0.5) * s + J(rng), (k / per_row + 0.5) * s + J(rng),
-                         z_wall + 0.6 * d + layer * 1.05 * d + J(rng)},
-                        {0, 0, 0}, d / 2);
+    dem.add_particle({(k % per_row + 0.5) * s + J(rng), (k / per_row + 0.5) * s + J(rng),
+                      c.z_wall + 0.6 * d + layer * 1.05 * d + J(rng)},
+                     {0, 0, 0}, d / 2);
   }
-  r.grains = n;
-  r.weight_per_area = n * drho * V * kG / A;
-  CouplerConfig cc;
-  cc.drag = &drag::gidaspow;
-  // The bed is a few kernel widths tall: the narrowest kernel (one cell) keeps its edges sharp
-  // (the kernel smears alpha_s over +-h cells, and Ergun's alpha^2/eps^3 is convex).
-  cc.kernel_width = kKernelWidth;
-  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
-  const double V_box = A * Lz;
-  double G = 0;  // |dp/dz|, Pa/m
-  const auto mean_U = [&] {
-    double U = 0;
-    for (std::size_t c = 0; c < b.fluid->num_fluid_cells(); ++c) U += b.fluid->cell_state(c).u[2];
-    return b.units.velocity_to_si(U / static_cast<double>(b.fluid->num_fluid_cells()));
-  };
-  const auto advance = [&](double U_target, int steps, double& G_avg, double& U_avg) {
+  return n;
+}
+
+// The flow-rate control: the imposed gradient |dp/dz| after every step from the momentum the
+// grains received and the error of the mean superficial velocity.
+class FlowControl {
+ public:
+  FlowControl(const Column& c, PeriodicBox& b, FluidParticleCoupler<double>& cp) : c_(c), b_(b), cp_(cp) {}
+  // `steps` steps at the target U; G_avg, U_avg: means over the last third (NaN: diverged).
+  void advance(double U_target, int steps, double& G_avg, double& U_avg) {
+    const double V_box = c_.A * c_.Lz, dt = c_.dt;
     G_avg = 0;
     U_avg = 0;
     int m = 0;
     for (int t = 0; t < steps; ++t) {
-      cp.set_imposed_pressure_gradient({0, 0, -G});
-      cp.step();
+      cp_.set_imposed_pressure_gradient({0, 0, -G_});
+      cp_.step();
       const double Um = mean_U();
-      const double F = cp.last_exchange().to_particles[2] / dt;
-      G = F / V_box + kRhoF * (U_target - Um) / (10 * dt);
-      if (!std::isfinite(G)) { G_avg = NAN; return; }
+      const double F = cp_.last_exchange().to_particles[2] / dt;
+      G_ = F / V_box + kRhoF * (U_target - Um) / (10 * dt);
+      if (!std::isfinite(G_)) { G_avg = NAN; return; }
       if (3 * t >= 2 * steps) {
-        G_avg += G;
+        G_avg += G_;
         U_avg += Um;
         ++m;
       }
     }
     G_avg /= m;
     U_avg /= m;
-  };
-  const auto bed_state = [&](double& top, double& alpha_core) {
-    const auto& pd = b.dem->particles();
-    top = 0;
-    for (std::size_t i = 0; i < pd.size(); ++i) top = std::max(top, pd.pos[i].z - z_wall);
-    // Core of the bed: centres between 2 d above the wall and 2 d below the top.
-    const double lo = 2 * d, hi = top - 2 * d;
-    std::size_t c = 0;
-    for (std::size_t i = 0; i < pd.size(); ++i) c += pd.pos[i].z - z_wall >= lo && pd.pos[i].z - z_wall < hi;
-    alpha_core = hi > lo ? c * V / (A * (hi - lo)) : NAN;
-  };
-  double g0, u0;
-  const int settle_steps = quick ? 600 : 1000;
-  advance(0, settle_steps, g0, u0);
-  double top = 0;
-  bed_state(top, r.alpha_bed);
-  r.bed_height = n * V / (A * r.alpha_bed);
-  // u_mf: Ergun's drop over the bed equals its buoyant weight per area.
+  }
+
+ private:
+  double mean_U() const {
+    double U = 0;
+    for (std::size_t c = 0; c < b_.fluid->num_fluid_cells(); ++c) U += b_.fluid->cell_state(c).u[2];
+    return b_.units.velocity_to_si(U / static_cast<double>(b_.fluid->num_fluid_cells()));
+  }
+  const Column& c_;
+  PeriodicBox& b_;
+  FluidParticleCoupler<double>& cp_;
+  double G_ = 0;  // |dp/dz|, Pa/m
+};
+
+// The bed's top (highest centre above the wall) and the solid fraction of its core (centres
+// between 2 d above the wall and 2 d below the top).
+void bed_state(const Column& c, const dem::DemSystem& dem, double& top, double& alpha_core) {
+  const auto& pd = dem.particles();
+  const double d = c.d, z_wall = c.z_wall;
+  top = 0;
+  for (std::size_t i = 0; i < pd.size(); ++i) top = std::max(top, pd.pos[i].z - z_wall);
+  const double lo = 2 * d, hi = top - 2 * d;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < pd.size(); ++i) n += pd.pos[i].z - z_wall >= lo && pd.pos[i].z - z_wall < hi;
+  alpha_core = hi > lo ? n * c.V / (c.A * (hi - lo)) : NAN;
+}
+
+// u_mf: Ergun's drop over the bed equals its buoyant weight per area (bisection).
+double minimum_fluidization(const Column& c, double alpha, double height, double weight_per_area) {
   double lo = 0, hi = 1;
   for (int it = 0; it < 200; ++it) {
     const double u = 0.5 * (lo + hi);
-    (ergun_gradient(r.alpha_bed, mu, d, u) * r.bed_height > r.weight_per_area ? hi : lo) = u;
+    (ergun_gradient(alpha, c.mu, c.d, u) * height > weight_per_area ? hi : lo) = u;
   }
-  r.u_mf = 0.5 * (lo + hi);
-  r.re_mf = kRhoF * r.u_mf * d / mu;
+  return 0.5 * (lo + hi);
+}
+
+// Ergun summed over the z layers of the deposited solid fraction (layer means).
+double ergun_on_field(const Column& c, const PeriodicBox& b, const FluidParticleCoupler<double>& cp, double U) {
+  const auto al = cp.solid_fraction();
+  std::vector<double> layer(c.nz, 0.0);
+  for (std::size_t cell = 0; cell < b.fluid->num_fluid_cells(); ++cell) {
+    const std::size_t g = b.fluid->grid_index_of(cell);
+    layer[g / (static_cast<std::size_t>(c.nxy) * c.nxy)] += al[cell] / (c.nxy * c.nxy);
+  }
+  double dp = 0;
+  for (double a : layer) dp += c.dx * ergun_gradient(std::min(a, 0.64), c.mu, c.d, U);
+  return dp;
+}
+
+FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool quick) {
+  const Column col = column(quick);
+  const dem::Material grain = soft_grain();
+  const dem::MaterialTable table({grain}, dem::thesis_wall());
+  FluidizationResult r;
+  r.substeps = std::max(1, static_cast<int>(std::ceil(col.dt / dem::auto_timestep(table, col.d / 2, 0.05).dt)));
+  auto b = make_column(col, grain, r.substeps);
+  const std::size_t n = place_grains(col, *b.dem, quick);
+  r.grains = n;
+  r.weight_per_area = n * col.drho * col.V * kG / col.A;
+  CouplerConfig cc;
+  cc.drag = &drag::gidaspow;
+  // The bed is a few kernel widths tall: the narrowest kernel (one cell) keeps its edges sharp
+  // (the kernel smears alpha_s over +-h cells, and Ergun's alpha^2/eps^3 is convex).
+  cc.kernel_width = kKernelWidth;
+  FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+  FlowControl flow(col, b, cp);
+  // Settle with the flow held at zero.
+  double g0, u0;
+  flow.advance(0, quick ? 600 : 1000, g0, u0);
+  double top = 0;
+  bed_state(col, *b.dem, top, r.alpha_bed);
+  r.bed_height = n * col.V / (col.A * r.alpha_bed);
+  r.u_mf = minimum_fluidization(col, r.alpha_bed, r.bed_height, r.weight_per_area);
+  r.re_mf = kRhoF * r.u_mf * col.d / col.mu;
   const int level_steps = quick ? 400 : 600;
   for (double f : u_over_umf) {
     Level L;
     L.u_over_umf = f;
     L.U = f * r.u_mf;
     double Gm = 0;
-    advance(L.U, level_steps, Gm, L.U_measured);
-    L.dp = Gm * Lz;
-    L.dp_ergun = ergun_gradient(r.alpha_bed, mu, d, L.U) * r.bed_height;
+    flow.advance(L.U, level_steps, Gm, L.U_measured);
+    L.dp = Gm * col.Lz;
+    L.dp_ergun = ergun_gradient(r.alpha_bed, col.mu, col.d, L.U) * r.bed_height;
     L.dp_weight = r.weight_per_area;
-    {
-      const auto al = cp.solid_fraction();
-      const auto& grid = b.fluid->grid();
-      (void)grid;
-      std::vector<double> layer(nz, 0.0);
-      for (std::size_t c = 0; c < b.fluid->num_fluid_cells(); ++c) {
-        const std::size_t g = b.fluid->grid_index_of(c);
-        layer[g / (static_cast<std::size_t>(nxy) * nxy)] += al[c] / (nxy * nxy);
-      }
-      for (double a : layer) L.dp_ergun_field += dx * ergun_gradient(std::min(a, 0.64), mu, d, L.U);
-    }
+    L.dp_ergun_field = ergun_on_field(col, b, cp, L.U);
     double a_unused = 0;
-    bed_state(L.bed_top, a_unused);
-    L.bed_top /= d;
+    bed_state(col, *b.dem, L.bed_top, a_unused);
+    L.bed_top /= col.d;
     r.levels.push_back(L);
     // Long problem: each level as it finishes.
     std::fprintf(stderr, "  fluidization: U/u_mf = %.3g (u_mf = %.4g m/s, alpha_bed = %.3g): dp/weight = %.4f, Ergun/weight = %.4f, "
