@@ -233,6 +233,138 @@ struct StabilityOpts {
   bool json = false;
 };
 
+// The thesis T for one collision operator with the run's options (outlet, closure, fluid).
+ThesisT stability_case(const StabilityOpts& o, lbm::Collision c) {
+  ThesisT t = thesis_t(o.velocity, c, o.u_lat, o.voxel);
+  t.cfg.trt_magic = o.magic;
+  t.cfg.smagorinsky = o.smagorinsky;
+  t.cfg.outlet = o.outlet == "abb" ? lbm::OutletScheme::AntiBounceBack : lbm::OutletScheme::NonEquilibriumExtrapolation;
+  if (o.newtonian_mu > 0) {
+    t.cfg.power_law = false;
+    t.cfg.tau = t.units.tau_of_viscosity(o.newtonian_mu);
+    std::cerr << "Newtonian mu = " << o.newtonian_mu << " Pa s: tau = " << t.cfg.tau << "\n";
+  }
+  return t;
+}
+
+// Inlet: plug, or the developed power-law profile across the aperture (y in [0, e]), scaled to
+// a mean of u over the inlet voxels; its magnitude ramps as (1 - cos)/2 over `ramp` seconds from
+// rest when asked. Also the inlet's gauge pressure and the outlets' split.
+class StabilityInlet {
+ public:
+  StabilityInlet(lbm::Solver<double>& s, const ThesisT& t, const StabilityOpts& o)
+      : s_(s), t_(t), o_(o), inlet_(s.inlet_voxels(0)) {
+    const auto& g = s_.grid();
+    for (auto v : inlet_) mean_ += shape(static_cast<int>((v / g.n[0]) % g.n[1]), static_cast<int>(v / (g.n[0] * g.n[1])));
+    mean_ /= inlet_.size();
+  }
+  void set(double factor) {
+    s_.set_inlet_profile(0, [&](int, int j, int k) { return lbm::Vec3{factor * t_.u_lat * shape(j, k) / mean_, 0, 0}; });
+  }
+  // Inlet gauge pressure (Pa; the outlets are held at 0): mean over the fluid cells next to
+  // the inlet voxels of c_s^2 (rho - 1) in lattice units, converted to SI.
+  double pressure() const {
+    double sum = 0;
+    int cnt = 0;
+    for (auto v : inlet_) {
+      if (const auto cell = s_.cell_of(v + 1); cell >= 0) { sum += s_.cell_state(cell).rho - 1; ++cnt; }
+    }
+    return t_.units.pressure_to_si(sum / std::max(cnt, 1) / 3);
+  }
+  double split() const { return s_.outlet_flux(0) / (s_.outlet_flux(0) + s_.outlet_flux(1)); }
+
+ private:
+  // "tapered" also applies the slot profile's wall layer (width e/2) at the floor and ceiling,
+  // rescaled so the mean stays u: no velocity jump at any inlet edge.
+  double shape(int j, int k) const {
+    const auto& g = s_.grid();
+    const double y = g.origin[1] + (j + 0.5) * g.dx, z = g.origin[2] + (k + 0.5) * g.dx;
+    if (o_.profile == "plug") return 1.0;
+    double v = slot_peak_velocity(1.0, 0.727) * power_law_profile_shape(y / 0.008 - 0.5, 0.727);
+    const double dz = std::min(z, 0.1 - z) / 0.004;
+    if (o_.profile == "tapered" && dz < 1) v *= power_law_profile_shape(0.5 * (1 - dz), 0.727);
+    return v;
+  }
+  lbm::Solver<double>& s_;
+  const ThesisT& t_;
+  const StabilityOpts& o_;
+  std::vector<std::size_t> inlet_;
+  double mean_ = 0;
+};
+
+// What a stability run reached: steps done, the last diagnosis and the last good one, the
+// extremes over the checks, wall time.
+struct StabilityRun {
+  std::int64_t steps = 0, done = 0;
+  lbm::Diagnosis d, last;
+  double tau_min = 1e300, mach_max = 0, wall = 0;
+};
+
+// Steps until the physical time, a divergence or the wall limit, checking every check_every
+// steps (docs/stability.md).
+StabilityRun run_checked(lbm::Solver<double>& s, const ThesisT& t, const StabilityOpts& o, StabilityInlet& inlet,
+                         const std::string& name) {
+  StabilityRun r;
+  const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.units.dt());
+  inlet.set(ramp_steps > 0 ? 0.0 : 1.0);
+  s.initialize_uniform();
+  r.steps = static_cast<std::int64_t>(std::ceil(o.time / t.units.dt()));
+  const auto t0 = Clock::now();
+  std::cerr << "stability " << name << " Smagorinsky C=" << o.smagorinsky << ", dx=" << o.voxel << " m, u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.units.dt() << " s, "
+            << r.steps << " steps, nu_lat in [" << t.cfg.power_law_params.nu_min << ", "
+            << t.cfg.power_law_params.nu_max << "], tau_min bound "
+            << 0.5 + 3 * t.cfg.power_law_params.nu_min << "\n";
+  while (r.done < r.steps && seconds_since(t0) < o.max_wall) {
+    const std::int64_t n = std::min<std::int64_t>(o.check_every, r.steps - r.done);
+    if (r.done < ramp_steps) {
+      for (std::int64_t i = 0; i < n; ++i, ++r.done) {
+        inlet.set(0.5 - 0.5 * std::cos(std::numbers::pi * std::min(1.0, double(r.done + 1) / ramp_steps)));
+        s.step();
+      }
+    } else {
+      s.run(n);
+      r.done += n;
+    }
+    r.d = s.check();
+    if (!r.d.ok) break;
+    r.last = r.d;
+    r.tau_min = std::min(r.tau_min, r.d.min_tau);
+    r.mach_max = std::max(r.mach_max, r.d.max_mach);
+    if (r.done % (50 * o.check_every) == 0)
+      std::cerr << "  step " << r.done << " t=" << r.done * t.units.dt() << " s: max Mach " << r.d.max_mach
+                << ", tau in [" << r.d.min_tau << ", " << r.d.max_tau << "], outflow "
+                << s.outlet_flux(0) << " / " << s.outlet_flux(1) << " (split " << inlet.split() << "), inlet pressure "
+                << inlet.pressure() << " Pa, wall " << seconds_since(t0) << " s\n";
+  }
+  r.wall = seconds_since(t0);
+  return r;
+}
+
+// The run's verdict on stderr and its records (survival, tau_min, Mach, pressure, split, speed).
+void report_stability(const std::string& name, const StabilityOpts& o, const ThesisT& t, const lbm::Solver<double>& s,
+                      const StabilityInlet& inlet, const StabilityRun& r, std::vector<BenchRecord>& out) {
+  const auto& d = r.d;
+  const bool survived = d.ok && r.done == r.steps;
+  std::cerr << "  " << name << ": " << (survived ? "survived" : d.ok ? "stopped (wall limit)" : "DIVERGED")
+            << " after " << r.done << " steps = " << r.done * t.units.dt() << " s physical, wall " << r.wall << " s\n";
+  if (!d.ok) std::cerr << "  " << d.message() << "\n  last good check: max Mach " << r.last.max_mach
+                       << ", tau_min " << r.last.min_tau << "\n";
+  std::string v = name + "-u" + std::to_string(o.velocity).substr(0, 4);
+  if (o.smagorinsky > 0) v += "-smag" + std::to_string(o.smagorinsky).substr(0, 4);
+  if (o.voxel != 1e-3) v += "-dx" + std::to_string(o.voxel * 1e3).substr(0, 4) + "mm";
+  const int th = omp_get_max_threads();
+  out.push_back({"lbm-stability", v + (survived ? "-survived" : d.ok ? "-incomplete" : "-diverged"), th,
+                 r.done * t.units.dt(), "s simulated", o.time, r.done * t.units.dt() / o.time});
+  out.push_back({"lbm-stability", v + "-tau_min", th, d.ok ? r.tau_min : std::min(r.tau_min, d.tau), "lattice", std::nullopt, std::nullopt});
+  out.push_back({"lbm-stability", v + "-max_mach", th, d.ok ? r.mach_max : d.max_mach, "lattice", std::nullopt, std::nullopt});
+  if (d.ok) {
+    out.push_back({"lbm-stability", v + "-inlet_pressure", th, inlet.pressure(), "Pa", std::nullopt, std::nullopt});
+    out.push_back({"lbm-stability", v + "-split", th, inlet.split(), "outlet 0 share", std::nullopt, std::nullopt});
+  }
+  out.push_back({"lbm-stability", v + "-wall", th, r.wall, "s", std::nullopt, std::nullopt});
+  out.push_back({"lbm-stability", v + "-mlups", th, s.num_fluid_cells() * double(r.done) / r.wall / 1e6, "MLUPS", std::nullopt, std::nullopt});
+}
+
 void run_stability(const StabilityOpts& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   std::vector<std::pair<std::string, lbm::Collision>> ops;
@@ -240,100 +372,11 @@ void run_stability(const StabilityOpts& o) {
     if (o.collision == "all" || o.collision == row.name) ops.emplace_back(std::string(row.name), row.op);
   std::vector<BenchRecord> out;
   for (const auto& [name, c] : ops) {
-    ThesisT t = thesis_t(o.velocity, c, o.u_lat, o.voxel);
-    t.cfg.trt_magic = o.magic;
-    t.cfg.smagorinsky = o.smagorinsky;
-    t.cfg.outlet = o.outlet == "abb" ? lbm::OutletScheme::AntiBounceBack : lbm::OutletScheme::NonEquilibriumExtrapolation;
-    if (o.newtonian_mu > 0) {
-      t.cfg.power_law = false;
-      t.cfg.tau = t.units.tau_of_viscosity(o.newtonian_mu);
-      std::cerr << "Newtonian mu = " << o.newtonian_mu << " Pa s: tau = " << t.cfg.tau << "\n";
-    }
+    const ThesisT t = stability_case(o, c);
     lbm::Solver<double> s(t.grid, t.cfg);
-    // Inlet: plug, or the developed power-law profile across the aperture (y in [0, e]); its
-    // magnitude ramps as (1 - cos)/2 over `ramp` seconds from rest when asked.
-    const auto& g = s.grid();
-    // "tapered" also applies the slot profile's wall layer (width e/2) at the floor and ceiling,
-    // rescaled so the mean stays u: no velocity jump at any inlet edge.
-    auto shape = [&](int j, int k) {
-      const double y = g.origin[1] + (j + 0.5) * g.dx, z = g.origin[2] + (k + 0.5) * g.dx;
-      if (o.profile == "plug") return 1.0;
-      double v = slot_peak_velocity(1.0, 0.727) * power_law_profile_shape(y / 0.008 - 0.5, 0.727);
-      const double dz = std::min(z, 0.1 - z) / 0.004;
-      if (o.profile == "tapered" && dz < 1) v *= power_law_profile_shape(0.5 * (1 - dz), 0.727);
-      return v;
-    };
-    double mean = 0;
-    const auto inlet = s.inlet_voxels(0);
-    for (auto v : inlet) mean += shape(static_cast<int>((v / g.n[0]) % g.n[1]), static_cast<int>(v / (g.n[0] * g.n[1])));
-    mean /= inlet.size();
-    auto set_inlet = [&](double factor) {
-      s.set_inlet_profile(0, [&](int, int j, int k) { return lbm::Vec3{factor * t.u_lat * shape(j, k) / mean, 0, 0}; });
-    };
-    // Inlet gauge pressure (Pa; the outlets are held at 0): mean over the fluid cells next to
-    // the inlet voxels of c_s^2 (rho - 1) in lattice units, converted to SI.
-    auto inlet_pressure = [&] {
-      double sum = 0;
-      int cnt = 0;
-      for (auto v : inlet) {
-        if (const auto cell = s.cell_of(v + 1); cell >= 0) { sum += s.cell_state(cell).rho - 1; ++cnt; }
-      }
-      return t.units.pressure_to_si(sum / std::max(cnt, 1) / 3);
-    };
-    auto split = [&] { return s.outlet_flux(0) / (s.outlet_flux(0) + s.outlet_flux(1)); };
-    const auto ramp_steps = static_cast<std::int64_t>(o.ramp / t.units.dt());
-    set_inlet(ramp_steps > 0 ? 0.0 : 1.0);
-    s.initialize_uniform();
-    const auto steps = static_cast<std::int64_t>(std::ceil(o.time / t.units.dt()));
-    const auto t0 = Clock::now();
-    lbm::Diagnosis d, last;
-    double tau_min = 1e300, mach_max = 0;
-    std::int64_t done = 0;
-    std::cerr << "stability " << name << " Smagorinsky C=" << o.smagorinsky << ", dx=" << o.voxel << " m, u=" << o.velocity << " m/s, " << o.profile << " inlet, ramp " << o.ramp << " s: dt=" << t.units.dt() << " s, "
-              << steps << " steps, nu_lat in [" << t.cfg.power_law_params.nu_min << ", "
-              << t.cfg.power_law_params.nu_max << "], tau_min bound "
-              << 0.5 + 3 * t.cfg.power_law_params.nu_min << "\n";
-    while (done < steps && seconds_since(t0) < o.max_wall) {
-      const std::int64_t n = std::min<std::int64_t>(o.check_every, steps - done);
-      if (done < ramp_steps) {
-        for (std::int64_t i = 0; i < n; ++i, ++done) {
-          set_inlet(0.5 - 0.5 * std::cos(std::numbers::pi * std::min(1.0, double(done + 1) / ramp_steps)));
-          s.step();
-        }
-      } else {
-        s.run(n);
-        done += n;
-      }
-      d = s.check();
-      if (!d.ok) break;
-      last = d;
-      tau_min = std::min(tau_min, d.min_tau);
-      mach_max = std::max(mach_max, d.max_mach);
-      if (done % (50 * o.check_every) == 0)
-        std::cerr << "  step " << done << " t=" << done * t.units.dt() << " s: max Mach " << d.max_mach
-                  << ", tau in [" << d.min_tau << ", " << d.max_tau << "], outflow "
-                  << s.outlet_flux(0) << " / " << s.outlet_flux(1) << " (split " << split() << "), inlet pressure "
-                  << inlet_pressure() << " Pa, wall " << seconds_since(t0) << " s\n";
-    }
-    const double wall = seconds_since(t0);
-    const bool survived = d.ok && done == steps;
-    std::cerr << "  " << name << ": " << (survived ? "survived" : d.ok ? "stopped (wall limit)" : "DIVERGED")
-              << " after " << done << " steps = " << done * t.units.dt() << " s physical, wall " << wall << " s\n";
-    if (!d.ok) std::cerr << "  " << d.message() << "\n  last good check: max Mach " << last.max_mach
-                         << ", tau_min " << last.min_tau << "\n";
-    std::string v = name + "-u" + std::to_string(o.velocity).substr(0, 4);
-    if (o.smagorinsky > 0) v += "-smag" + std::to_string(o.smagorinsky).substr(0, 4);
-    if (o.voxel != 1e-3) v += "-dx" + std::to_string(o.voxel * 1e3).substr(0, 4) + "mm";
-    out.push_back({"lbm-stability", v + (survived ? "-survived" : d.ok ? "-incomplete" : "-diverged"), omp_get_max_threads(),
-                   done * t.units.dt(), "s simulated", o.time, done * t.units.dt() / o.time});
-    out.push_back({"lbm-stability", v + "-tau_min", omp_get_max_threads(), d.ok ? tau_min : std::min(tau_min, d.tau), "lattice", std::nullopt, std::nullopt});
-    out.push_back({"lbm-stability", v + "-max_mach", omp_get_max_threads(), d.ok ? mach_max : d.max_mach, "lattice", std::nullopt, std::nullopt});
-    if (d.ok) {
-      out.push_back({"lbm-stability", v + "-inlet_pressure", omp_get_max_threads(), inlet_pressure(), "Pa", std::nullopt, std::nullopt});
-      out.push_back({"lbm-stability", v + "-split", omp_get_max_threads(), split(), "outlet 0 share", std::nullopt, std::nullopt});
-    }
-    out.push_back({"lbm-stability", v + "-wall", omp_get_max_threads(), wall, "s", std::nullopt, std::nullopt});
-    out.push_back({"lbm-stability", v + "-mlups", omp_get_max_threads(), s.num_fluid_cells() * double(done) / wall / 1e6, "MLUPS", std::nullopt, std::nullopt});
+    StabilityInlet inlet(s, t, o);
+    const StabilityRun r = run_checked(s, t, o, inlet, name);
+    report_stability(name, o, t, s, inlet, r, out);
   }
   print_bench(std::cout, out, o.json);
 }
