@@ -50,22 +50,9 @@ std::vector<std::uint8_t> longest_run_axis(const LabelGrid& g, const std::vector
   return axis;
 }
 
-}  // namespace
-
-std::size_t padded_stride(std::size_t n_fluid) {
-  const std::size_t n = (n_fluid + kLanes - 1) / kLanes * kLanes;
-  if (n < kStrideSkewMin) return n;
-  // Skew the q-stride so that n_pad = 24 (mod 512): 8 n_pad bytes = 192 (mod 4096). A stride
-  // that is a multiple of 4 KiB (any 2^k box) puts the 19 population streams (and the 18
-  // address streams) in the same L1 set and makes loads alias stores of other streams.
-  const std::size_t r = n % 512;
-  return n + (r <= 24 ? 24 - r : 512 + 24 - r);
-}
-
-FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order) {
-  FluidGraph fg;
-  if (grid.label.size() != grid.size() || grid.size() == 0)
-    throw std::invalid_argument("build_fluid_graph: empty label grid");
+// Numbers the fluid voxels: x fastest (CellOrder::Scan), then for LongestRun renumbered class
+// by class, each voxel's longest-run axis fastest. Fills cell_of_grid, grid_of_cell, n_fluid.
+void number_cells(const LabelGrid& grid, CellOrder order, FluidGraph& fg) {
   fg.cell_of_grid.assign(grid.size(), -1);
   for (std::size_t g = 0; g < grid.size(); ++g)
     if (grid.label[g] == kFluid) {
@@ -74,27 +61,27 @@ FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order) {
     }
   fg.n_fluid = fg.grid_of_cell.size();
   if (fg.n_fluid == 0) throw std::invalid_argument("build_fluid_graph: no fluid voxel");
-  if (order == CellOrder::LongestRun) {
-    std::vector<std::int64_t> rank(fg.cell_of_grid.begin(), fg.cell_of_grid.end());
-    const std::vector<std::uint8_t> axis = longest_run_axis(grid, rank, fg.n_fluid);
-    std::size_t next = 0;
-    for (int a = 0; a < 3; ++a) {  // the voxels of class a, axis a fastest
-      const int b = (a + 1) % 3, c = (a + 2) % 3;
-      int p[3];
-      for (p[c] = 0; p[c] < grid.n[c]; ++p[c])
-        for (p[b] = 0; p[b] < grid.n[b]; ++p[b])
-          for (p[a] = 0; p[a] < grid.n[a]; ++p[a]) {
-            const std::size_t g = grid.index(p[0], p[1], p[2]);
-            if (rank[g] < 0 || axis[static_cast<std::size_t>(rank[g])] != a) continue;
-            fg.cell_of_grid[g] = static_cast<std::int32_t>(next);
-            fg.grid_of_cell[next++] = static_cast<std::uint32_t>(g);
-          }
-    }
+  if (order != CellOrder::LongestRun) return;
+  std::vector<std::int64_t> rank(fg.cell_of_grid.begin(), fg.cell_of_grid.end());
+  const std::vector<std::uint8_t> axis = longest_run_axis(grid, rank, fg.n_fluid);
+  std::size_t next = 0;
+  for (int a = 0; a < 3; ++a) {  // the voxels of class a, axis a fastest
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    int p[3];
+    for (p[c] = 0; p[c] < grid.n[c]; ++p[c])
+      for (p[b] = 0; p[b] < grid.n[b]; ++p[b])
+        for (p[a] = 0; p[a] < grid.n[a]; ++p[a]) {
+          const std::size_t g = grid.index(p[0], p[1], p[2]);
+          if (rank[g] < 0 || axis[static_cast<std::size_t>(rank[g])] != a) continue;
+          fg.cell_of_grid[g] = static_cast<std::int32_t>(next);
+          fg.grid_of_cell[next++] = static_cast<std::uint32_t>(g);
+        }
   }
-  fg.n_pad = padded_stride(fg.n_fluid);
-  if (static_cast<double>(fg.n_pad) * kQ >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
-    throw std::invalid_argument("build_fluid_graph: too many fluid cells for 32-bit addresses");
+}
 
+// The pull addresses of every cell and direction (a fluid neighbour's population, or the
+// cell's own opposite one: bounce-back), and the links into inlet and outlet voxels.
+void stream_addresses(const LabelGrid& grid, FluidGraph& fg) {
   const std::size_t np = fg.n_pad;
   fg.addr.resize(18 * np);
   // Dummy padding cells bounce everything back onto themselves: they stay at rest forever.
@@ -130,6 +117,12 @@ FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order) {
     bc.count = static_cast<std::uint32_t>(fg.links.size()) - bc.first;
     if (bc.count) fg.boundary_cells.push_back(bc);
   }
+}
+
+// Per block of kLanes cells and direction: the first address when the block's addresses are
+// consecutive (a contiguous load), else kGatherBlock; the mixed blocks' addresses packed.
+void block_addresses(FluidGraph& fg) {
+  const std::size_t np = fg.n_pad;
   const std::size_t nblocks = np / kLanes;
   fg.block_addr.resize(18 * nblocks);
   for (std::size_t b = 0; b < nblocks; ++b) {
@@ -148,6 +141,30 @@ FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order) {
   for (const std::uint32_t b : fg.mixed_blocks)
     for (int q = 1; q < kQ; ++q)
       for (int l = 0; l < kLanes; ++l) fg.mixed_addr.push_back(fg.addr[(q - 1) * np + b * kLanes + l]);
+}
+
+}  // namespace
+
+std::size_t padded_stride(std::size_t n_fluid) {
+  const std::size_t n = (n_fluid + kLanes - 1) / kLanes * kLanes;
+  if (n < kStrideSkewMin) return n;
+  // Skew the q-stride so that n_pad = 24 (mod 512): 8 n_pad bytes = 192 (mod 4096). A stride
+  // that is a multiple of 4 KiB (any 2^k box) puts the 19 population streams (and the 18
+  // address streams) in the same L1 set and makes loads alias stores of other streams.
+  const std::size_t r = n % 512;
+  return n + (r <= 24 ? 24 - r : 512 + 24 - r);
+}
+
+FluidGraph build_fluid_graph(const LabelGrid& grid, CellOrder order) {
+  FluidGraph fg;
+  if (grid.label.size() != grid.size() || grid.size() == 0)
+    throw std::invalid_argument("build_fluid_graph: empty label grid");
+  number_cells(grid, order, fg);
+  fg.n_pad = padded_stride(fg.n_fluid);
+  if (static_cast<double>(fg.n_pad) * kQ >= static_cast<double>(std::numeric_limits<std::uint32_t>::max()))
+    throw std::invalid_argument("build_fluid_graph: too many fluid cells for 32-bit addresses");
+  stream_addresses(grid, fg);
+  block_addresses(fg);
   return fg;
 }
 
