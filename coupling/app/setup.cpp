@@ -15,6 +15,7 @@
 #include "coupling/exchange/self_response.hpp"
 #include "dem/insertion.hpp"
 #include "coupling/app/accuracy_table.hpp"
+#include "coupling/app/throughput_table.hpp"
 #include "lbm/collision_table.hpp"
 #include "lbm/solver.hpp"
 #include "coupling/format.hpp"
@@ -171,12 +172,24 @@ void cost_and_refusals(const Scene& s, Setup& st) {
   const Units& U = st.units;
   const auto& P = s.particles;
   const double steps_d = std::ceil(s.run.end_time / U.dt());
-  // Cost. Update rates on 2 cores from docs/verification_lbm.md (BGK ~150 MLUPS, the others ~70).
-  st.lbm_updates_per_s = (s.lattice.collision == "bgk" ? 150e6 : 70e6);
-  // A configuration measured on a thesis geometry (docs/accuracy.md) brings its own rate.
+  // Cost (docs/robustness.md "Cost estimate"). The fluid at its operator's measured rate, or at
+  // the rate a configuration measured on a thesis geometry (docs/accuracy.md) brings.
+  const auto* rate = find_lbm_throughput(s.lattice.collision);  // the loader refused other names
+  st.lbm_updates_per_s = rate ? rate->mlups * 1e6 : kLbmThroughput[0].mlups * 1e6;
+  st.lbm_rate_basis = rate ? std::string(rate->measured_on) : "";
   st.accuracy = find_accuracy(s, st.aperture);
-  if (!st.accuracy.empty()) st.lbm_updates_per_s = st.accuracy.front()->mlups * 1e6;
+  if (!st.accuracy.empty()) {
+    st.lbm_updates_per_s = st.accuracy.front()->mlups * 1e6;
+    st.lbm_rate_basis = "measured at these settings, fluid only";
+  }
   st.wall_estimate_s = steps_d * double(st.fluid_cells) / st.lbm_updates_per_s;
+  if (P.enabled && st.particle_rate > 0 && st.dem_dt.dt > 0) {
+    const double cg = P.coarse_graining;
+    st.dem_steps = std::ceil(s.run.end_time / st.dem_dt.dt);
+    st.dem_mean_parcels = st.particle_rate / (cg * cg * cg) * s.run.end_time / 2;
+    st.dem_estimate_s = st.dem_mean_parcels * st.dem_steps / kDemParticleStepsPerS;
+    st.exchange_estimate_s = steps_d * double(st.fluid_cells) * kExchangeSecondsPerCellStep;
+  }
   st.machine_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
   const double need = st.lbm_bytes + st.dem_bytes;
   if (need > 0.8 * st.machine_bytes)
@@ -334,9 +347,18 @@ void print_groups(SetupLines& line, const Scene& s, const Setup& st) {
 
 // Cost and the accuracy measured at these settings (docs/accuracy.md).
 void print_cost(SetupLines& line, const Setup& st) {
-  line("cost            ~%.3g h wall at ~%.0f MLUPS%s (%lld steps x %zu cells); memory %.3g GiB of %.3g GiB", st.wall_estimate_s / 3600,
-       st.lbm_updates_per_s / 1e6, st.accuracy.empty() ? "" : " (measured at these settings, 2 threads, fluid only)", st.lbm_steps, st.fluid_cells, (st.lbm_bytes + st.dem_bytes) / 1073741824.0,
-       st.machine_bytes / 1073741824.0);
+  const double total = st.wall_estimate_s + st.dem_estimate_s + st.exchange_estimate_s;
+  line("cost            ~%.3g h wall on 2 threads; memory %.3g GiB of %.3g GiB", total / 3600,
+       (st.lbm_bytes + st.dem_bytes) / 1073741824.0, st.machine_bytes / 1073741824.0);
+  line("                fluid ~%.3g h: %lld steps x %zu cells at ~%.3g MLUPS (%s)", st.wall_estimate_s / 3600, st.lbm_steps,
+       st.fluid_cells, st.lbm_updates_per_s / 1e6, st.lbm_rate_basis.c_str());
+  if (st.dem_steps > 0) {
+    line("                DEM <= ~%.3g h: %.4g parcels inside on average (none removed) x %.4g DEM steps at %.3g M "
+         "particle-steps/s (the dense slot)",
+         st.dem_estimate_s / 3600, st.dem_mean_parcels, st.dem_steps, kDemParticleStepsPerS / 1e6);
+    line("                exchange ~%.3g h: %.2g s per fluid cell and LBM step (the quickstart's)", st.exchange_estimate_s / 3600,
+         kExchangeSecondsPerCellStep);
+  }
   if (st.accuracy.empty())
     line("accuracy        not measured at these settings (docs/accuracy.md lists the configurations measured against the FV)");
   for (const auto* r : st.accuracy)

@@ -50,10 +50,15 @@ struct Setup {
   std::vector<Group> groups_mu_min;   // at mu_min (the thesis's convention)
   long long lbm_steps = 0;
   std::vector<std::string> refusals;  // why the setup is outside the stable range
-  // What it would cost (docs/robustness.md): wall time at a typical update rate, memory against
-  // this machine's. `impossible` refusals (more memory than the machine has, more steps than a
-  // 64-bit counter) hold even with --force.
+  // What it would cost (docs/robustness.md "Cost estimate"): wall time of the fluid, the DEM and
+  // the exchange at the throughputs of coupling/app/throughput_table.hpp, memory against this
+  // machine's. `impossible` refusals (more memory than the machine has, more steps than a 64-bit
+  // counter) hold even with --force.
   double lbm_updates_per_s = 0, wall_estimate_s = 0, machine_bytes = 0;
+  std::string lbm_rate_basis;           // where the fluid's rate was measured
+  double dem_estimate_s = 0;            // parcels inside growing as rate x t, none removed: an upper bound
+  double exchange_estimate_s = 0;       // per fluid cell and LBM step
+  double dem_mean_parcels = 0, dem_steps = 0;
   std::vector<std::string> impossible;
   std::vector<const AccuracyRow*> accuracy;  // rows of coupling/app/accuracy_table.hpp at these settings
 };

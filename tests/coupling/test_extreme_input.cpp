@@ -77,3 +77,27 @@ TEST_CASE("a voxel size that would make a grid larger than the limit is refused 
   CHECK(clean(far));
   CHECK(far.code == 2);
 }
+
+TEST_CASE("the cost estimate adds the DEM and the exchange to the fluid for a scene with particles, and only the fluid without") {
+  // docs/robustness.md "Cost estimate": the DEM term grows as (rate x end_time)^2 / 2 with the
+  // parcels inside, so doubling the end time must more than double it.
+  auto hours = [](const std::string& out, const std::string& key) {
+    const auto at = out.find(key);
+    REQUIRE(at != std::string::npos);
+    return std::stod(out.substr(out.find('~', at) + 1));
+  };
+  auto a = run_cli("check " + kSmall + " --set run.end_time=0.5");
+  auto b = run_cli("check " + kSmall + " --set run.end_time=1");
+  REQUIRE(clean(a));
+  REQUIRE(clean(b));
+  const double dem_a = hours(a.out, "DEM <="), dem_b = hours(b.out, "DEM <=");
+  const double fluid_a = hours(a.out, "fluid ~"), fluid_b = hours(b.out, "fluid ~");
+  CHECK(dem_b > 3.5 * dem_a);
+  CHECK(fluid_b == doctest::Approx(2 * fluid_a).epsilon(0.01));
+  CHECK(hours(a.out, "cost ") == doctest::Approx(fluid_a + dem_a + hours(a.out, "exchange ~")).epsilon(0.02));
+  auto f = run_cli("check " + kSmall + " --set run.end_time=0.5 --set particles.enabled=false");
+  REQUIRE(clean(f));
+  CHECK(f.out.find("DEM <=") == std::string::npos);
+  CHECK(f.out.find("exchange ~") == std::string::npos);
+  CHECK(hours(f.out, "cost ") == doctest::Approx(hours(f.out, "fluid ~")).epsilon(0.01));
+}

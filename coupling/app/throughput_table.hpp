@@ -1,0 +1,44 @@
+#pragma once
+// The throughputs `proppant check` plans a run's wall time with (docs/robustness.md "Cost
+// estimate"): measured on 2 threads of the project's quiet 2-core machine, each row with the
+// scene it was measured on. A configuration that has an accuracy row (accuracy_table.hpp) uses
+// that row's rate for the fluid instead.
+#include <array>
+#include <string_view>
+
+namespace proppant::app {
+
+// Fluid: million fluid-cell updates per second of the operator, and where that was measured
+// (docs/verification_lbm.md "Speed", docs/accuracy.md).
+struct LbmThroughput {
+  std::string_view collision;
+  double mlups;
+  std::string_view measured_on;
+};
+
+inline constexpr std::array<LbmThroughput, 5> kLbmThroughput{{
+    {"bgk", 161.5, "the 128^3 box, Newtonian; a fracture runs slower"},
+    {"trt", 70.7, "the 128^3 box, power law; a fracture runs slower"},
+    {"regularized", 69.0, "the 128^3 box, power law; a fracture runs slower"},
+    {"recursive_regularized", 69.0, "not measured: the regularized operator's box rate"},
+    {"central_moment", 17.1, "the thesis T, power law with the QR closure"},
+}};
+
+constexpr const LbmThroughput* find_lbm_throughput(std::string_view collision) {
+  for (const auto& r : kLbmThroughput)
+    if (r.collision == collision) return &r;
+  return nullptr;
+}
+
+// DEM: particle-steps per second of the dense settled slot of `proppant bench coupled` (20 000
+// grains, 2 threads; docs/coupled-run.md "Figures").
+inline constexpr double kDemParticleStepsPerS = 34.6e6;
+
+// Exchange (deposition, interpolation, drag, spreading): seconds per fluid cell and LBM step,
+// the quickstart's coupling time over its cell updates in `proppant bench coupled` (parcels of 3
+// grains' diameter: 21.0 s per simulated second over 123 200 cells x 4383 steps; docs/coupled-run.md
+// "Figures"). It grows with
+// the parcels inside and their stencils; this is the scale of it, not a bound.
+inline constexpr double kExchangeSecondsPerCellStep = 3.9e-8;
+
+}  // namespace proppant::app
