@@ -1,6 +1,7 @@
 #pragma once
 // Builds the table of stream_collide instances for one collision operator: every combination
-// of rheology (Viscosity), forcing, epsilon and parity is a separate compiled kernel, picked once per run.
+// of rheology (Viscosity, the name of a relaxation rate policy: RateTable in lbm/relaxation_rate.hpp),
+// forcing, epsilon and parity is a separate compiled kernel, picked once per run.
 //
 // Instance subset (PROPPANT_KERNEL_SUBSET, on in the sanitizer tree; README.md): the tree
 // compiles only the instances listed in lbm/kernels_sanitizer.txt, the ones the test suite
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <tuple>
 
 #include "lbm/stream_collide.hpp"
 #ifdef PROPPANT_KERNEL_SUBSET
@@ -78,8 +80,8 @@ template <class Real, class Op, Viscosity kPL, ForceMode kFM, bool kEps>
 KernelFn<Real> pick_parity(bool odd) {
   trace_kernel<Real, Op, kPL, kFM, kEps>();
   if constexpr (kKernelBuilt<Real, Op, kPL, kFM, kEps>)
-    return odd ? &stream_collide<Real, Op, kPL, kFM, kEps, true>
-               : &stream_collide<Real, Op, kPL, kFM, kEps, false>;
+    return odd ? &stream_collide<Real, Op, RatePolicy<kPL>, kFM, kEps, true>
+               : &stream_collide<Real, Op, RatePolicy<kPL>, kFM, kEps, false>;
   else
     missing_kernel<Real, Op, kPL, kFM, kEps>();
 }
@@ -98,18 +100,25 @@ KernelFn<Real> pick_force(ForceMode fm, bool eps, bool odd) {
   }
 }
 
+// The instance for the rate named visc: one row of RateTable (lbm/relaxation_rate.hpp) after the
+// other. A rate built for some operators only has no instance with the others (nullptr).
+template <class Real, class Op, std::size_t I = 0>
+KernelFn<Real> select_rate(Viscosity visc, ForceMode fm, bool eps, bool odd) {
+  if constexpr (I == std::tuple_size_v<RateTable>) {
+    return nullptr;
+  } else {
+    using Row = std::tuple_element_t<I, RateTable>;
+    if (visc == Row::kViscosity) {
+      if constexpr (Row::type::template kBuiltFor<Op>) return pick_force<Real, Op, Row::kViscosity>(fm, eps, odd);
+      else return nullptr;
+    }
+    return select_rate<Real, Op, I + 1>(visc, fm, eps, odd);
+  }
+}
+
 template <class Real, class Op>
 KernelFn<Real> select_kernel(Viscosity visc, ForceMode fm, bool eps, bool odd) {
-  switch (visc) {
-    case Viscosity::Newtonian: return pick_force<Real, Op, Viscosity::Newtonian>(fm, eps, odd);
-    case Viscosity::PowerLaw: return pick_force<Real, Op, Viscosity::PowerLaw>(fm, eps, odd);
-    case Viscosity::PowerLawSmagorinsky: return pick_force<Real, Op, Viscosity::PowerLawSmagorinsky>(fm, eps, odd);
-    default:
-      // The QR closure is compiled for the central-moment operator only (docs/lbm-qr-closure.md);
-      // the solver refuses it with any other before it gets here.
-      if constexpr (requires { requires Op::kQRClosure; }) return pick_force<Real, Op, Viscosity::PowerLawQR>(fm, eps, odd);
-      else return nullptr;
-  }
+  return select_rate<Real, Op>(visc, fm, eps, odd);
 }
 
 }  // namespace proppant::lbm

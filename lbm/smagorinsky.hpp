@@ -11,7 +11,7 @@
 // A / tau_0, not at the slightly lower A / tau. It is still one well-defined stress -> shear-rate
 // law, and `proppant verify poiseuille_smagorinsky` checks the solver against its exact profile.)
 // With C = 0 the formula gives tau_0 exactly (sqrt(x^2) = |x| in IEEE arithmetic), but the kernel
-// compiles this in only when the case asks for it (Viscosity::PowerLawSmagorinsky).
+// compiles this in only when the case asks for it (SmagorinskyClosure, lbm/relaxation_rate.hpp).
 #include <cmath>
 
 namespace proppant::lbm {

@@ -84,26 +84,20 @@ Solver<Real>::Solver(const LabelGrid& grid, const SolverConfig& cfg)
   outlet_rho_.assign(g_.n_outlets, 1.0);
   build_extrapolation_sources();
   flux_.assign(g_.n_inlets + g_.n_outlets, 0.0);
-  kd_.f = f_.data();
-  kd_.addr = g_.addr.data();
-  kd_.block_addr = g_.block_addr.data();
-  kd_.mixed_blocks = g_.mixed_blocks.data();
-  kd_.mixed_addr = g_.mixed_addr.data();
-  kd_.n_mixed = g_.mixed_blocks.size();
-  kd_.np = np;
-  kd_.eps = eps_.empty() ? nullptr : eps_.data();
-  kd_.force = force_.empty() ? nullptr : force_.data();
-  kd_.friction = friction_.empty() ? nullptr : friction_.data();
-  kd_.gamma = log_gamma_.empty() ? nullptr : log_gamma_.data();
-  kd_.magic = cfg.trt_magic;
-  kd_.omega = 1.0 / tau_;
-  kd_.omega_minus = 1.0 / (0.5 + cfg.trt_magic / (tau_ - 0.5));
-  kd_.pl = &pl_;
-  kd_.smagorinsky_c2 = cfg.smagorinsky * cfg.smagorinsky;
-  kd_.qr_c = cfg.qr;
+  kd_.pop = population_arrays(f_.data(), g_);
+  kd_.cell.eps = eps_.empty() ? nullptr : eps_.data();
+  kd_.cell.force = force_.empty() ? nullptr : force_.data();
+  kd_.cell.friction = friction_.empty() ? nullptr : friction_.data();
+  kd_.cell.gamma = log_gamma_.empty() ? nullptr : log_gamma_.data();
+  kd_.rate.magic = cfg.trt_magic;
+  kd_.rate.omega = 1.0 / tau_;
+  kd_.rate.omega_minus = 1.0 / (0.5 + cfg.trt_magic / (tau_ - 0.5));
+  kd_.rate.power_law = &pl_;
+  kd_.rate.smagorinsky_c2 = cfg.smagorinsky * cfg.smagorinsky;
+  kd_.rate.qr_c = cfg.qr;
   if (!(cfg.bulk_relaxation >= 0 && cfg.bulk_relaxation < 2))
     throw std::invalid_argument("lbm::Solver: bulk relaxation rate must lie in [0, 2)");
-  kd_.omega_bulk = cfg.bulk_relaxation;
+  kd_.rate.omega_bulk = cfg.bulk_relaxation;
   select_kernels();
   initialize_uniform();
 }
@@ -366,26 +360,23 @@ CellState Solver<Real>::state_from(std::size_t x, const double* f) const {
   const Vec3 F = cell_force(x);
   for (int c = 0; c < 3; ++c) s.u[c] = (j[c] + 0.5 * F[c]) / s.rho;
   const double ie = eps_.empty() ? 1.0 : 1.0 / eps_[x];
-  double p[6] = {0, 0, 0, 0, 0, 0};
+  std::array<double, 6> p{0, 0, 0, 0, 0, 0};
   for (int q = 1; q < kQ; ++q) {
     const double ne = f[q] - equilibrium<double>(q, s.rho, s.u[0], s.u[1], s.u[2], ie);
     for (int m = 0; m < 6; ++m) p[m] += kC[q][kPiA[m]] * kC[q][kPiB[m]] * ne;
   }
-  for (int m = 0; m < 6; ++m) p[m] += 0.5 * ie * (s.u[kPiA[m]] * F[kPiB[m]] + F[kPiA[m]] * s.u[kPiB[m]]);
-  const double tr3 = (p[0] + p[1] + p[2]) / 3.0;  // deviatoric part, as in the kernel
-  const double d0 = p[0] - tr3, d1 = p[1] - tr3, d2 = p[2] - tr3;
-  const double P2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * (p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
-  const double A = 3.0 / std::sqrt(2.0) * std::sqrt(P2) / s.rho;
+  // The kernel's invariants (lbm/strain_rate.hpp) and its tau (lbm/relaxation_rate.hpp).
+  const StrainInvariant si = strain_invariant<true>(p, s.rho, s.u, F, ie);
+  const double A = si.A;
+  const auto add_closure = [&](const auto& closure) {
+    const auto& d = si.dev;
+    s.tau = closure.total_tau(s.tau, closure.input(A, d[0], d[1], d[2], d[3], d[4], d[5], s.rho));
+    s.shear_rate = A / s.tau;
+  };
   if (power_law_) {
     s.shear_rate = pl_.shear_rate(A, std::exp(double(log_gamma_[x])), s.tau);
-    if (smagorinsky_) {  // as the kernel: total tau from the molecular one (lbm/smagorinsky.hpp)
-      s.tau = smagorinsky_tau(s.tau, A, kd_.smagorinsky_c2);
-      s.shear_rate = A / s.tau;
-    }
-    if (qr_) {  // as the kernel (lbm/qr_closure.hpp)
-      s.tau = qr_tau(s.tau, qr_invariant(d0, d1, d2, p[3], p[4], p[5], s.rho), kd_.qr_c);
-      s.shear_rate = A / s.tau;
-    }
+    if (smagorinsky_) add_closure(SmagorinskyClosure(kd_.rate));
+    if (qr_) add_closure(QRClosure(kd_.rate));
   } else {
     s.tau = tau_;
     s.shear_rate = A / tau_;

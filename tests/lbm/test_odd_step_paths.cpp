@@ -55,14 +55,8 @@ double odd_step_error(const FluidGraph& fg) {
     }
   }
   KernelData<double> d;
-  d.f = f.data();
-  d.addr = fg.addr.data();
-  d.block_addr = fg.block_addr.data();
-  d.mixed_blocks = fg.mixed_blocks.data();
-  d.mixed_addr = fg.mixed_addr.data();
-  d.n_mixed = fg.mixed_blocks.size();
-  d.np = np;
-  d.omega = omega;
+  d.pop = population_arrays(f.data(), fg);
+  d.rate.omega = omega;
   const std::size_t split = fg.mixed_blocks[fg.mixed_blocks.size() / 2] * kLanes;
   const auto odd = select_kernel<double, BGK>(Viscosity::Newtonian, ForceMode::None, false, true);
   odd(d, 0, split);
