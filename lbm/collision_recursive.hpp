@@ -40,7 +40,7 @@ struct RecursiveRegularized {
       a3[4][l] = r * uz * uz * ux + w1 * (Real(2) * uz * pxz + ux * pzz) + wb * ux;
       a3[5][l] = r * uz * uz * uy + w1 * (Real(2) * uz * pyz + uy * pzz) + wb * uy;
     }
-    static_for<0, kQ>([&](auto Q) {
+    static_for<0, kQ>([&](auto Q) __attribute__((always_inline)) {
       constexpr int q = Q;
       constexpr int cx = kC[q][0], cy = kC[q][1], cz = kC[q][2];
       // H_aab = c_a^2 c_b - c_s^2 c_b, constants per direction.
@@ -57,7 +57,7 @@ struct RecursiveRegularized {
         // First-order part of f - feq (= -F/2 with Guo's velocity), as in Regularized.
         if constexpr (kForce) f1 -= Real(kW[q] * 1.5) * (Real(cx) * b.fx[l] + Real(cy) * b.fy[l] + Real(cz) * b.fz[l]);
         Real s3 = Real(0);
-        static_for<0, 6>([&](auto M) {
+        static_for<0, 6>([&](auto M) __attribute__((always_inline)) {
           if constexpr (h[M] != Real(0)) s3 += h[M] * a3[M][l];
         });
         const Real om = b.omega[l];
