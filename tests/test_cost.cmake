@@ -7,6 +7,10 @@
 # matches only loses its place at the front.
 set(proppant_test_costs
   "stability: trace relaxation keeps the small thesis T" 100
+  "stability: the QR closure keeps the small thesis T" 57
+  "verify quick: fluidization pressure drop" 54
+  "verify quick: hindered_settling" 26
+  "self response: the periodic images" 14
   "stability: central moment keeps the thesis duct" 23
   "verify quick: poiseuille_smagorinsky" 19
   "stability: recursive regularized survives a noisy" 19
