@@ -167,6 +167,16 @@ FlowScales particle_scales(const Scene& s, double v_in, double n, Setup& st) {
   return fs;
 }
 
+// A new collision operator needs its measured rate before `check` can plan with it. (A search
+// that returns a bool: GCC 12 with -fsanitize does not take a pointer test as a constant.)
+constexpr bool every_operator_has_a_throughput() {
+  for (const auto& r : lbm::kCollisionTable)
+    if (!has_lbm_throughput(r.name)) return false;
+  return true;
+}
+static_assert(every_operator_has_a_throughput(),
+              "coupling/app/throughput_table.hpp: a collision operator has no row");
+
 // The run's cost, and what cannot run (impossible) or is refused unless forced.
 void cost_and_refusals(const Scene& s, Setup& st) {
   const Units& U = st.units;
@@ -174,9 +184,9 @@ void cost_and_refusals(const Scene& s, Setup& st) {
   const double steps_d = std::ceil(s.run.end_time / U.dt());
   // Cost (docs/robustness.md "Cost estimate"). The fluid at its operator's measured rate, or at
   // the rate a configuration measured on a thesis geometry (docs/accuracy.md) brings.
-  const auto* rate = find_lbm_throughput(s.lattice.collision);  // the loader refused other names
-  st.lbm_updates_per_s = rate ? rate->mlups * 1e6 : kLbmThroughput[0].mlups * 1e6;
-  st.lbm_rate_basis = rate ? std::string(rate->measured_on) : "";
+  const auto& rate = lbm_throughput(s.lattice.collision);  // every operator has a row (above)
+  st.lbm_updates_per_s = rate.mlups * 1e6;
+  st.lbm_rate_basis = std::string(rate.measured_on);
   st.accuracy = find_accuracy(s, st.aperture);
   if (!st.accuracy.empty()) {
     st.lbm_updates_per_s = st.accuracy.front()->mlups * 1e6;

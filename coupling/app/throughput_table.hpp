@@ -24,10 +24,17 @@ inline constexpr std::array<LbmThroughput, 5> kLbmThroughput{{
     {"central_moment", 17.1, "the thesis T, power law with the QR closure"},
 }};
 
-constexpr const LbmThroughput* find_lbm_throughput(std::string_view collision) {
+// The row of an operator; every operator of lbm::kCollisionTable has one (checked in setup.cpp
+// at compile time, so a new operator cannot plan with another's rate).
+constexpr bool has_lbm_throughput(std::string_view collision) {
   for (const auto& r : kLbmThroughput)
-    if (r.collision == collision) return &r;
-  return nullptr;
+    if (r.collision == collision) return true;
+  return false;
+}
+constexpr const LbmThroughput& lbm_throughput(std::string_view collision) {
+  for (const auto& r : kLbmThroughput)
+    if (r.collision == collision) return r;
+  return kLbmThroughput[0];  // unreachable for the loader's names: see has_lbm_throughput
 }
 
 // DEM: particle-steps per second of the dense settled slot of `proppant bench coupled` (20 000
