@@ -75,6 +75,19 @@ if(PROPPANT_TSAN)
   add_link_options(-fsanitize=thread)
 endif()
 
+# Unity builds: each library and each test module compiles as one translation unit, so the
+# headers every file includes (the standard library, doctest, VTK, Eigen) and the templates they
+# instantiate are compiled once per target instead of once per file: half the CPU time of those
+# targets in the sanitizer tree (docs/journal/suite-cost.md). On in the sanitizer tree of
+# `./run test`; the Release tree there compiles every file alone, as users build, so a file that
+# does not compile by itself still fails the suite. The LBM kernel files stay alone (their
+# per-file options keep them out of any unity unit).
+option(PROPPANT_UNITY "Compile each library and test module as one unit (the sanitizer tree of ./run test)" OFF)
+if(PROPPANT_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
+endif()
+
 add_subdirectory(lbm)
 add_subdirectory(dem)
 add_subdirectory(coupling)

@@ -16,4 +16,7 @@ std::string format_value(const char* printf_format, Args... args) {
   return s;
 }
 
+// A number as %g writes it, with `significant` digits: num(0.25) = "0.25", num(x, 9).
+inline std::string num(double v, int significant = 6) { return format_value("%.*g", significant, v); }
+
 }  // namespace proppant

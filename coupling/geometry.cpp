@@ -34,7 +34,6 @@ std::string face_name(int axis, int side) {
 
 namespace {
 
-std::string num(double v) { return format_value("%.9g", v); }
 
 // Box coordinate -> voxel boundary index; boxes must lie on voxel boundaries so that areas
 // and volumes are exact.
@@ -43,11 +42,11 @@ int snap(double x, double origin, double dx, const std::string& what, int index)
   const double r = std::round(t);
   if (!(std::abs(r) < 1e9))
     throw GeometryError("box", index,
-                        what + " = " + num(x) + " m is " + num(std::abs(t)) + " voxels of " + num(dx) +
+                        what + " = " + num(x, 9) + " m is " + num(std::abs(t), 9) + " voxels of " + num(dx, 9) +
                             " m from the origin (at most 1e9): use a larger voxel size or coordinates nearer 0");
   if (std::abs(t - r) > 1e-6 * std::max(1.0, std::abs(t)))
     throw GeometryError("box", index,
-                        what + " = " + num(x) + " m is not a multiple of the voxel size " + num(dx) + " m");
+                        what + " = " + num(x, 9) + " m is not a multiple of the voxel size " + num(dx, 9) + " m");
   return static_cast<int>(r);
 }
 
@@ -86,7 +85,7 @@ LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patc
     lo_i[a] = static_cast<int>(std::round(lo[a] / dx));
     const double na = std::round((hi[a] - lo[a]) / dx) + 2;
     if (!(na <= 2e9))
-      throw GeometryError("geometry", 0, "the fluid boxes span " + num(na) + " voxels along " + std::string(1, 'x' + a) +
+      throw GeometryError("geometry", 0, "the fluid boxes span " + num(na, 9) + " voxels along " + std::string(1, 'x' + a) +
                                              ": use a larger voxel size");
     n[a] = static_cast<int>(na);
     for (auto& r : range) {
@@ -96,9 +95,9 @@ LabelGrid build_label_grid(const std::vector<Box>& boxes, const std::vector<Patc
   }
   const double cells = static_cast<double>(n[0]) * n[1] * n[2];
   if (cells > double(g_voxel_limit))
-    throw GeometryError("geometry", 0, "the grid would have " + num(cells) + " voxels (" + num(cells / 1e9) +
+    throw GeometryError("geometry", 0, "the grid would have " + num(cells, 9) + " voxels (" + num(cells / 1e9, 9) +
                                            " GB of labels alone, about 370 bytes per fluid voxel for the LBM), the limit is " +
-                                           num(double(g_voxel_limit)) + ": use a larger voxel size");
+                                           num(double(g_voxel_limit), 9) + ": use a larger voxel size");
   LabelGrid g(n, dx, lbm::kSolid);
   g.origin = {(lo_i[0] - 1) * dx, (lo_i[1] - 1) * dx, (lo_i[2] - 1) * dx};
   for (const auto& r : range)
@@ -203,8 +202,8 @@ static void check_vti_extent(const std::string& path) {
   double cells = 1;
   for (int a = 0; a < 3; ++a) cells *= std::max(1.0, double(e[2 * a + 1]) - double(e[2 * a]) + 1);
   if (cells > double(g_voxel_limit))
-    throw GeometryError("file", 0, path + ": WholeExtent describes " + num(cells) + " points, more than the limit of " +
-                                       num(double(g_voxel_limit)) + " voxels");
+    throw GeometryError("file", 0, path + ": WholeExtent describes " + num(cells, 9) + " points, more than the limit of " +
+                                       num(double(g_voxel_limit), 9) + " voxels");
 }
 
 LabelGrid read_label_vti(const std::string& path, const std::string& array_name) {

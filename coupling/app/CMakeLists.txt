@@ -13,7 +13,10 @@ target_compile_options(proppant_app PRIVATE ${PROPPANT_CLI_OPT})
 # files that register subcommands compile as one unit (docs/journal/suite-cost.md).
 file(GLOB PROPPANT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 set_source_files_properties(${PROPPANT_CLI_SOURCES} PROPERTIES UNITY_GROUP cli)
-set_target_properties(proppant_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+# (With PROPPANT_UNITY the whole target is one unit instead.)
+if(NOT PROPPANT_UNITY)
+  set_target_properties(proppant_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+endif()
 # main.cpp (CLI11's parser, one of the slowest files) as an object library: it then compiles
 # while the libraries do, instead of after them with one core idle (an executable's own files
 # wait for every library it links).

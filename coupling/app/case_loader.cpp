@@ -34,7 +34,6 @@ void note_without_particles(Scene& s, const std::string& what) {
 }
 
 // As an ostream writes it (precision 6, %g).
-std::string num(double v) { return format_value("%g", v); }
 
 std::string known_meshes() {
   std::string s;

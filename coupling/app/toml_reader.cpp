@@ -36,7 +36,6 @@ std::string type_name(const toml::node& n) {
 }
 
 // As an ostream writes it (precision 6, %g).
-std::string num(double v) { return format_value("%g", v); }
 
 std::string range_text(double lo, double hi, const std::string& unit, bool open_low) {
   std::string u = unit.empty() ? "" : " " + unit;

@@ -18,7 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) { return format_value("%.10g", v); }
 
 // Sorted distinct box bounds along one axis (bounds closer than 1e-9 of the extent are one).
 std::vector<double> cuts(const std::vector<geom::Box>& boxes, int a) {
@@ -48,7 +47,7 @@ std::string foam_file(const std::string& cls, const std::string& location, const
          ";\n    location    \"" + location + "\";\n    object      " + object + ";\n}\n\n";
 }
 
-std::string vec(const std::array<double, 3>& v) { return "(" + num(v[0]) + " " + num(v[1]) + " " + num(v[2]) + ")"; }
+std::string vec(const std::array<double, 3>& v) { return "(" + num(v[0], 10) + " " + num(v[1], 10) + " " + num(v[2], 10) + ")"; }
 
 }  // namespace
 
@@ -221,7 +220,7 @@ FoamBlockMesh foam_block_mesh(const std::vector<geom::Box>& boxes, const std::ve
 std::string block_mesh_dict(const FoamBlockMesh& m) {
   std::ostringstream o;
   o << foam_file("dictionary", "system", "blockMeshDict");
-  o << "// " << m.blocks.size() << " blocks, " << m.cells() << " cells; aperture " << num(m.aperture) << " m\n";
+  o << "// " << m.blocks.size() << " blocks, " << m.cells() << " cells; aperture " << num(m.aperture, 10) << " m\n";
   o << "scale 1;\n\nvertices\n(\n";
   for (std::size_t v = 0; v < m.vertices.size(); ++v) o << "    " << vec(m.vertices[v]) << "  // " << v << "\n";
   o << ");\n\nblocks\n(\n";
@@ -293,7 +292,7 @@ std::string fv_solution(const FoamCaseOptions& opt) {
       << "    U\n    {\n        solver          smoothSolver;\n        smoother        symGaussSeidel;\n"
       << "        tolerance       1e-12;\n        relTol          0.1;\n    }\n}\n\n"
       << "SIMPLE\n{\n    nNonOrthogonalCorrectors 0;\n    consistent      yes;\n    residualControl\n    {\n"
-      << "        p               " << num(opt.residual_p) << ";\n        U               " << num(opt.residual_U) << ";\n    }\n}\n\n"
+      << "        p               " << num(opt.residual_p, 10) << ";\n        U               " << num(opt.residual_U, 10) << ";\n    }\n}\n\n"
       << "relaxationFactors\n{\n    equations\n    {\n        U               0.9;\n    }\n}\n";
   return sol.str();
 }
@@ -306,17 +305,17 @@ std::string transport_properties(const Scene& s) {
   std::ostringstream tp;
   tp << foam_file("dictionary", "constant", "transportProperties");
   if (s.fluid.power_law && s.fluid.flow_index != 1.0) {
-    tp << "// power law k = " << num(s.fluid.consistency) << " Pa s^n, n = " << num(s.fluid.flow_index) << ", clamp ["
-       << num(s.fluid.mu_min) << ", " << num(s.fluid.mu_max) << "] Pa s, density " << num(rho) << " kg/m^3\n"
+    tp << "// power law k = " << num(s.fluid.consistency, 10) << " Pa s^n, n = " << num(s.fluid.flow_index, 10) << ", clamp ["
+       << num(s.fluid.mu_min, 10) << ", " << num(s.fluid.mu_max, 10) << "] Pa s, density " << num(rho, 10) << " kg/m^3\n"
        << "transportModel  powerLaw;\n\npowerLawCoeffs\n{\n"
-       << "    k               [0 2 -1 0 0 0 0] " << num(s.fluid.consistency / rho) << ";\n"
-       << "    n               [0 0 0 0 0 0 0] " << num(s.fluid.flow_index) << ";\n"
-       << "    nuMin           [0 2 -1 0 0 0 0] " << num(s.fluid.mu_min / rho) << ";\n"
-       << "    nuMax           [0 2 -1 0 0 0 0] " << num(s.fluid.mu_max / rho) << ";\n}\n";
+       << "    k               [0 2 -1 0 0 0 0] " << num(s.fluid.consistency / rho, 10) << ";\n"
+       << "    n               [0 0 0 0 0 0 0] " << num(s.fluid.flow_index, 10) << ";\n"
+       << "    nuMin           [0 2 -1 0 0 0 0] " << num(s.fluid.mu_min / rho, 10) << ";\n"
+       << "    nuMax           [0 2 -1 0 0 0 0] " << num(s.fluid.mu_max / rho, 10) << ";\n}\n";
   } else {
     const double mu = s.fluid.power_law ? std::clamp(s.fluid.consistency, s.fluid.mu_min, s.fluid.mu_max) : s.fluid.viscosity;
-    tp << "// Newtonian, mu = " << num(mu) << " Pa s, density " << num(rho) << " kg/m^3\n"
-       << "transportModel  Newtonian;\n\nnu              [0 2 -1 0 0 0 0] " << num(mu / rho) << ";\n";
+    tp << "// Newtonian, mu = " << num(mu, 10) << " Pa s, density " << num(rho, 10) << " kg/m^3\n"
+       << "transportModel  Newtonian;\n\nnu              [0 2 -1 0 0 0 0] " << num(mu / rho, 10) << ";\n";
   }
   return tp.str();
 }
@@ -331,7 +330,7 @@ void inlet_velocity(std::ostream& U, const Scene& s, const geom::Patch& pa, cons
   std::array<double, 3> w{0, 0, 0};
   w[pa.axis] = -pa.side * in.velocity;  // into the domain
   if (in.profile == "plug") {
-    U << "        // plug at the case's mean velocity " << num(in.velocity) << " m/s (the LBM's inlet at ramp end)\n"
+    U << "        // plug at the case's mean velocity " << num(in.velocity, 10) << " m/s (the LBM's inlet at ramp end)\n"
       << "        type            fixedValue;\n        value           uniform " << vec(w) << ";\n";
     return;
   }
@@ -345,14 +344,14 @@ void inlet_velocity(std::ostream& U, const Scene& s, const geom::Patch& pa, cons
   for (int f = 0; f < nf; ++f) mean += power_law_profile_shape((f + 0.5) / nf - 0.5, n_pl) / nf;
   std::array<double, 3> dir{0, 0, 0};
   dir[thin] = 1;
-  U << "        // developed power-law profile across " << char('x' + thin) << " (n = " << num(n_pl)
-    << "), face-mean " << num(in.velocity) << " m/s\n"
+  U << "        // developed power-law profile across " << char('x' + thin) << " (n = " << num(n_pl, 10)
+    << "), face-mean " << num(in.velocity, 10) << " m/s\n"
     << "        type            fixedProfile;\n        direction       " << vec(dir) << ";\n        origin          "
-    << num(bx.lo[thin]) << ";\n        profile         table\n        (\n";
+    << num(bx.lo[thin], 10) << ";\n        profile         table\n        (\n";
   auto row = [&](double sv, double shape) {
     std::array<double, 3> v = w;
     v[pa.axis] *= shape / mean;
-    U << "            (" << num(sv) << " " << vec(v) << ")\n";
+    U << "            (" << num(sv, 10) << " " << vec(v) << ")\n";
   };
   row(0, 0);
   for (int f = 0; f < nf; ++f) row((f + 0.5) / nf * e, power_law_profile_shape((f + 0.5) / nf - 0.5, n_pl));
@@ -383,8 +382,8 @@ std::pair<std::string, std::string> initial_fields(const Scene& s, const FoamBlo
     } else {
       const auto& out = s.outlets.at(out_k++);
       U << "        type            zeroGradient;\n";
-      p << "        type            fixedValue;\n        value           uniform " << num(out.pressure / rho)
-        << ";  // " << num(out.pressure) << " Pa gauge / " << num(rho) << " kg/m^3\n";
+      p << "        type            fixedValue;\n        value           uniform " << num(out.pressure / rho, 10)
+        << ";  // " << num(out.pressure, 10) << " Pa gauge / " << num(rho, 10) << " kg/m^3\n";
     }
     U << "    }\n";
     p << "    }\n";

@@ -41,7 +41,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v, const char* fmt = "%.6g") { return format_value(fmt, v); }
 
 // Trailing number of a file or directory stem ("case_1234.vtm" -> 1234), -1 if none.
 double trailing_number(const fs::path& p) {
@@ -484,7 +483,7 @@ std::vector<Line> sample_lines(const lbm::LabelGrid& g, const Centreline& c, con
   lines.push_back(stl);
   for (double s : stations) {
     Line pl;
-    pl.name = "aperture_s" + num(s, "%.4g");
+    pl.name = "aperture_s" + num(s, 4);
     auto x = c.at(s);
     int ijk[3];
     ijk[c.axis] = cell_index(g, x[c.axis], c.axis);
@@ -592,10 +591,10 @@ void line_quantities(std::vector<Line>& lines, const Centreline& c, const std::v
     }
   }
   const auto& S = lines[1];
-  r.quantities.push_back({"centreline p(" + num(stations.front(), "%.4g") + ") - p(" + num(stations.back(), "%.4g") + ")", "Pa",
+  r.quantities.push_back({"centreline p(" + num(stations.front(), 4) + ") - p(" + num(stations.back(), 4) + ")", "Pa",
                           sa ? S.p_a.front() - S.p_a.back() : nan, S.p_b.front() - S.p_b.back()});
   for (std::size_t q = 0; q < stations.size(); ++q)
-    r.quantities.push_back({"centreline u at s = " + num(stations[q], "%.4g") + " m", "m/s", S.u_a[q], S.u_b[q]});
+    r.quantities.push_back({"centreline u at s = " + num(stations[q], 4) + " m", "m/s", S.u_a[q], S.u_b[q]});
   for (std::size_t q = 2; q < lines.size(); ++q) {
     const auto& l = lines[q];
     double peak_b = 0, peak_a = 0, dmax = 0;
@@ -605,7 +604,7 @@ void line_quantities(std::vector<Line>& lines, const Centreline& c, const std::v
     }
     r.quantities.push_back({l.name + " peak", "m/s", sa ? peak_a : nan, peak_b});
     if (sa) r.quantities.push_back({l.name + " max |du| / peak", "%", 100 * dmax / peak_b, 0});
-    r.quantities.push_back({l.name + " u at first cell (" + num(l.s.front() * 1e3, "%.3g") + " mm)", "m/s", l.u_a.front(), l.u_b.front()});
+    r.quantities.push_back({l.name + " u at first cell (" + num(l.s.front() * 1e3, 3) + " mm)", "m/s", l.u_a.front(), l.u_b.front()});
   }
 }
 
@@ -685,19 +684,19 @@ void write_report_csv(const CompareReport& r, const std::string& out_dir) {
   fs::create_directories(out_dir);
   std::ostringstream s;
   s << "quantity,unit,run,reference\n";
-  for (const auto& q : r.quantities) s << "\"" << q.name << "\"," << q.unit << "," << num(q.a, "%.9g") << "," << num(q.b, "%.9g") << "\n";
+  for (const auto& q : r.quantities) s << "\"" << q.name << "\"," << q.unit << "," << num(q.a, 9) << "," << num(q.b, 9) << "\n";
   if (r.has_a) {
-    s << "\"velocity relative L2 difference\",1," << num(r.l2_rel, "%.9g") << ",0\n";
-    s << "\"velocity max |du|\",m/s," << num(r.max_diff, "%.9g") << ",0\n";
+    s << "\"velocity relative L2 difference\",1," << num(r.l2_rel, 9) << ",0\n";
+    s << "\"velocity max |du|\",m/s," << num(r.max_diff, 9) << ",0\n";
   }
   write_text_atomic((fs::path(out_dir) / "summary.csv").string(), s.str());
   std::ostringstream l;
   l << "line,s_m,x_m,y_m,z_m,u_run,u_ref,p_run_Pa,p_ref_Pa\n";
   for (const auto& line : r.lines)
     for (std::size_t i = 0; i < line.s.size(); ++i)
-      l << line.name << "," << num(line.s[i], "%.9g") << "," << num(line.x[i][0], "%.9g") << "," << num(line.x[i][1], "%.9g") << ","
-        << num(line.x[i][2], "%.9g") << "," << num(line.u_a[i], "%.9g") << "," << num(line.u_b[i], "%.9g") << ","
-        << num(line.p_a[i], "%.9g") << "," << num(line.p_b[i], "%.9g") << "\n";
+      l << line.name << "," << num(line.s[i], 9) << "," << num(line.x[i][0], 9) << "," << num(line.x[i][1], 9) << ","
+        << num(line.x[i][2], 9) << "," << num(line.u_a[i], 9) << "," << num(line.u_b[i], 9) << ","
+        << num(line.p_a[i], 9) << "," << num(line.p_b[i], 9) << "\n";
   write_text_atomic((fs::path(out_dir) / "lines.csv").string(), l.str());
 }
 

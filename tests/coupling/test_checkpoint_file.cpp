@@ -44,7 +44,7 @@ std::string error_of(const std::vector<std::uint8_t>& bytes) {
   return "";
 }
 
-std::string scratch(const std::string& name) {
+std::string ckfile_path(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("proppant_ckfile_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return (d / name).string();
@@ -104,7 +104,7 @@ TEST_CASE("a checkpoint of another case is refused naming the keys that differ")
 }
 
 TEST_CASE("a write that fails part-way (file-size limit, as a full disk) keeps the previous checkpoint") {
-  const std::string path = scratch("state.ppck");
+  const std::string path = ckfile_path("state.ppck");
   sample(100).write(path, header());
   const auto before = Reader::read(path).vector<double>("a", 100);
   // RLIMIT_FSIZE makes write() fail with EFBIG once the file reaches the limit, as ENOSPC would.

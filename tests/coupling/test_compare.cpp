@@ -115,7 +115,7 @@ const io::Quantity& q(const io::CompareReport& r, const std::string& prefix) {
   return r.quantities.front();
 }
 
-fs::path scratch(const std::string& n) {
+fs::path compare_dir(const std::string& n) {
   auto d = fs::temp_directory_path() / ("proppant_test_compare_" + n);
   fs::remove_all(d);
   return d;
@@ -124,7 +124,7 @@ fs::path scratch(const std::string& n) {
 }  // namespace
 
 TEST_CASE("a run compared with itself gives zero differences") {
-  const auto d = scratch("self");
+  const auto d = compare_dir("self");
   const auto f = write_run_vti(d, kU, kP);
   const auto a = io::FlowField::read(f, {});
   const auto b = io::FlowField::read(f, {});
@@ -141,7 +141,7 @@ TEST_CASE("a run compared with itself gives zero differences") {
 }
 
 TEST_CASE("known velocity and pressure differences against an unstructured FV field are given back") {
-  const auto d = scratch("known");
+  const auto d = compare_dir("known");
   const auto run = write_run_vti(d / "run", kU, kP);
   // Reference: velocity + (0.01, 0, 0) everywhere, pressure gradient 600 instead of 500 Pa/m,
   // kinematic with rho = 1000, on a mesh of 0.5 mm cells (not the lattice's).
@@ -204,7 +204,7 @@ TEST_CASE("known velocity and pressure differences against an unstructured FV fi
 }
 
 TEST_CASE("mismatched geometry, a missing array and a kinematic pressure without density are clear errors") {
-  const auto d = scratch("bad");
+  const auto d = compare_dir("bad");
   const auto run = write_run_vti(d / "run", kU, kP);
   const auto a = io::FlowField::read(run, {});
   io::FlowField::Options o;
@@ -237,7 +237,7 @@ TEST_CASE("proppant compare refuses a missing run directory with exit code 2") {
 }
 
 TEST_CASE("proppant compare of a real run with itself prints zero differences and writes the CSVs") {
-  const fs::path out = scratch("cli_run");
+  const fs::path out = compare_dir("cli_run");
   const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
   auto r = run_cli("run " + small + " --set particles.enabled=false --set run.end_time=0.02 --threads 1 --out " + out.string());
   REQUIRE(r.code == 0);

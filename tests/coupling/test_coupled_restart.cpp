@@ -12,7 +12,6 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -20,19 +19,14 @@
 #include "coupling/checkpoint/checkpoint_file.hpp"
 #include "run_bg.hpp"
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCase = std::string(PROPPANT_TEST_DATA) + "/restart_coupled.toml";
+const std::string kRestartCoupled = std::string(PROPPANT_TEST_DATA) + "/restart_coupled.toml";
 
-std::string out_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("proppant_coupled_restart_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d.string();
-}
 
 std::vector<std::string> files_of(const std::string& dir) {
   std::vector<std::string> v;
@@ -65,27 +59,22 @@ void check_accounting(const std::string& csv) {
   CHECK(rows > 0);
 }
 
-long long stopped_step(const std::string& out) {
-  std::smatch m;
-  REQUIRE_MESSAGE(std::regex_search(out, m, std::regex("after step ([0-9]+)")), out);
-  return std::stoll(m[1]);
-}
 
 void straight_vs_restarted(int threads) {
   // Threads that sleep at barriers: on a machine busier than its cores (CI, parallel ctest) the
   // default spinning makes the DEM's per-sub-step regions ~30x slower. The results are the same.
   ::setenv("OMP_WAIT_POLICY", "passive", 1);
   const std::string th = " --threads " + std::to_string(threads);
-  const std::string straight = out_dir("straight" + std::to_string(threads)), split = out_dir("split" + std::to_string(threads));
-  auto a = run_cli("run " + kCase + th + " --out " + straight);
+  const std::string straight = test_files::out_dir("coupled_restart", "straight" + std::to_string(threads)), split = test_files::out_dir("coupled_restart", "split" + std::to_string(threads));
+  auto a = run_cli("run " + kRestartCoupled + th + " --out " + straight);
   REQUIRE_MESSAGE(a.code == 0, a.out);
   CHECK(a.out.find("accounting exact") != std::string::npos);
   check_momentum_balance(a.out);
   // Stop at t = 0.01 s (LBM step 20 of 80, inside the 40-step inlet ramp, grains entering).
-  auto b = run_cli("run " + kCase + th + " --out " + split + " --set run.end_time=0.01");
+  auto b = run_cli("run " + kRestartCoupled + th + " --out " + split + " --set run.end_time=0.01");
   REQUIRE_MESSAGE(b.code == 0, b.out);
   CHECK(proppant::checkpoint::Reader::read(split + "/checkpoint.ppck").header().step == 20);
-  auto c = run_cli("run " + kCase + th + " --restart " + split);
+  auto c = run_cli("run " + kRestartCoupled + th + " --restart " + split);
   REQUIRE_MESSAGE(c.code == 0, c.out);
   CHECK(c.out.find("restarted       from step 20") != std::string::npos);
   CHECK(c.out.find("accounting exact") != std::string::npos);
@@ -113,10 +102,10 @@ TEST_CASE("a coupled run stopped at a checkpoint and restarted is byte-identical
 }
 
 TEST_CASE("SIGINT stops a coupled run with a checkpoint and status 4, and the resumed run ends as one never stopped") {
-  const std::string dir = out_dir("sigint");
+  const std::string dir = test_files::out_dir("coupled_restart", "sigint");
   const std::string log = dir + ".log";
   const std::string long_run = " --threads 1 --set run.end_time=2 --set run.output_interval=1000 --set run.checkpoint_interval=0";
-  const pid_t pid = start_cli("run " + kCase + " --out " + dir + long_run, log);
+  const pid_t pid = start_cli("run " + kRestartCoupled + " --out " + dir + long_run, log);
   for (int i = 0; i < 600; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     if (slurp(dir + "/monitors.csv").find("\n0.01,") != std::string::npos) break;
@@ -127,8 +116,8 @@ TEST_CASE("SIGINT stops a coupled run with a checkpoint and status 4, and the re
   const std::string out = slurp(log);
   REQUIRE_MESSAGE(code == 4, out);
   CHECK(out.find("stopped by SIGINT") != std::string::npos);
-  CHECK(out.find("resume with: proppant run " + kCase + " --restart " + dir) != std::string::npos);
-  const long long n = stopped_step(out);
+  CHECK(out.find("resume with: proppant run " + kRestartCoupled + " --restart " + dir) != std::string::npos);
+  const long long n = test_files::stopped_step(out);
   CHECK(proppant::checkpoint::Reader::read(dir + "/checkpoint.ppck").header().step == n);
   CHECK(fs::is_regular_file(dir + "/particles_000001.vtp"));  // the state at the stop was written
 
@@ -137,11 +126,11 @@ TEST_CASE("SIGINT stops a coupled run with a checkpoint and status 4, and the re
   std::snprintf(end, sizeof end, "%.17g", double(n + 9) * 5e-4);
   const std::string sets = std::string(" --threads 1 --set run.end_time=") + end +
                            " --set run.output_interval=1000 --set run.checkpoint_interval=0";
-  auto r = run_cli("run " + kCase + " --restart " + dir + sets);
+  auto r = run_cli("run " + kRestartCoupled + " --restart " + dir + sets);
   REQUIRE_MESSAGE(r.code == 0, r.out);
   CHECK(r.out.find("accounting exact") != std::string::npos);
-  const std::string straight = out_dir("sigint_straight");
-  auto s = run_cli("run " + kCase + " --out " + straight + sets);
+  const std::string straight = test_files::out_dir("coupled_restart", "sigint_straight");
+  auto s = run_cli("run " + kRestartCoupled + " --out " + straight + sets);
   REQUIRE_MESSAGE(s.code == 0, s.out);
   // The interrupted run has one extra output (the stop): its last pair is number 2.
   CHECK(slurp(dir + "/particles_000002.vtp") == slurp(straight + "/particles_000001.vtp"));
@@ -152,15 +141,15 @@ TEST_CASE("SIGINT stops a coupled run with a checkpoint and status 4, and the re
 }
 
 TEST_CASE("a coupled restart from another case, a fluid-only checkpoint or a damaged file is refused saying what does not match") {
-  const std::string dir = out_dir("refuse");
-  REQUIRE(run_cli("run " + kCase + " --threads 1 --out " + dir + " --set run.end_time=0.01").code == 0);
+  const std::string dir = test_files::out_dir("coupled_restart", "refuse");
+  REQUIRE(run_cli("run " + kRestartCoupled + " --threads 1 --out " + dir + " --set run.end_time=0.01").code == 0);
   const std::string ck = dir + "/checkpoint.ppck";
   const std::string good = slurp(ck);
-  auto r = run_cli("run " + kCase + " --restart " + dir + " --set particles.rate=2000");
+  auto r = run_cli("run " + kRestartCoupled + " --restart " + dir + " --set particles.rate=2000");
   CHECK(r.code == 2);
   CHECK(r.out.find("another case") != std::string::npos);
   CHECK(r.out.find("particles.injection: checkpoint rate 3000") != std::string::npos);
-  r = run_cli("run " + kCase + " --restart " + dir + " --set coupling.mode=one_way");
+  r = run_cli("run " + kRestartCoupled + " --restart " + dir + " --set coupling.mode=one_way");
   CHECK(r.code == 2);
   CHECK(r.out.find("coupling: checkpoint two_way") != std::string::npos);
   // One byte flipped in the middle: a section's checksum.
@@ -169,19 +158,19 @@ TEST_CASE("a coupled restart from another case, a fluid-only checkpoint or a dam
     bad[bad.size() / 2] ^= 0x40;
     std::ofstream(ck, std::ios::binary) << bad;
   }
-  r = run_cli("run " + kCase + " --restart " + dir);
+  r = run_cli("run " + kRestartCoupled + " --restart " + dir);
   CHECK(r.code == 2);
   CHECK(r.out.find("checksum") != std::string::npos);
   // Cut short.
   std::ofstream(ck, std::ios::binary) << good.substr(0, good.size() - 1000);
-  r = run_cli("run " + kCase + " --restart " + dir);
+  r = run_cli("run " + kRestartCoupled + " --restart " + dir);
   CHECK(r.code == 2);
   CHECK(r.out.find("truncated") != std::string::npos);
   // A checkpoint of the same case run without particles.
-  const std::string fluid = out_dir("refuse_fluid");
-  REQUIRE(run_cli("run " + kCase + " --threads 1 --out " + fluid + " --set run.end_time=0.01 --set particles.enabled=false").code == 0);
+  const std::string fluid = test_files::out_dir("coupled_restart", "refuse_fluid");
+  REQUIRE(run_cli("run " + kRestartCoupled + " --threads 1 --out " + fluid + " --set run.end_time=0.01 --set particles.enabled=false").code == 0);
   std::ofstream(ck, std::ios::binary) << slurp(fluid + "/checkpoint.ppck");
-  r = run_cli("run " + kCase + " --restart " + dir);
+  r = run_cli("run " + kRestartCoupled + " --restart " + dir);
   CHECK(r.code == 2);
   CHECK(r.out.find("particles.enabled: checkpoint false") != std::string::npos);
   // The untouched checkpoint still restarts; rows a killed run would have written past it are
@@ -190,7 +179,7 @@ TEST_CASE("a coupled restart from another case, a fluid-only checkpoint or a dam
   const std::string mon = slurp(dir + "/monitors.csv"), dunes = slurp(dir + "/dune_profiles.csv");
   std::ofstream(dir + "/monitors.csv", std::ios::app) << "0.0105,21,garbage\n";
   std::ofstream(dir + "/dune_profiles.csv", std::ios::app) << "0.0105,slot,garbage\n";
-  r = run_cli("run " + kCase + " --restart " + dir + " --set run.end_time=0.012");
+  r = run_cli("run " + kRestartCoupled + " --restart " + dir + " --set run.end_time=0.012");
   CHECK_MESSAGE(r.code == 0, r.out);
   const std::string mon2 = slurp(dir + "/monitors.csv"), dunes2 = slurp(dir + "/dune_profiles.csv");
   CHECK(mon2.rfind(mon, 0) == 0);
@@ -201,11 +190,11 @@ TEST_CASE("a coupled restart from another case, a fluid-only checkpoint or a dam
 }
 
 TEST_CASE("a coupled run whose output cannot be written (file-size limit) stops with exit 5 and the last checkpoint intact") {
-  const std::string dir = out_dir("full");
-  REQUIRE(run_cli("run " + kCase + " --threads 1 --out " + dir + " --set run.end_time=0.01").code == 0);
+  const std::string dir = test_files::out_dir("coupled_restart", "full");
+  REQUIRE(run_cli("run " + kRestartCoupled + " --threads 1 --out " + dir + " --set run.end_time=0.01").code == 0);
   const auto size = fs::file_size(dir + "/checkpoint.ppck");
   const std::string limited = "bash -c 'ulimit -f " + std::to_string(size / 1024 - 8) + "; exec " + PROPPANT_BINARY +
-                              " run " + kCase + " --threads 1 --restart " + dir + "' 2>&1";
+                              " run " + kRestartCoupled + " --threads 1 --restart " + dir + "' 2>&1";
   FILE* p = popen(limited.c_str(), "r");
   REQUIRE(p);
   std::string out;

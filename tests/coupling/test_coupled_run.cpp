@@ -14,12 +14,12 @@
 
 #include "coupling/vtk_io.hpp"
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
 
 std::vector<std::map<std::string, double>> read_csv(const fs::path& p) {
   std::ifstream f(p);
@@ -63,7 +63,7 @@ std::vector<std::pair<int, std::string>> pvd_entries(const fs::path& p) {
 TEST_CASE("coupled run: one .pvd with fluid and particle parts per output, readable, exact accounting in every row") {
   const fs::path out = fs::temp_directory_path() / "proppant_test_coupled_run";
   fs::remove_all(out);
-  auto r = run_cli("run " + small + " --threads 1 --set run.end_time=0.08 --set run.output_interval=0.04 "
+  auto r = run_cli("run " + test_files::kGoodSmall + " --threads 1 --set run.end_time=0.08 --set run.output_interval=0.04 "
                    "--set particles.rate=3000 --out " + out.string());
   INFO(r.out);
   REQUIRE(r.code == 0);
@@ -108,7 +108,7 @@ TEST_CASE("coupled run: a DEM blow-up stops with the grain's diagnosis, exit 3, 
   const fs::path out = fs::temp_directory_path() / "proppant_test_coupled_blowup";
   fs::remove_all(out);
   // A stiff grain (E = 1e12 Pa) on a DEM step 100x its stable one: the first wall contact explodes.
-  auto r = run_cli("run " + small + " --threads 1 --force --set run.end_time=0.2 --set particles.rate=3000 "
+  auto r = run_cli("run " + test_files::kGoodSmall + " --threads 1 --force --set run.end_time=0.2 --set particles.rate=3000 "
                    "--set particles.youngs_modulus=1e12 --set dem.timestep=1e-4 --out " + out.string());
   INFO(r.out);
   CHECK(r.code == 3);

@@ -3,6 +3,7 @@
 // region per outlet plus one behind each inlet, a parcel rate of rate / cg^3 and a step that
 // divides the LBM step exactly; the LBM configuration has the fluid fraction and force fields.
 #include <doctest/doctest.h>
+#include "test_files.hpp"
 
 #include <cmath>
 
@@ -12,14 +13,10 @@
 
 using namespace proppant;
 
-namespace {
-const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
-}
-
 TEST_CASE("assembly: modes follow the scene, a fluid-only scene is FluidOnly") {
-  CHECK(driver::mode_of(app::load_scene(small)) == driver::Mode::TwoWay);
-  CHECK(driver::mode_of(app::load_scene(small, {"coupling.mode=one_way"})) == driver::Mode::OneWay);
-  CHECK(driver::mode_of(app::load_scene(small, {"particles.enabled=false"})) == driver::Mode::FluidOnly);
+  CHECK(driver::mode_of(app::load_scene(test_files::kGoodSmall)) == driver::Mode::TwoWay);
+  CHECK(driver::mode_of(app::load_scene(test_files::kGoodSmall, {"coupling.mode=one_way"})) == driver::Mode::OneWay);
+  CHECK(driver::mode_of(app::load_scene(test_files::kGoodSmall, {"particles.enabled=false"})) == driver::Mode::FluidOnly);
 }
 
 TEST_CASE("assembly: DEM sub-steps divide the LBM step and stay below the stable DEM step") {
@@ -30,7 +27,7 @@ TEST_CASE("assembly: DEM sub-steps divide the LBM step and stay below the stable
 }
 
 TEST_CASE("assembly: the DEM of the small slot: inlet patch, removal regions, parcel rate, step") {
-  const Scene s = app::load_scene(small, {"particles.coarse_graining=2"});
+  const Scene s = app::load_scene(test_files::kGoodSmall, {"particles.coarse_graining=2"});
   const Units u(s.voxel_size, 4e-4, s.fluid.density);
   driver::DemInputs in;
   in.particle_rate = 800;
@@ -65,7 +62,7 @@ TEST_CASE("assembly: the DEM of the small slot: inlet patch, removal regions, pa
 }
 
 TEST_CASE("assembly: the coupled LBM configuration turns on the fluid fraction and force fields only") {
-  const Scene s = app::load_scene(small);
+  const Scene s = app::load_scene(test_files::kGoodSmall);
   const Units u(s.voxel_size, 4e-4, s.fluid.density);
   const auto c = driver::coupled_fluid_config(s, u);
   const auto f = fluid_config(s, u);

@@ -10,9 +10,11 @@
 #include "coupling/exchange/kernel.hpp"
 #include "lbm/fluid_graph.hpp"
 #include "lbm/labels.hpp"
+#include "placed_grid.hpp"
 
 using namespace proppant;
 using namespace proppant::coupling::exchange;
+using namespace exchange_test;
 
 namespace {
 // A slot: walls at y = 0 and y = ny-1 (one voxel each), fluid between, x and z open or periodic.
@@ -27,20 +29,6 @@ lbm::LabelGrid slot(int nx, int ny, int nz, double dx, bool periodic) {
   return g;
 }
 
-struct Placed {
-  lbm::LabelGrid grid;
-  lbm::FluidGraph graph;
-  FluidCells fc;
-};
-
-Placed place(lbm::LabelGrid g) {
-  Placed p{std::move(g), {}, {}};
-  p.graph = lbm::build_fluid_graph(p.grid);
-  p.fc = FluidCells::of(p.grid, p.graph.cell_of_grid, p.graph.n_fluid);
-  return p;
-}
-
-double sphere_volume(double d) { return std::numbers::pi * d * d * d / 6; }
 }  // namespace
 
 TEST_CASE("kernel weights of a particle sum to one over fluid cells only") {

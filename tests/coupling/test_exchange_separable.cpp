@@ -10,9 +10,11 @@
 #include "coupling/exchange/separable.hpp"
 #include "lbm/fluid_graph.hpp"
 #include "lbm/labels.hpp"
+#include "placed_grid.hpp"
 
 using namespace proppant;
 using namespace proppant::coupling::exchange;
+using namespace exchange_test;
 
 namespace {
 // A closed box: one wall voxel on every face, plus an inner solid pillar, so the fluid has
@@ -29,20 +31,6 @@ lbm::LabelGrid closed_box(int nx, int ny, int nz, double dx) {
   return g;
 }
 
-struct Placed {
-  lbm::LabelGrid grid;
-  lbm::FluidGraph graph;
-  FluidCells fc;
-};
-
-Placed place(lbm::LabelGrid g) {
-  Placed p{std::move(g), {}, {}};
-  p.graph = lbm::build_fluid_graph(p.grid);
-  p.fc = FluidCells::of(p.grid, p.graph.cell_of_grid, p.graph.n_fluid);
-  return p;
-}
-
-double sphere_volume(double d) { return std::numbers::pi * d * d * d / 6; }
 
 // Grains of 0.65 mm and 2 mm (larger than the 1 mm cell) scattered over the whole box including
 // the wall voxels' inside, corners and the pillar; half-widths 3 d (2 and 6 cells) and 1 cell.

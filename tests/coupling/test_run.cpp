@@ -11,6 +11,7 @@
 
 #include "coupling/vtk_io.hpp"
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,14 +25,12 @@ int count_lines(const fs::path& p) {
   return n;
 }
 
-const std::string small = std::string(PROPPANT_TEST_DATA) + "/good_small.toml";
-
 }  // namespace
 
 TEST_CASE("a fluid-only run writes geometry, a readable .vti series, its .pvd and monitors") {
   const fs::path out = fs::temp_directory_path() / "proppant_test_run";
   fs::remove_all(out);
-  auto r = run_cli("run " + small + " --set particles.enabled=false --set run.end_time=0.06 "
+  auto r = run_cli("run " + test_files::kGoodSmall + " --set particles.enabled=false --set run.end_time=0.06 "
                    "--set run.output_interval=0.03 --set run.monitor_interval=0.006 --threads 1 --out " + out.string());
   CAPTURE(r.out);
   REQUIRE(r.code == 0);
@@ -70,7 +69,7 @@ TEST_CASE("an unstable run stops with where, when and which parameter, and keeps
   const fs::path out = fs::temp_directory_path() / "proppant_test_run_unstable";
   fs::remove_all(out);
   // BGK at tau - 1/2 ~ 1e-5 with a lattice inlet speed of 0.45: refused by check, forced here.
-  auto r = run_cli("run " + small + " --set particles.enabled=false --set run.end_time=2 "
+  auto r = run_cli("run " + test_files::kGoodSmall + " --set particles.enabled=false --set run.end_time=2 "
                    "--set run.output_interval=0.001 --set lattice.collision=bgk --set lattice.u_lattice_max=0.45 "
                    "--set fluid.mu_min=1e-6 --set fluid.consistency=1e-6 --set boundaries.inlet.0.ramp_time=0 "
                    "--set boundaries.inlet.0.velocity=1.0 --force --threads 1 --out " + out.string());

@@ -7,31 +7,24 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
-#include <regex>
 #include <thread>
 
 #include "coupling/checkpoint/checkpoint_file.hpp"
 #include "coupling/vtk_io.hpp"
 #include "run_bg.hpp"
 #include "run_cli.hpp"
+#include "test_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCase = std::string(PROPPANT_TEST_DATA) + "/restart_small.toml";
 
-std::string out_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("proppant_signal_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d.parent_path());
-  return d.string();
-}
 
 // Starts a long run, waits until it is stepping (first monitor row written), sends `sig`.
 std::string interrupt(const std::string& dir, int sig, int& code) {
   const std::string log = dir + ".log";
-  const pid_t pid = start_cli("run " + kCase + " --out " + dir +
+  const pid_t pid = start_cli("run " + test_files::kRestartSmall + " --out " + dir +
                               " --set run.end_time=1000 --set run.output_interval=1000 --set run.checkpoint_interval=0", log);
   for (int i = 0; i < 600; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -43,22 +36,17 @@ std::string interrupt(const std::string& dir, int sig, int& code) {
   return slurp(log);
 }
 
-long long stopped_step(const std::string& out) {
-  std::smatch m;
-  REQUIRE(std::regex_search(out, m, std::regex("after step ([0-9]+)")));
-  return std::stoll(m[1]);
-}
 
 }  // namespace
 
 TEST_CASE("SIGINT stops a run with a checkpoint and status 4, and the resumed run matches one never stopped") {
-  const std::string dir = out_dir("int");
+  const std::string dir = test_files::out_dir("signal", "int");
   int code = 0;
   const std::string out = interrupt(dir, SIGINT, code);
   CHECK_MESSAGE(code == 4, out);
   CHECK(out.find("stopped by SIGINT") != std::string::npos);
-  CHECK(out.find("resume with: proppant run " + kCase + " --restart " + dir) != std::string::npos);
-  const long long n = stopped_step(out);
+  CHECK(out.find("resume with: proppant run " + test_files::kRestartSmall + " --restart " + dir) != std::string::npos);
+  const long long n = test_files::stopped_step(out);
   const auto ck = proppant::checkpoint::Reader::read(dir + "/checkpoint.ppck");
   CHECK(ck.header().step == n);
   // The fields at the stop were written and open.
@@ -68,10 +56,10 @@ TEST_CASE("SIGINT stops a run with a checkpoint and status 4, and the resumed ru
   char end[32];
   std::snprintf(end, sizeof end, "%.17g", double(n + 7) * 1e-3);
   const std::string sets = std::string(" --set run.end_time=") + end + " --set run.output_interval=1000 --set run.checkpoint_interval=0";
-  auto r = run_cli("run " + kCase + " --restart " + dir + sets);
+  auto r = run_cli("run " + test_files::kRestartSmall + " --restart " + dir + sets);
   REQUIRE_MESSAGE(r.code == 0, r.out);
-  const std::string straight = out_dir("straight");
-  auto s = run_cli("run " + kCase + " --out " + straight + sets);
+  const std::string straight = test_files::out_dir("signal", "straight");
+  auto s = run_cli("run " + test_files::kRestartSmall + " --out " + straight + sets);
   REQUIRE_MESSAGE(s.code == 0, s.out);
   const auto a = proppant::io::read_vti(dir + "/fluid_000002.vti"), b = proppant::io::read_vti(straight + "/fluid_000001.vti");
   REQUIRE(a.cell_fields.size() == b.cell_fields.size());
@@ -80,23 +68,23 @@ TEST_CASE("SIGINT stops a run with a checkpoint and status 4, and the resumed ru
 }
 
 TEST_CASE("SIGTERM stops a run the same way") {
-  const std::string dir = out_dir("term");
+  const std::string dir = test_files::out_dir("signal", "term");
   int code = 0;
   const std::string out = interrupt(dir, SIGTERM, code);
   CHECK_MESSAGE(code == 4, out);
   CHECK(out.find("stopped by SIGTERM") != std::string::npos);
-  CHECK(proppant::checkpoint::Reader::read(dir + "/checkpoint.ppck").header().step == stopped_step(out));
+  CHECK(proppant::checkpoint::Reader::read(dir + "/checkpoint.ppck").header().step == test_files::stopped_step(out));
 }
 
 TEST_CASE("a full disk (file-size limit) stops the run with a clear error and the last checkpoint intact") {
-  const std::string dir = out_dir("full");
+  const std::string dir = test_files::out_dir("signal", "full");
   // The first checkpoint (step 30) fits the limit; the output files are small; the limit is met
   // by the monitor table or a later file: whichever write fails must say so and name the file.
-  auto r = run_cli("run " + kCase + " --out " + dir + " --set run.end_time=0.03");
+  auto r = run_cli("run " + test_files::kRestartSmall + " --out " + dir + " --set run.end_time=0.03");
   REQUIRE(r.code == 0);
   const auto size = fs::file_size(dir + "/checkpoint.ppck");
   const std::string limited = "bash -c 'ulimit -f " + std::to_string(size / 1024 - 4) + "; exec " + PROPPANT_BINARY +
-                              " run " + kCase + " --restart " + dir + "' 2>&1";
+                              " run " + test_files::kRestartSmall + " --restart " + dir + "' 2>&1";
   FILE* p = popen(limited.c_str(), "r");
   REQUIRE(p);
   std::string out;
@@ -112,8 +100,8 @@ TEST_CASE("a full disk (file-size limit) stops the run with a clear error and th
 }
 
 TEST_CASE("a run killed outright (SIGKILL, as a power cut) resumes from its last wall-clock checkpoint") {
-  const std::string dir = out_dir("kill");
-  const pid_t pid = start_cli("run " + kCase + " --out " + dir + " --checkpoint-every 0.005" +
+  const std::string dir = test_files::out_dir("signal", "kill");
+  const pid_t pid = start_cli("run " + test_files::kRestartSmall + " --out " + dir + " --checkpoint-every 0.005" +
                               " --set run.end_time=1000 --set run.output_interval=1000 --set run.checkpoint_interval=0",
                               dir + ".log");
   for (int i = 0; i < 600 && !fs::exists(dir + "/checkpoint.ppck"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
@@ -125,10 +113,10 @@ TEST_CASE("a run killed outright (SIGKILL, as a power cut) resumes from its last
   char end[32];
   std::snprintf(end, sizeof end, "%.17g", double(n + 10) * 1e-3);
   const std::string sets = std::string(" --set run.end_time=") + end + " --set run.output_interval=1000 --set run.checkpoint_interval=0";
-  auto r = run_cli("run " + kCase + " --restart " + dir + sets);
+  auto r = run_cli("run " + test_files::kRestartSmall + " --restart " + dir + sets);
   REQUIRE_MESSAGE(r.code == 0, r.out);
-  const std::string straight = out_dir("kill_straight");
-  REQUIRE(run_cli("run " + kCase + " --out " + straight + sets).code == 0);
+  const std::string straight = test_files::out_dir("signal", "kill_straight");
+  REQUIRE(run_cli("run " + test_files::kRestartSmall + " --out " + straight + sets).code == 0);
   // Rows the killed run wrote after its checkpoint were dropped: the table equals the straight one.
   CHECK(slurp(dir + "/monitors.csv") == slurp(straight + "/monitors.csv"));
   const auto a = proppant::io::read_vti(dir + "/fluid_000001.vti"), b = proppant::io::read_vti(straight + "/fluid_000001.vti");

@@ -10,7 +10,7 @@ namespace fs = std::filesystem;
 using namespace proppant::io;
 
 namespace {
-fs::path scratch(const std::string& name) {
+fs::path vtk_dir(const std::string& name) {
   auto d = fs::temp_directory_path() / ("proppant_test_vtk_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
@@ -19,7 +19,7 @@ fs::path scratch(const std::string& name) {
 }  // namespace
 
 TEST_CASE("image data cell fields round-trip through the .vti writer and reader") {
-  auto d = scratch("vti");
+  auto d = vtk_dir("vti");
   std::array<int, 3> n{4, 3, 2};
   Field scalar{"pressure", 1, {}}, vec{"velocity", 3, {}};
   for (int i = 0; i < 24; ++i) {
@@ -45,7 +45,7 @@ TEST_CASE("image data cell fields round-trip through the .vti writer and reader"
 }
 
 TEST_CASE("particle point fields round-trip through the .vtp writer and reader") {
-  auto d = scratch("vtp");
+  auto d = vtk_dir("vtp");
   std::vector<double> xyz{0, 0, 0, 1, 2, 3, -1, 0.5, 7};
   Field radius{"radius", 1, {1e-4, 2e-4, 3e-4}}, id{"id", 1, {5, 6, 7}};
   const std::string path = (d / "p.vtp").string();
@@ -61,7 +61,7 @@ TEST_CASE("particle point fields round-trip through the .vtp writer and reader")
 }
 
 TEST_CASE("the .pvd series lists every step with its time, relative to the .pvd") {
-  auto d = scratch("pvd");
+  auto d = vtk_dir("pvd");
   PvdSeries s((d / "fluid.pvd").string());
   write_vti((d / "fluid_0.vti").string(), {1, 1, 1}, 1, {0, 0, 0}, {Field{"a", 1, {1}}});
   s.add(0.0, (d / "fluid_0.vti").string());

@@ -15,7 +15,7 @@ namespace {
 // A small T in the voxel convention of the case files: primary along x (6 cells across in y,
 // 8 high), inlet on its x- face, a secondary slot along y (6 cells in x) at its far end, whose
 // two ends are outlets; one solid voxel layer around everything.
-LabelGrid small_t() {
+LabelGrid six_cell_t() {
   const int e = 6, h = 8, lp = 40, w = 30;  // aperture, height, primary length, half-wing
   const int nx = lp + e + 2, ny = 2 * w + e + 2, nz = h + 2;
   LabelGrid g({nx, ny, nz}, 1.0, kSolid);
@@ -45,7 +45,7 @@ SolverConfig power_law_trt(CellOrder order) {
 }  // namespace
 
 TEST_CASE("cell order: a T's wings are numbered along their length, so few blocks gather") {
-  const LabelGrid g = small_t();
+  const LabelGrid g = six_cell_t();
   const FluidGraph scan = build_fluid_graph(g, CellOrder::Scan);
   const FluidGraph runs = build_fluid_graph(g, CellOrder::LongestRun);
   REQUIRE(runs.n_fluid == scan.n_fluid);
@@ -66,7 +66,7 @@ TEST_CASE("cell order: a T's wings are numbered along their length, so few block
 }
 
 TEST_CASE("cell order: the fields of a power-law flow through a T do not depend on the numbering") {
-  const LabelGrid g = small_t();
+  const LabelGrid g = six_cell_t();
   Solver<double> a(g, power_law_trt(CellOrder::Scan)), b(g, power_law_trt(CellOrder::LongestRun));
   for (Solver<double>* s : {&a, &b}) {
     s->set_inlet_velocity(0, {0.05, 0, 0});

@@ -33,7 +33,7 @@ namespace {
 using coupling::exchange::CouplerConfig;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
-constexpr const char* kProblem = "fluidization";
+constexpr const char* kFluidization = "fluidization";
 constexpr double kKernelWidth = 1.5;  // grain diameters: h = 1 cell at dx = 1.5 d
 
 // Ergun's pressure gradient of a bed at solid fraction a for superficial velocity U.
@@ -81,7 +81,7 @@ Column column(bool quick) {
   return c;
 }
 
-dem::Material soft_grain() {
+dem::Material fluidized_grain() {
   dem::Material grain = dem::thesis_sand();
   grain.name = "soft sand";
   grain.youngs = 2.5e5;  // softer than the thesis sand (2.5e7): ~10 DEM steps per LBM step
@@ -198,7 +198,7 @@ double ergun_on_field(const Column& c, const PeriodicBox& b, const FluidParticle
 
 FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool quick) {
   const Column col = column(quick);
-  const dem::Material grain = soft_grain();
+  const dem::Material grain = fluidized_grain();
   const dem::MaterialTable table({grain}, dem::thesis_wall());
   FluidizationResult r;
   r.substeps = std::max(1, static_cast<int>(std::ceil(col.dt / dem::auto_timestep(table, col.d / 2, 0.05).dt)));
@@ -259,18 +259,18 @@ std::vector<VerifyRecord> fluidization(const VerifyOptions& o) {
   for (const auto& L : r.levels) {
     const std::string set = base + format_value(" U/u_mf=%.3g", L.u_over_umf);
     if (L.u_over_umf < 1)
-      out.push_back(rec(kProblem, set, "rel_err_dp_vs_ergun", std::abs(L.dp / L.dp_ergun - 1), 0.05, first ? wall : 0));
+      out.push_back(rec(kFluidization, set, "rel_err_dp_vs_ergun", std::abs(L.dp / L.dp_ergun - 1), 0.05, first ? wall : 0));
     else
-      out.push_back(rec(kProblem, set, "rel_err_dp_vs_buoyant_weight", std::abs(L.dp / L.dp_weight - 1), 0.03,
+      out.push_back(rec(kFluidization, set, "rel_err_dp_vs_buoyant_weight", std::abs(L.dp / L.dp_weight - 1), 0.03,
                         first ? wall : 0));
     first = false;
-    out.push_back(info(kProblem, set, "dp_over_weight", L.dp / L.dp_weight));
-    out.push_back(info(kProblem, set, "ergun_over_weight", L.dp_ergun / L.dp_weight));
-    out.push_back(info(kProblem, set, "ergun_on_deposited_field_over_weight", L.dp_ergun_field / L.dp_weight));
-    out.push_back(info(kProblem, set, "U_measured_over_U", L.U_measured / L.U));
-    out.push_back(info(kProblem, set, "bed_top_over_d", L.bed_top));
+    out.push_back(info(kFluidization, set, "dp_over_weight", L.dp / L.dp_weight));
+    out.push_back(info(kFluidization, set, "ergun_over_weight", L.dp_ergun / L.dp_weight));
+    out.push_back(info(kFluidization, set, "ergun_on_deposited_field_over_weight", L.dp_ergun_field / L.dp_weight));
+    out.push_back(info(kFluidization, set, "U_measured_over_U", L.U_measured / L.U));
+    out.push_back(info(kFluidization, set, "bed_top_over_d", L.bed_top));
   }
-  std::fprintf(stderr, "  %s: %d DEM sub-steps per LBM step, %.1f s\n", kProblem, r.substeps, wall);
+  std::fprintf(stderr, "  %s: %d DEM sub-steps per LBM step, %.1f s\n", kFluidization, r.substeps, wall);
   return out;
 }
 

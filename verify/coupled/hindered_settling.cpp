@@ -38,12 +38,12 @@ using coupling::exchange::CouplerConfig;
 using coupling::exchange::ExchangeScheme;
 using coupling::exchange::FluidParticleCoupler;
 namespace drag = coupling::drag;
-constexpr const char* kProblem = "hindered_settling";
+constexpr const char* kHinderedSettling = "hindered_settling";
 
 // Grains of sand density with a soft Young's modulus: in a suspension the contacts are rare
 // and brief, and the thesis sand's (2.5e7 Pa) would need ~100 DEM steps per LBM step here; the
 // drag, which this problem verifies, does not depend on it.
-dem::Material soft_grain() {
+dem::Material suspension_grain() {
   dem::Material m = dem::thesis_sand();
   m.name = "soft sand";
   m.youngs = 2.5e4;
@@ -123,7 +123,7 @@ HinderedResult hindered_run(const drag::DragLawInfo& law, double mu, double alph
   const double nu_lat = Units(dx, dt, kRhoF).dynamic_viscosity_to_lattice(mu);
   if (nu_lat < 0.02 / 3) dt *= (0.02 / 3) / nu_lat;
   if (nu_lat > 0.5 / 3) dt *= (0.5 / 3) / nu_lat;
-  const dem::Material grain = soft_grain();
+  const dem::Material grain = suspension_grain();
   const dem::MaterialTable table({grain}, dem::thesis_wall());
   const double dt_dem = dem::auto_timestep(table, d / 2, 0.1).dt;
   r.substeps = std::max(1, static_cast<int>(std::ceil(dt / dt_dem)));
@@ -198,16 +198,16 @@ std::vector<VerifyRecord> hindered_settling(const VerifyOptions& o) {
                             " grains=" + std::to_string(r.grains) + format_value(" Re_t=%.3g", r.re_t) +
                             " box=" + std::to_string(n_cells) + "^3 cells dx/d=1.5 kernel=3d" +
                             (cs.sv == SelfVelocity::LatticeResponse ? " self_velocity=lattice_response" : "");
-    out.push_back(rec(kProblem, set, "rel_err_vs_law", std::abs(r.u_s / r.u_s_law - 1), 0.05, wall));
-    out.push_back(rec(kProblem, set, "rel_err_vs_richardson_zaki", std::abs(r.u_s / r.u_s_rz - 1), 0.10, 0));
-    out.push_back(info(kProblem, set, "u_s_over_u_t", r.u_s / r.u_t));
-    out.push_back(info(kProblem, set, "law_u_s_over_u_t", r.u_s_law / r.u_t));
-    out.push_back(info(kProblem, set, "rz_u_s_over_u_t", r.u_s_rz / r.u_t));
-    out.push_back(info(kProblem, set, "n_garside_al_dibouni", r.n_rz));
-    out.push_back(info(kProblem, set, "n_of_law", r.n_law));
-    out.push_back(info(kProblem, set, "sample_std_over_mean", r.fluct));
+    out.push_back(rec(kHinderedSettling, set, "rel_err_vs_law", std::abs(r.u_s / r.u_s_law - 1), 0.05, wall));
+    out.push_back(rec(kHinderedSettling, set, "rel_err_vs_richardson_zaki", std::abs(r.u_s / r.u_s_rz - 1), 0.10, 0));
+    out.push_back(info(kHinderedSettling, set, "u_s_over_u_t", r.u_s / r.u_t));
+    out.push_back(info(kHinderedSettling, set, "law_u_s_over_u_t", r.u_s_law / r.u_t));
+    out.push_back(info(kHinderedSettling, set, "rz_u_s_over_u_t", r.u_s_rz / r.u_t));
+    out.push_back(info(kHinderedSettling, set, "n_garside_al_dibouni", r.n_rz));
+    out.push_back(info(kHinderedSettling, set, "n_of_law", r.n_law));
+    out.push_back(info(kHinderedSettling, set, "sample_std_over_mean", r.fluct));
     std::fprintf(stderr, "  %s: %s: u_s/u_t = %.4f, law %.4f, RZ %.4f (n=%.3f, law n=%.3f), %d substeps, %.1f s\n",
-                 kProblem, set.c_str(), r.u_s / r.u_t, r.u_s_law / r.u_t, r.u_s_rz / r.u_t, r.n_rz, r.n_law,
+                 kHinderedSettling, set.c_str(), r.u_s / r.u_t, r.u_s_law / r.u_t, r.u_s_rz / r.u_t, r.n_rz, r.n_law,
                  r.substeps, wall);
   }
   return out;
