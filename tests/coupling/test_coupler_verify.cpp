@@ -54,10 +54,18 @@ TEST_CASE("verify quick: hindered_settling within 5 % of the drag law's own sett
 }
 
 // fluidization does not meet its target: this guards the measured state so that a change that
-// makes it worse fails (the bound is the documented figure with a margin, not the target).
-TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the bed's buoyant weight (measured 5.6 %, target 3 %)") {
+// makes it worse fails (the bound is the documented figure with a margin, not the target). What
+// the drop lacks rests on the DEM's distributor: the column's momentum balance closes.
+TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the bed's buoyant weight (measured 5.6 %, target 3 %), and with the distributor's load within 1 %") {
   const auto recs = quick_records("fluidization");
   const double above = metric(recs, "info:dp_over_weight", "U/u_mf=3");
+  const double distributor = metric(recs, "info:distributor_load_over_weight", "U/u_mf=3");
+  const double side = metric(recs, "info:side_wall_friction_bound_over_weight", "U/u_mf=3");
+  INFO("at 3 u_mf: distributor load / weight = " << distributor << ", side-wall friction bound / weight = " << side);
+  // dp + distributor + side-wall friction (between 0 and its bound) = weight, less the grains'
+  // momentum change over the averaging window (docs/verification_coupled.md "fluidization").
+  CHECK(above + distributor > 0.99);
+  CHECK(above + distributor + side < 1.01);
   const double below = metric(recs, "info:dp_over_weight", "U/u_mf=0.5");
   const double ergun_field = metric(recs, "info:ergun_on_deposited_field_over_weight", "U/u_mf=0.5");
   INFO("dp/weight at 3 u_mf = " << above << ", at 0.5 u_mf = " << below << " (Ergun on the deposited field " << ergun_field << ")");

@@ -48,6 +48,10 @@ struct Level {
   // Ergun summed over the layers of the deposited solid fraction (layer means): what the drag
   // law gives on the field the coupling made, against dp_ergun on the bed's bulk fraction.
   double dp_ergun_field = 0;
+  // What the DEM walls carry, per column area, means over the last third: the distributor's
+  // elastic load, and the Coulomb bound mu_s F_n of the side walls' vertical friction. In the
+  // periodic column dp + these = the buoyant weight (less the grains' momentum change).
+  double plane_load = 0, side_friction_bound = 0;
 };
 
 struct FluidizationResult {
@@ -120,13 +124,36 @@ std::size_t place_grains(const Column& c, dem::DemSystem& dem, bool quick) {
   return n;
 }
 
+// The grains' elastic (Hertz) load on the DEM walls, per column area (see Level).
+struct WallLoad {
+  double plane = 0, side_friction_bound = 0;
+};
+WallLoad wall_load(const Column& c, const dem::DemSystem& dem) {
+  const auto& pd = dem.particles();
+  WallLoad w;
+  for (std::size_t i = 0; i < pd.size(); ++i) {
+    const double r = pd.radius[i];
+    const auto& pp = dem.materials().with_wall(pd.material[i]);
+    auto hertz = [&](double gap) {  // gap: centre to wall
+      const double delta = r - gap;
+      return delta > 0 ? 4.0 / 3.0 * pp.e_star * std::sqrt(r) * std::pow(delta, 1.5) : 0.0;
+    };
+    const dem::Vec3& x = pd.pos[i];
+    w.plane += hertz(x.z - c.z_wall);
+    w.side_friction_bound += pp.mu_s * (hertz(x.x) + hertz(c.Lxy - x.x) + hertz(x.y) + hertz(c.Lxy - x.y));
+  }
+  w.plane /= c.A;
+  w.side_friction_bound /= c.A;
+  return w;
+}
+
 // The flow-rate control: the imposed gradient |dp/dz| after every step from the momentum the
 // grains received and the error of the mean superficial velocity.
 class FlowControl {
  public:
   FlowControl(const Column& c, PeriodicBox& b, FluidParticleCoupler<double>& cp) : c_(c), b_(b), cp_(cp) {}
   // `steps` steps at the target U; G_avg, U_avg: means over the last third (NaN: diverged).
-  void advance(double U_target, int steps, double& G_avg, double& U_avg) {
+  void advance(double U_target, int steps, double& G_avg, double& U_avg, WallLoad* load = nullptr) {
     const double V_box = c_.A * c_.Lz, dt = c_.dt;
     G_avg = 0;
     U_avg = 0;
@@ -141,11 +168,20 @@ class FlowControl {
       if (3 * t >= 2 * steps) {
         G_avg += G_;
         U_avg += Um;
+        if (load) {
+          const WallLoad w = wall_load(c_, *b_.dem);
+          load->plane += w.plane;
+          load->side_friction_bound += w.side_friction_bound;
+        }
         ++m;
       }
     }
     G_avg /= m;
     U_avg /= m;
+    if (load) {
+      load->plane /= m;
+      load->side_friction_bound /= m;
+    }
   }
 
  private:
@@ -227,7 +263,10 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
     L.u_over_umf = f;
     L.U = f * r.u_mf;
     double Gm = 0;
-    flow.advance(L.U, level_steps, Gm, L.U_measured);
+    WallLoad load;
+    flow.advance(L.U, level_steps, Gm, L.U_measured, &load);
+    L.plane_load = load.plane;
+    L.side_friction_bound = load.side_friction_bound;
     L.dp = Gm * col.Lz;
     L.dp_ergun = ergun_gradient(r.alpha_bed, col.mu, col.d, L.U) * r.bed_height;
     L.dp_weight = r.weight_per_area;
@@ -238,8 +277,9 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
     r.levels.push_back(L);
     // Long problem: each level as it finishes.
     std::fprintf(stderr, "  fluidization: U/u_mf = %.3g (u_mf = %.4g m/s, alpha_bed = %.3g): dp/weight = %.4f, Ergun/weight = %.4f, "
-                 "on the deposited field %.4f, top = %.2f d\n", f, r.u_mf, r.alpha_bed, L.dp / L.dp_weight,
-                 L.dp_ergun / L.dp_weight, L.dp_ergun_field / L.dp_weight, L.bed_top);
+                 "on the deposited field %.4f, top = %.2f d; walls carry: distributor %.4f, side friction <= %.4f\n", f,
+                 r.u_mf, r.alpha_bed, L.dp / L.dp_weight, L.dp_ergun / L.dp_weight, L.dp_ergun_field / L.dp_weight,
+                 L.bed_top, L.plane_load / L.dp_weight, L.side_friction_bound / L.dp_weight);
   }
   return r;
 }
@@ -269,6 +309,8 @@ std::vector<VerifyRecord> fluidization(const VerifyOptions& o) {
     out.push_back(info(kFluidization, set, "ergun_on_deposited_field_over_weight", L.dp_ergun_field / L.dp_weight));
     out.push_back(info(kFluidization, set, "U_measured_over_U", L.U_measured / L.U));
     out.push_back(info(kFluidization, set, "bed_top_over_d", L.bed_top));
+    out.push_back(info(kFluidization, set, "distributor_load_over_weight", L.plane_load / L.dp_weight));
+    out.push_back(info(kFluidization, set, "side_wall_friction_bound_over_weight", L.side_friction_bound / L.dp_weight));
   }
   std::fprintf(stderr, "  %s: %d DEM sub-steps per LBM step, %.1f s\n", kFluidization, r.substeps, wall);
   return out;
