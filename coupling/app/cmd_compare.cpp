@@ -102,6 +102,11 @@ struct CompareOpts {
 };
 
 void compare_command(CompareOpts& o) {
+  // VTK's probe filter and cell locator run on VTK's SMP backend (TBB in Debian's VTK), and which
+  // FV cell a lattice cell centre on a shared face is sampled in can follow the threads' schedule:
+  // the figures moved in the 8th digit from run to run. The sequential backend makes them
+  // repeatable; it has to be chosen before VTK's first SMP call.
+  ::setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 1);
   const bool case_mode = fs::path(o.run).extension() == ".toml";
   std::optional<Scene> scene;
   if (case_mode) scene = load_scene(o.run, o.sets);
