@@ -190,6 +190,7 @@ class FluidParticleCoupler {
   // interpolation (the drag target of every particle) and the momentum the fluid received.
   void drag_targets();
   void give_removed_momentum();  // the drag momentum of grains removed at outlets, to the fluid
+  void carry_remainders();       // what the particles received against what was charged (5.4d)
   void read_fluid_fields();
   void update_stencils();   // stencils (and volumes, skip flags) at the current positions
   void linearize_drag();    // c, u_f and the pressure-gradient force at the current stencils

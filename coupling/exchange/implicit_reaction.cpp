@@ -199,6 +199,38 @@ void FluidParticleCoupler<Real>::drag_targets() {
   }
 }
 
+// What each particle received over the DEM sub-steps, and the remainder r = received - charged
+// (docs/coupling.md 5.4d): what the linear relaxation does not account for (gravity, contacts,
+// the drag after a removal), kept in the DEM's impulse array (saved with it in a checkpoint) for
+// the next step's fluid.
+template <class Real>
+void FluidParticleCoupler<Real>::carry_remainders() {
+  auto& pd = dem_.particles();
+  auto& imp = dem_.drag_impulse();
+  const double h = substeps_ * dem_.dt();
+  std::array<double, 3> received{0, 0, 0}, owed{0, 0, 0};
+  for (std::size_t i = 0; i < pd.size(); ++i) {
+    std::array<double, 3> m{imp[i].x, imp[i].y, imp[i].z};
+    if (pd.id[i] < explicit_force_by_id_.size() && !pd.parked[i])
+      for (int a = 0; a < 3; ++a) m[a] += h * explicit_force_by_id_[pd.id[i]][a];
+    std::array<double, 3> charged{0, 0, 0};
+    if (pd.id[i] < charged_by_id_.size()) {
+      charged = charged_by_id_[pd.id[i]];
+      charged_by_id_[pd.id[i]] = {0, 0, 0};
+    }
+    const std::array<double, 3> r{m[0] - charged[0], m[1] - charged[1], m[2] - charged[2]};
+    imp[i] = {r[0], r[1], r[2]};
+    for (int a = 0; a < 3; ++a) {
+      received[a] += m[a];
+      owed[a] -= r[a];
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    last_.to_particles[a] += received[a];
+    last_.owed_to_fluid[a] = owed[a];
+  }
+}
+
 template <class Real>
 void FluidParticleCoupler<Real>::step_implicit() {
   const auto t_step = std::chrono::steady_clock::now();
@@ -236,33 +268,7 @@ void FluidParticleCoupler<Real>::step_implicit() {
   }
   clock.restart();
   give_removed_momentum();
-  // What each particle received, and the remainder r = received - charged (5.4d): what the
-  // linear relaxation does not account for (gravity, contacts, the drag after a removal), kept
-  // in the DEM's impulse array (saved with it in a checkpoint) for the next step's fluid.
-  auto& pd = dem_.particles();
-  auto& imp = dem_.drag_impulse();
-  const double h = substeps_ * dem_.dt();
-  std::array<double, 3> received{0, 0, 0}, owed{0, 0, 0};
-  for (std::size_t i = 0; i < pd.size(); ++i) {
-    std::array<double, 3> m{imp[i].x, imp[i].y, imp[i].z};
-    if (pd.id[i] < explicit_force_by_id_.size() && !pd.parked[i])
-      for (int a = 0; a < 3; ++a) m[a] += h * explicit_force_by_id_[pd.id[i]][a];
-    std::array<double, 3> charged{0, 0, 0};
-    if (pd.id[i] < charged_by_id_.size()) {
-      charged = charged_by_id_[pd.id[i]];
-      charged_by_id_[pd.id[i]] = {0, 0, 0};
-    }
-    const std::array<double, 3> r{m[0] - charged[0], m[1] - charged[1], m[2] - charged[2]};
-    imp[i] = {r[0], r[1], r[2]};
-    for (int a = 0; a < 3; ++a) {
-      received[a] += m[a];
-      owed[a] -= r[a];
-    }
-  }
-  for (int a = 0; a < 3; ++a) {
-    last_.to_particles[a] += received[a];
-    last_.owed_to_fluid[a] = owed[a];
-  }
+  carry_remainders();
   update_stencils();
   lap(times_.place);
   record_deposit(deposit_current(false));
