@@ -167,11 +167,10 @@ FlowScales particle_scales(const Scene& s, double v_in, double n, Setup& st) {
   return fs;
 }
 
-// A new collision operator needs its measured rate before `check` can plan with it. (A search
-// that returns a bool: GCC 12 with -fsanitize does not take a pointer test as a constant.)
+// A new collision operator needs its measured rate before `check` can plan with it.
 constexpr bool every_operator_has_a_throughput() {
   for (const auto& r : lbm::kCollisionTable)
-    if (!has_lbm_throughput(r.name)) return false;
+    if (lbm_throughput_row(r.name) == kLbmThroughput.size()) return false;
   return true;
 }
 static_assert(every_operator_has_a_throughput(),

@@ -4,6 +4,8 @@
 // scene it was measured on. A configuration that has an accuracy row (accuracy_table.hpp) uses
 // that row's rate for the fluid instead.
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace proppant::app {
@@ -24,17 +26,19 @@ inline constexpr std::array<LbmThroughput, 5> kLbmThroughput{{
     {"central_moment", 17.1, "the thesis T, power law with the QR closure"},
 }};
 
-// The row of an operator; every operator of lbm::kCollisionTable has one (checked in setup.cpp
-// at compile time, so a new operator cannot plan with another's rate).
-constexpr bool has_lbm_throughput(std::string_view collision) {
-  for (const auto& r : kLbmThroughput)
-    if (r.collision == collision) return true;
-  return false;
+// The row of an operator (kLbmThroughput.size() if it has none); every operator of
+// lbm::kCollisionTable has one, checked in setup.cpp at compile time, so a new operator cannot
+// plan with another's rate. An index, not a pointer: GCC 12 with -fsanitize does not take a
+// pointer test as a constant expression.
+constexpr std::size_t lbm_throughput_row(std::string_view collision) {
+  std::size_t i = 0;
+  while (i < kLbmThroughput.size() && kLbmThroughput[i].collision != collision) ++i;
+  return i;
 }
-constexpr const LbmThroughput& lbm_throughput(std::string_view collision) {
-  for (const auto& r : kLbmThroughput)
-    if (r.collision == collision) return r;
-  return kLbmThroughput[0];  // unreachable for the loader's names: see has_lbm_throughput
+inline const LbmThroughput& lbm_throughput(std::string_view collision) {
+  const std::size_t i = lbm_throughput_row(collision);
+  if (i == kLbmThroughput.size()) throw std::logic_error("no throughput row for the collision operator " + std::string(collision));
+  return kLbmThroughput[i];
 }
 
 // DEM: particle-steps per second of the dense settled slot of `proppant bench coupled` (20 000

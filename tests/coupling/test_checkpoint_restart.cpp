@@ -17,8 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-
 void check_same_fields(const std::string& a, const std::string& b) {
   const auto fa = proppant::io::read_vti(a), fb = proppant::io::read_vti(b);
   REQUIRE(fa.cell_fields.size() == fb.cell_fields.size());

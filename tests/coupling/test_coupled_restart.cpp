@@ -27,7 +27,6 @@ namespace {
 
 const std::string kRestartCoupled = std::string(PROPPANT_TEST_DATA) + "/restart_coupled.toml";
 
-
 std::vector<std::string> files_of(const std::string& dir) {
   std::vector<std::string> v;
   for (const auto& e : fs::directory_iterator(dir)) v.push_back(e.path().filename().string());
@@ -58,7 +57,6 @@ void check_accounting(const std::string& csv) {
   }
   CHECK(rows > 0);
 }
-
 
 void straight_vs_restarted(int threads) {
   // Threads that sleep at barriers: on a machine busier than its cores (CI, parallel ctest) the

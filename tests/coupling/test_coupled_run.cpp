@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 std::vector<std::map<std::string, double>> read_csv(const fs::path& p) {
   std::ifstream f(p);
   std::string line;
@@ -56,7 +55,6 @@ std::vector<std::pair<int, std::string>> pvd_entries(const fs::path& p) {
   }
   return out;
 }
-
 
 }  // namespace
 

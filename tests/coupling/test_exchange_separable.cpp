@@ -31,7 +31,6 @@ lbm::LabelGrid closed_box(int nx, int ny, int nz, double dx) {
   return g;
 }
 
-
 // Grains of 0.65 mm and 2 mm (larger than the 1 mm cell) scattered over the whole box including
 // the wall voxels' inside, corners and the pillar; half-widths 3 d (2 and 6 cells) and 1 cell.
 struct Scatter {

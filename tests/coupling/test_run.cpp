@@ -17,7 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 int count_lines(const fs::path& p) {
   std::ifstream f(p);
   int n = 0;

@@ -19,8 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-
 // Starts a long run, waits until it is stepping (first monitor row written), sends `sig`.
 std::string interrupt(const std::string& dir, int sig, int& code) {
   const std::string log = dir + ".log";
@@ -35,7 +33,6 @@ std::string interrupt(const std::string& dir, int sig, int& code) {
   code = wait_cli(pid);
   return slurp(log);
 }
-
 
 }  // namespace
 
