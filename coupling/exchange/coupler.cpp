@@ -2,6 +2,7 @@
 #include "coupling/exchange/coupler.hpp"
 #include "coupling/exchange/self_response.hpp"
 #include "coupling/exchange/step_clock.hpp"
+#include "coupling/exchange/support.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -43,11 +44,15 @@ FluidParticleCoupler<Real>::FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::
   const auto& g = fluid.graph();
   fc_ = FluidCells::of(fluid.grid(), g.cell_of_grid, g.n_fluid);
   fc_.dx = units.dx();
+  // The DEM's planes bound the kernel's support as fluid walls do (docs/coupling.md 2.1): the
+  // stencils, the separable passes and the pressure gradient they read use support_; fc_ stays
+  // the fluid grid (cell count, placement, the periodic images of the self-response).
+  support_ = kernel_support(fc_, support_planes(dem.walls()), support_map_);
   separable_ = cfg.scheme == ExchangeScheme::Separable;
   alpha_s_.assign(g.n_fluid, 0.0);
   fields_.resize(g.n_fluid);
   if (separable_) {
-    sep_.set_grid(fc_);
+    sep_.set_grid(support_);
   } else {
     packed_.pack(fields_, std::span<const unsigned char>());
     acc4_.assign(4 * g.n_fluid, 0.0);
@@ -76,7 +81,7 @@ void FluidParticleCoupler<Real>::read_fluid_fields() {
     fields_.nu[c] = s.nu;
     fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
   }
-  pressure_gradient(fc_, fields_, std::span<const unsigned char>{});
+  pressure_gradient(support_, fields_, std::span<const unsigned char>{});
   if (!separable_) packed_.pack(fields_, std::span<const unsigned char>());
   for (auto c : read_list_) needed_[c] = 0;
   read_list_.clear();
@@ -114,10 +119,10 @@ void FluidParticleCoupler<Real>::read_listed_cells() {
         long long q[3] = {ijk[0], ijk[1], ijk[2]};
         q[a] += sgn;
         if (q[a] < 0 || q[a] >= fc_.n[a]) {
-          if (!fc_.periodic[a]) continue;
+          if (!support_.periodic[a]) continue;
           q[a] = (q[a] + fc_.n[a]) % fc_.n[a];
         }
-        const auto nb = fc_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
+        const auto nb = support_.cell_of_grid[q[0] + nx * (q[1] + ny * q[2])];
         if (nb >= 0) needed_[nb] |= 2;
       }
   }
@@ -143,7 +148,7 @@ void FluidParticleCoupler<Real>::read_cells(std::size_t marked) {
     fields_.nu[c] = s.nu;
     fields_.eps[c] = eps.empty() ? 1.0 : eps[c];
   }
-  pressure_gradient(fc_, fields_, std::span<const std::int32_t>(read_list_).first(marked), fluid_.graph().grid_of_cell);
+  pressure_gradient(support_, fields_, std::span<const std::int32_t>(read_list_).first(marked), fluid_.graph().grid_of_cell);
 }
 
 template <class Real>
@@ -168,7 +173,7 @@ void FluidParticleCoupler<Real>::update_stencils() {
   if (separable_) {
     sep_.set_particles(pos_, half_width_, skip_);
   } else {
-    build_stencils(fc_, pos_, half_width_, skip_, stencils_);
+    build_stencils(support_, pos_, half_width_, skip_, stencils_);
     if (seen_.size() != fc_.n_fluid) seen_.assign(fc_.n_fluid, 0);
     stencil_cells(stencils_, seen_, pair_cells_);
   }
@@ -189,11 +194,11 @@ void FluidParticleCoupler<Real>::give_removed_momentum() {
   for (std::size_t k = 0; k < m; ++k) {
     pos[k] = {log[k].pos.x, log[k].pos.y, log[k].pos.z};
     for (int a = 0; a < 3; ++a)
-      if (!fc_.periodic[a])
+      if (!support_.periodic[a])
         pos[k][a] = std::clamp(pos[k][a], fc_.origin[a] + 0.5 * fc_.dx, fc_.origin[a] + (fc_.n[a] - 0.5) * fc_.dx);
   }
   std::vector<Stencil> st;
-  build_stencils(fc_, pos, std::vector<double>(m, 1.0), std::vector<unsigned char>(m, 0), st);
+  build_stencils(support_, pos, std::vector<double>(m, 1.0), std::vector<unsigned char>(m, 0), st);
   const double scale = units_.force_to_lattice(1.0 / units_.dt());  // N s -> lattice momentum of a cell
   const bool implicit = implicit_reaction();
   for (std::size_t k = 0; k < m; ++k) {

@@ -134,6 +134,10 @@ class FluidParticleCoupler {
   // The solver must have been built with epsilon_field and force_field (two-way) enabled.
   FluidParticleCoupler(lbm::Solver<Real>& fluid, dem::DemSystem& dem, const Units& units,
                        const CouplerConfig& cfg);
+  // The kernel's support and the separable scheme view support_map_: a copy would view the
+  // original's (a move keeps the storage).
+  FluidParticleCoupler(const FluidParticleCoupler&) = delete;
+  FluidParticleCoupler(FluidParticleCoupler&&) = default;
 
   void step();  // the sequence of docs/coupling.md 5.1 (explicit reaction) or 5.4 (implicit)
   void run(std::int64_t steps) { for (std::int64_t s = 0; s < steps; ++s) step(); }
@@ -160,6 +164,8 @@ class FluidParticleCoupler {
   // Cell fields read from the solver at the start of the last step (lattice).
   const CellFields& cell_fields() const { return fields_; }
   const FluidCells& fluid_cells() const { return fc_; }
+  // The kernel's support: the fluid cells bounded by the DEM's planes (exchange/support.hpp).
+  const FluidCells& support() const { return support_; }
   // Groups of equal half-width of the separable scheme (0 for the pair scheme).
   std::size_t exchange_groups() const { return separable_ ? sep_.groups() : 0; }
   // Fluid cells read from the solver at the last step (all of them one-way).
@@ -230,6 +236,8 @@ class FluidParticleCoupler {
   Units units_;
   CouplerConfig cfg_;
   FluidCells fc_;
+  FluidCells support_;                       // fc_ bounded by the DEM's planes
+  std::vector<std::int32_t> support_map_;    // support_'s voxel map where it differs from fc_'s
   int substeps_ = 1;
   bool first_ = true;
   bool separable_ = false;

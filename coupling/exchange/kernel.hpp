@@ -9,7 +9,9 @@
 // evaluated at the centres of the fluid cells in its support and divided by their sum, so they
 // sum to 1 over fluid cells only: nothing lands in solid cells and the deposited volume equals
 // the particle's volume to round-off, also for a grain larger than a cell (h then spans several
-// cells) and next to walls (renormalization). Periodic axes of the grid wrap. If the support
+// cells) and next to walls (renormalization). Periodic axes of the grid wrap. The coupler hands
+// the kernel its support (exchange/support.hpp): the fluid cells bounded also by the DEM's
+// planes, with the axes those cut no longer wrapped (docs/coupling.md 2.1). If the support
 // holds no fluid cell (a particle inside a wall voxel), the support is doubled up to 3 times;
 // a particle that still finds none, or lies outside the grid, has an empty stencil and is
 // counted by the caller.

@@ -54,9 +54,9 @@ TEST_CASE("verify quick: hindered_settling within 5 % of the drag law's own sett
 }
 
 // fluidization does not meet its target: this guards the measured state so that a change that
-// makes it worse fails (the bound is the documented figure with a margin, not the target). What
-// the drop lacks rests on the DEM's distributor: the column's momentum balance closes.
-TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the bed's buoyant weight (measured 5.6 %, target 3 %), and with the distributor's load within 1 %") {
+// makes it worse fails (the bounds are the documented figures with a margin, not the target).
+// What the drop lacks rests on the DEM's distributor: the column's momentum balance closes.
+TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 6 % of the bed's buoyant weight (measured 4.4 %, target 3 %), with the distributor's load within 1 %, and at 0.5 u_mf above 0.70 of Ergun (measured 0.74)") {
   const auto recs = quick_records("fluidization");
   const double above = metric(recs, "info:dp_over_weight", "U/u_mf=3");
   const double distributor = metric(recs, "info:distributor_load_over_weight", "U/u_mf=3");
@@ -67,11 +67,17 @@ TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 10 % of the
   CHECK(above + distributor > 0.99);
   CHECK(above + distributor + side < 1.01);
   const double below = metric(recs, "info:dp_over_weight", "U/u_mf=0.5");
+  const double ergun = metric(recs, "info:ergun_over_weight", "U/u_mf=0.5");
   const double ergun_field = metric(recs, "info:ergun_on_deposited_field_over_weight", "U/u_mf=0.5");
-  INFO("dp/weight at 3 u_mf = " << above << ", at 0.5 u_mf = " << below << " (Ergun on the deposited field " << ergun_field << ")");
-  CHECK(std::abs(above - 1) < 0.10);
-  // Below u_mf the bed rests: its drop is below the weight and within 25 % of Ergun on the field
-  // the coupling deposited (measured 16 %).
+  INFO("dp/weight at 3 u_mf = " << above << ", at 0.5 u_mf = " << below << " (Ergun " << ergun
+       << ", on the deposited field " << ergun_field << ")");
+  CHECK(std::abs(above - 1) < 0.06);
+  // Below u_mf the bed rests: its drop is below the weight. The kernel's support ends at the
+  // distributor (docs/coupling.md 2.1), so the bottom grains' solid fraction is the bed's: the
+  // drop is above 0.70 of Ergun at the bed's core fraction (measured 0.74; the kernel smooths
+  // the bed's top and its looser layers along the side walls) and within 15 % of Ergun on the
+  // deposited field (measured 9 %).
   CHECK(below < 0.6);
-  CHECK(std::abs(below / ergun_field - 1) < 0.25);
+  CHECK(below / ergun > 0.70);
+  CHECK(std::abs(below / ergun_field - 1) < 0.15);
 }
