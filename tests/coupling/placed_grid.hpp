@@ -2,9 +2,12 @@
 // A labelled grid with the fluid graph and the fluid-cell map the exchange builds on it: what the
 // exchange tests place particles in.
 #include <numbers>
+#include <span>
 #include <utility>
+#include <vector>
 
 #include "coupling/exchange/kernel.hpp"
+#include "coupling/exchange/separable.hpp"
 #include "lbm/fluid_graph.hpp"
 #include "lbm/labels.hpp"
 
@@ -24,5 +27,15 @@ inline Placed place(proppant::lbm::LabelGrid g) {
 }
 
 inline double sphere_volume(double d) { return std::numbers::pi * d * d * d / 6; }
+
+// The separable scheme's deposit of one value per particle onto n_fluid cells (zero before).
+inline std::vector<double> deposit_field(proppant::coupling::exchange::SeparableExchange& ex,
+                                         std::span<const double> value, std::size_t n_fluid) {
+  std::vector<double> out(n_fluid, 0.0);
+  const std::span<const double> in[1] = {value};
+  const std::span<double> o[1] = {out};
+  ex.deposit(in, o);
+  return out;
+}
 
 }  // namespace exchange_test

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "coupling/exchange/coupler.hpp"
 #include "coupling/units.hpp"
@@ -22,13 +23,13 @@ using exchange::FluidParticleCoupler;
 namespace {
 
 // A fully periodic box of n^3 cells of 1 mm, fluid of viscosity mu at tau = 0.8; the DEM with
-// no walls at dt_LBM / substeps.
+// `walls` (none by default) at dt_LBM / substeps.
 struct Box {
   Units units{1, 1, 1};
   std::unique_ptr<lbm::Solver<double>> fluid;
   std::unique_ptr<dem::DemSystem> dem;
 
-  Box(int n, double mu, int substeps, dem::Vec3 gravity, lbm::Vec3 u0 = {0, 0, 0}) {
+  Box(int n, double mu, int substeps, dem::Vec3 gravity, lbm::Vec3 u0 = {0, 0, 0}, dem::WallSet walls = {}) {
     const double dx = 1e-3, rho = 1000, tau = 0.8;
     const double nu_lat = (tau - 0.5) / 3;
     units = Units(dx, nu_lat * dx * dx / (mu / rho), rho);
@@ -47,7 +48,7 @@ struct Box {
     dc.dt = units.dt() / substeps;
     dc.threads = 1;
     dem = std::make_unique<dem::DemSystem>(dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall()),
-                                           dem::WallSet{}, dc);
+                                           std::move(walls), dc);
   }
 
   // Raw lattice momentum sum_q f_q c_q = rho u - F/2 over the fluid cells.
@@ -352,5 +353,45 @@ TEST_CASE("separable exchange with a continuous size range: a few groups of pass
     else CHECK(cp.exchange_groups() <= 17);
     const auto& ex = cp.last_exchange();
     CHECK(std::abs(ex.volume_deposited / ex.volume_particles - 1) <= 1e-12);
+  }
+}
+
+TEST_CASE("the DEM's planes reach the kernel: grains on a distributor deposit their whole volume in front of it, both schemes") {
+  // A distributor at z = 2 mm and a side wall at x = 0 for the grains only (the fluid stays
+  // periodic), grains of 0.65 mm next to both (kernel 3 d: h = 1.95 cells; docs/coupling.md 2.1).
+  const int n = 8;
+  const double dx = 1e-3, d = 0.65e-3;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(0.3e-3, 1.5e-3), uy(0, n * dx), uz(2.3e-3, 5e-3);
+  std::vector<dem::Vec3> at;
+  for (int i = 0; i < 12; ++i) at.push_back({ux(rng), uy(rng), i < 4 ? 2.33e-3 : uz(rng)});
+  for (auto scheme : {exchange::ExchangeScheme::Pair, exchange::ExchangeScheme::Separable}) {
+    CAPTURE(static_cast<int>(scheme));
+    dem::WallSet walls;
+    walls.add_plane({0, 0, 2 * dx}, {0, 0, 1});
+    walls.add_plane({0, 0, 0}, {1, 0, 0});
+    Box b(n, 1e-3, 10, {0, 0, -9.81}, {0, 0, 0}, std::move(walls));
+    for (const auto& x : at) b.dem->add_particle(x, {0, 0, 0}, d / 2);
+    CouplerConfig cc;
+    cc.drag = &drag::gidaspow;
+    cc.scheme = scheme;
+    FluidParticleCoupler<double> cp(*b.fluid, *b.dem, b.units, cc);
+    CHECK(!cp.support().periodic[0]);
+    CHECK(cp.support().periodic[1]);
+    CHECK(!cp.support().periodic[2]);
+    cp.refresh_solid_fraction();
+    const auto alpha = cp.solid_fraction();
+    double deposited = 0;
+    for (std::size_t c = 0; c < alpha.size(); ++c) {
+      const auto gi = b.fluid->grid_index_of(c);
+      const std::size_t i = gi % n, k = gi / (n * n);
+      if (k < 2 || i >= 5) CHECK(alpha[c] == 0.0);  // behind the distributor, or past the side wall
+      deposited += alpha[c] * dx * dx * dx;
+    }
+    CHECK(deposited == doctest::Approx(at.size() * std::numbers::pi * d * d * d / 6).epsilon(1e-12));
+    CHECK(cp.last_exchange().missed == 0);
+    // A coupled step keeps it so.
+    cp.step();
+    CHECK(cp.last_exchange().volume_deposited == doctest::Approx(cp.last_exchange().volume_particles).epsilon(1e-12));
   }
 }

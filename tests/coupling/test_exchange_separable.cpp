@@ -55,12 +55,9 @@ Scatter scatter(const Placed& p, int count, unsigned seed) {
 }
 
 std::vector<double> deposit_volume(SeparableExchange& ex, const Placed& p, const Scatter& s) {
-  std::vector<double> v(s.vol.size()), alpha(p.fc.n_fluid, 0.0);
+  std::vector<double> v(s.vol.size());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = ex.empty(i) ? 0.0 : s.vol[i] / 1e-9;
-  const std::span<const double> in[1] = {v};
-  const std::span<double> out[1] = {alpha};
-  ex.deposit(in, out);
-  return alpha;
+  return deposit_field(ex, v, p.fc.n_fluid);
 }
 }  // namespace
 

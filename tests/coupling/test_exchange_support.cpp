@@ -1,23 +1,18 @@
 // The kernel's support bounded by the DEM's planes (docs/coupling.md 2.1, exchange/support.hpp):
 // a particle next to a DEM plane in open fluid deposits nothing behind it and its weights sum to
-// one, with both schemes; a periodic axis a DEM plane cuts is not wrapped.
+// one, with both schemes; a periodic axis a DEM plane cuts is not wrapped. The coupler with the
+// DEM's planes: tests/coupling/test_coupler.cpp.
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <vector>
 
-#include "coupling/drag/drag_laws.hpp"
-#include "coupling/exchange/coupler.hpp"
 #include "coupling/exchange/kernel.hpp"
 #include "coupling/exchange/separable.hpp"
 #include "coupling/exchange/support.hpp"
-#include "coupling/units.hpp"
-#include "dem/system.hpp"
 #include "dem/walls.hpp"
 #include "lbm/labels.hpp"
-#include "lbm/solver.hpp"
 #include "placed_grid.hpp"
 
 using namespace proppant;
@@ -25,60 +20,57 @@ using namespace proppant::coupling::exchange;
 using namespace exchange_test;
 
 namespace {
-constexpr double kDx = 1e-3;
-constexpr int kN = 12;
+constexpr double kSupportDx = 1e-3;
+constexpr int kSupportN = 12;
 
 // Open fluid, periodic on every axis: only the DEM's planes bound the support.
-Placed open_box() {
-  lbm::LabelGrid g({kN, kN, kN}, kDx, lbm::kFluid);
+Placed open_periodic_box() {
+  lbm::LabelGrid g({kSupportN, kSupportN, kSupportN}, kSupportDx, lbm::kFluid);
   g.periodic = {true, true, true};
   return place(std::move(g));
 }
 
 // A distributor at z = 2 mm (normal +z) and a side wall at x = 0 (normal +x).
-std::vector<SupportPlane> distributor_and_side() {
-  return {{{0, 0, 2 * kDx}, {0, 0, 1}}, {{0, 0, 0}, {1, 0, 0}}};
+std::vector<SupportPlane> distributor_and_side_wall() {
+  return {{{0, 0, 2 * kSupportDx}, {0, 0, 1}}, {{0, 0, 0}, {1, 0, 0}}};
 }
 
-struct Ijk {
+struct CellIjk {
   int i, j, k;
 };
-Ijk ijk_of(const Placed& p, std::int32_t cell) {
+CellIjk cell_ijk(const Placed& p, std::int32_t cell) {
   const auto g = p.graph.grid_of_cell[static_cast<std::size_t>(cell)];
-  return {static_cast<int>(g % kN), static_cast<int>((g / kN) % kN), static_cast<int>(g / (kN * kN))};
+  return {static_cast<int>(g % kSupportN), static_cast<int>((g / kSupportN) % kSupportN), static_cast<int>(g / (kSupportN * kSupportN))};
 }
 
 // The separable scheme's weights of one particle: its deposit of 1.
-std::vector<double> separable_weights(const FluidCells& fc, const std::array<double, 3>& x, double h) {
+std::vector<double> separable_weights_of(const FluidCells& fc, const std::array<double, 3>& x, double h) {
   SeparableExchange ex;
   ex.set_grid(fc);
   const std::vector<std::array<double, 3>> pos{x};
   const std::vector<double> hw{h};
   ex.set_particles(pos, hw, {});
   REQUIRE(!ex.empty(0));
-  std::vector<double> one{1.0}, w(fc.n_fluid, 0.0);
-  const std::span<const double> in[1] = {one};
-  const std::span<double> out[1] = {w};
-  ex.deposit(in, out);
-  return w;
+  const std::vector<double> one{1.0};
+  return deposit_field(ex, one, fc.n_fluid);
 }
 }  // namespace
 
 TEST_CASE("kernel support: DEM planes exclude the cells behind them and stop the wrap of the axes they cut") {
-  auto p = open_box();
+  auto p = open_periodic_box();
   std::vector<std::int32_t> storage;
-  const auto planes = distributor_and_side();
+  const auto planes = distributor_and_side_wall();
   const FluidCells s = kernel_support(p.fc, planes, storage);
   CHECK(!s.periodic[0]);  // the side wall at x = 0 cuts x
   CHECK(s.periodic[1]);
   CHECK(!s.periodic[2]);  // the distributor cuts z
   std::size_t excluded = 0;
   for (std::size_t g = 0; g < s.cell_of_grid.size(); ++g) {
-    const int k = static_cast<int>(g / (kN * kN));
+    const int k = static_cast<int>(g / (kSupportN * kSupportN));
     CHECK((s.cell_of_grid[g] < 0) == (k < 2));  // centres at 0.5 and 1.5 mm lie behind z = 2 mm
     excluded += s.cell_of_grid[g] < 0;
   }
-  CHECK(excluded == 2u * kN * kN);
+  CHECK(excluded == 2u * kSupportN * kSupportN);
   CHECK(s.n_fluid == p.fc.n_fluid);  // excluded cells remain fluid cells of the LBM
 
   // Without planes the support is the fluid grid itself.
@@ -90,12 +82,12 @@ TEST_CASE("kernel support: DEM planes exclude the cells behind them and stop the
 
   // A tilted plane excludes by its half-space alone and leaves the wrap alone.
   std::vector<std::int32_t> tilted_map;
-  const std::vector<SupportPlane> tilted{{{6 * kDx, 0, 6 * kDx}, {1, 0, 1}}};
+  const std::vector<SupportPlane> tilted{{{6 * kSupportDx, 0, 6 * kSupportDx}, {1, 0, 1}}};
   const FluidCells t = kernel_support(p.fc, tilted, tilted_map);
   CHECK(t.periodic == p.fc.periodic);
   for (std::size_t g = 0; g < t.cell_of_grid.size(); ++g) {
-    const double x = (g % kN + 0.5) * kDx, z = (g / (kN * kN) + 0.5) * kDx;
-    CHECK((t.cell_of_grid[g] < 0) == (x - 6 * kDx + z - 6 * kDx < 0));
+    const double x = (g % kSupportN + 0.5) * kSupportDx, z = (g / (kSupportN * kSupportN) + 0.5) * kSupportDx;
+    CHECK((t.cell_of_grid[g] < 0) == (x - 6 * kSupportDx + z - 6 * kSupportDx < 0));
   }
 
   const std::vector<SupportPlane> bad{{{0, 0, 0}, {0, 0, 0}}};
@@ -113,52 +105,52 @@ TEST_CASE("kernel support: the DEM's infinite planes, not the voxel walls' recta
 }
 
 TEST_CASE("pair kernel next to a DEM plane in open fluid: nothing behind the plane, weights sum to one, no wrap across it") {
-  auto p = open_box();
+  auto p = open_periodic_box();
   std::vector<std::int32_t> storage;
-  const auto planes = distributor_and_side();
+  const auto planes = distributor_and_side_wall();
   const FluidCells s = kernel_support(p.fc, planes, storage);
   const double h = 2.5;
   // A grain resting on the distributor, next to the side wall.
-  const std::array<double, 3> x{0.3 * kDx, 6 * kDx, 2.3 * kDx};
+  const std::array<double, 3> x{0.3 * kSupportDx, 6 * kSupportDx, 2.3 * kSupportDx};
   Stencil free, bounded;
   REQUIRE(build_stencil(p.fc, x, h, free));
   REQUIRE(build_stencil(s, x, h, bounded));
   // Unbounded, the bell reaches below the distributor and wraps to the far side of the wall.
   bool below = false, wrapped = false;
   for (auto c : free.cell) {
-    below = below || ijk_of(p, c).k < 2;
-    wrapped = wrapped || ijk_of(p, c).i >= kN / 2;
+    below = below || cell_ijk(p, c).k < 2;
+    wrapped = wrapped || cell_ijk(p, c).i >= kSupportN / 2;
   }
   CHECK(below);
   CHECK(wrapped);
   double sum = 0;
   for (std::size_t m = 0; m < bounded.cell.size(); ++m) {
-    const Ijk q = ijk_of(p, bounded.cell[m]);
+    const CellIjk q = cell_ijk(p, bounded.cell[m]);
     CHECK(q.k >= 2);
-    CHECK(q.i < kN / 2);
+    CHECK(q.i < kSupportN / 2);
     sum += bounded.weight[m];
   }
   CHECK(sum == doctest::Approx(1.0).epsilon(1e-14));
 }
 
 TEST_CASE("separable scheme next to a DEM plane in open fluid: nothing behind the plane, weights sum to one, no wrap across it") {
-  auto p = open_box();
+  auto p = open_periodic_box();
   std::vector<std::int32_t> storage;
-  const auto planes = distributor_and_side();
+  const auto planes = distributor_and_side_wall();
   const FluidCells s = kernel_support(p.fc, planes, storage);
-  const std::array<double, 3> x{0.3 * kDx, 6 * kDx, 2.3 * kDx};
+  const std::array<double, 3> x{0.3 * kSupportDx, 6 * kSupportDx, 2.3 * kSupportDx};
   for (double h : {1.0, 2.5}) {
     CAPTURE(h);
-    const auto free = separable_weights(p.fc, x, h);
-    const auto w = separable_weights(s, x, h);
+    const auto free = separable_weights_of(p.fc, x, h);
+    const auto w = separable_weights_of(s, x, h);
     double below_free = 0, wrapped_free = 0, sum = 0;
     for (std::size_t c = 0; c < w.size(); ++c) {
-      const Ijk q = ijk_of(p, static_cast<std::int32_t>(c));
+      const CellIjk q = cell_ijk(p, static_cast<std::int32_t>(c));
       if (q.k < 2) {
         below_free += free[c];
         CHECK(w[c] == 0.0);
       }
-      if (q.i >= kN / 2) {
+      if (q.i >= kSupportN / 2) {
         wrapped_free += free[c];
         CHECK(w[c] == 0.0);
       }
@@ -177,8 +169,8 @@ TEST_CASE("separable scheme next to a DEM plane in open fluid: nothing behind th
     ex.set_particles(pos, hw, {});
     std::vector<double> behind(p.fc.n_fluid, 0.0), one(p.fc.n_fluid, 1.0), r0(1), r1(1);
     for (std::size_t c = 0; c < behind.size(); ++c) {
-      const Ijk q = ijk_of(p, static_cast<std::int32_t>(c));
-      behind[c] = q.k < 2 || q.i >= kN / 2 ? 1.0 : 0.0;
+      const CellIjk q = cell_ijk(p, static_cast<std::int32_t>(c));
+      behind[c] = q.k < 2 || q.i >= kSupportN / 2 ? 1.0 : 0.0;
     }
     const std::span<const double> f[2] = {behind, one};
     const std::span<double> o[2] = {r0, r1};
@@ -188,56 +180,3 @@ TEST_CASE("separable scheme next to a DEM plane in open fluid: nothing behind th
   }
 }
 
-TEST_CASE("coupler: the DEM's planes reach the kernel; grains on a distributor deposit their whole volume in front of it, both schemes") {
-  // A periodic box of 8^3 cells of 1 mm with a distributor at z = 2 mm and a side wall at x = 0
-  // for the grains only, grains of 0.65 mm near both (kernel 3 d: h = 1.95 cells).
-  const int n = 8;
-  const double mu = 1e-3, rho = 1000, tau = 0.8, d = 0.65e-3;
-  const Units units(kDx, (tau - 0.5) / 3 * kDx * kDx / (mu / rho), rho);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> ux(0.3e-3, 1.5e-3), uy(0, n * kDx), uz(2.3e-3, 5e-3);
-  std::vector<dem::Vec3> at;
-  for (int i = 0; i < 12; ++i) at.push_back({ux(rng), uy(rng), i < 4 ? 2.33e-3 : uz(rng)});
-  for (auto scheme : {ExchangeScheme::Pair, ExchangeScheme::Separable}) {
-    CAPTURE(static_cast<int>(scheme));
-    lbm::LabelGrid g({n, n, n}, kDx, lbm::kFluid);
-    g.periodic = {true, true, true};
-    lbm::SolverConfig sc;
-    sc.collision = lbm::Collision::BGK;
-    sc.tau = tau;
-    sc.epsilon_field = true;
-    sc.force_field = true;
-    lbm::Solver<double> fluid(g, sc);
-    fluid.initialize_uniform(1.0, {0, 0, 0});
-    dem::WallSet walls;
-    walls.add_plane({0, 0, 2 * kDx}, {0, 0, 1});
-    walls.add_plane({0, 0, 0}, {1, 0, 0});
-    dem::DemConfig dc;
-    dc.gravity = {0, 0, -9.81};
-    dc.dt = units.dt() / 10;
-    dc.threads = 1;
-    dem::DemSystem dem(dem::MaterialTable({dem::thesis_sand()}, dem::thesis_wall()), std::move(walls), dc);
-    for (const auto& x : at) dem.add_particle(x, {0, 0, 0}, d / 2);
-    CouplerConfig cc;
-    cc.drag = &coupling::drag::gidaspow;
-    cc.scheme = scheme;
-    FluidParticleCoupler<double> cp(fluid, dem, units, cc);
-    CHECK(!cp.support().periodic[0]);
-    CHECK(!cp.support().periodic[2]);
-    cp.refresh_solid_fraction();
-    const auto alpha = cp.solid_fraction();
-    double deposited = 0;
-    for (std::size_t c = 0; c < alpha.size(); ++c) {
-      const auto gi = fluid.grid_index_of(c);
-      const std::size_t i = gi % n, k = gi / (n * n);
-      if (k < 2 || i >= 5) CHECK(alpha[c] == 0.0);  // behind the distributor, or past the side wall
-      deposited += alpha[c] * kDx * kDx * kDx;
-    }
-    const double volume = at.size() * sphere_volume(d);
-    CHECK(deposited == doctest::Approx(volume).epsilon(1e-12));
-    CHECK(cp.last_exchange().missed == 0);
-    // A coupled step keeps it so.
-    cp.step();
-    CHECK(cp.last_exchange().volume_deposited == doctest::Approx(cp.last_exchange().volume_particles).epsilon(1e-12));
-  }
-}
