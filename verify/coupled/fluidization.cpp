@@ -9,7 +9,7 @@
 // step so that the mean superficial velocity is the prescribed U (a flow-rate control): from the
 // momentum the grains received and the velocity error, |dp/dz| = F_grains / V_box + rho_f (U -
 // <U>) / (10 dt). In a periodic column all the resistance is the bed's, so the bed's pressure
-// drop is dp = |dp/dz| H_box (time-averaged over the last third of each level).
+// drop is dp = |dp/dz| H_box (time-averaged over the last part of each level, Column::average).
 // References: below u_mf, Ergun's equation over the bed's height at its packing fraction
 // (measured in the core of the settled bed); above u_mf, the bed's buoyant weight per area,
 // N (rho_s - rho_f) V g / A. u_mf is where Ergun's drop equals the weight.
@@ -48,7 +48,7 @@ struct Level {
   // Ergun summed over the layers of the deposited solid fraction (layer means): what the drag
   // law gives on the field the coupling made, against dp_ergun on the bed's bulk fraction.
   double dp_ergun_field = 0;
-  // What the DEM walls carry, per column area, means over the last third: the distributor's
+  // What the DEM walls carry, per column area, means over the averaged part: the distributor's
   // elastic load, and the Coulomb bound mu_s F_n of the side walls' vertical friction. In the
   // periodic column dp + these = the buoyant weight (less the grains' momentum change).
   double plane_load = 0, side_friction_bound = 0;
@@ -61,27 +61,45 @@ struct FluidizationResult {
   std::vector<Level> levels;
 };
 
-// The column: grains, fluid, lattice and the LBM step.
+// The column: grains, fluid, lattice, the LBM step and the schedule
+// (docs/verification_coupled.md "fluidization" has the measurements behind each choice).
 struct Column {
   double d = 0.65e-3, mu = 1e-3, dx = 1.5 * 0.65e-3;
   double V = std::numbers::pi * d * d * d / 6, drho = kRhoS - kRhoF;
   int nxy = 6, nz = 22;
   double Lxy = 0, A = 0, Lz = 0, z_wall = 0, dt = 0;
+  double bed_d = 10;        // settled height aimed at, in d
+  int settle_steps = 0, level_steps = 0;
+  double average = 1.0 / 3; // the averaged last part of each level
 };
 
 Column column(bool quick) {
   Column c;
-  c.nz = quick ? 18 : 22;
+  // Full size: a 20 d bed. What rests on the distributor is a bottom layer of about the same
+  // weight per area at any height, so its share of the weight halves from a 10 d bed to a 20 d
+  // one; a column twice as wide carries more there (it channels). Quick: the 8 d bed.
+  c.bed_d = quick ? 8 : 20;
+  c.nz = quick ? 18 : 34;  // room for the bed expanded at 4 u_mf (top ~31 d)
   c.Lxy = c.nxy * c.dx;
   c.A = c.Lxy * c.Lxy;
   c.Lz = c.nz * c.dx;
   c.z_wall = 2 * c.dx;
-  // The explicit fluid-side drag of a resting bed (docs/coupling.md 5.4): the LBM step keeps
-  // beta dt / (eps rho_f) at 0.6 for a bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6).
+  // The fluid-side drag of a resting bed (docs/coupling.md 5.4): beta dt / (eps rho_f) = S for a
+  // bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6). S = 0.6 keeps the explicit reaction
+  // stable; the default (implicit) reaction needs no bound. The full size takes S = 0.3: at 0.6
+  // (tau - 1/2 = 0.0016) the free fluid over the bed at 3-4 u_mf grew lattice speeds from 0.09 to
+  // 0.4 and diverged within 0.17-0.7 s of a level; the quick levels (0.2 s) did not.
+  const double S = quick ? 0.6 : 0.3;
   const double a_max = 0.64, e_max = 1 - a_max;
   const double u_est = c.drho * kG * c.d * c.d * std::pow(0.4, 3) / (150 * 0.6 * c.mu);
   const double beta = 150 * a_max * a_max * c.mu / (e_max * c.d * c.d) + 1.75 * a_max * kRhoF * 3 * u_est / c.d;
-  c.dt = 0.6 * e_max * kRhoF / beta;
+  c.dt = S * e_max * kRhoF / beta;
+  // Settling 0.5 s (quick 0.3 s). A level: the drop overshoots for ~0.07 s as the bed expands,
+  // then swings +-2 % with a period of ~0.15-0.2 s (the bed's slugging); the full level is 0.6 s,
+  // averaged over its last 0.4 s (quick: 0.2 s, averaged over the last 0.067 s).
+  c.settle_steps = quick ? 600 : 2000;
+  c.level_steps = quick ? 400 : 2400;
+  c.average = quick ? 1.0 / 3 : 2.0 / 3;
   return c;
 }
 
@@ -107,9 +125,8 @@ PeriodicBox make_column(const Column& c, const dem::Material& grain, int substep
 }
 
 // A loose jittered lattice above the wall, to be settled under gravity; returns the grains.
-std::size_t place_grains(const Column& c, dem::DemSystem& dem, bool quick) {
-  const double d = c.d;
-  const double bed_d = quick ? 8 : 10;  // settled height aimed at, in d
+std::size_t place_grains(const Column& c, dem::DemSystem& dem) {
+  const double d = c.d, bed_d = c.bed_d;
   const int per_row = static_cast<int>(std::floor(c.Lxy / (1.1 * d)));
   const double s = c.Lxy / per_row;
   const auto n = static_cast<std::size_t>(std::lround(0.6 * c.A * bed_d * d / c.V));
@@ -152,12 +169,14 @@ WallLoad wall_load(const Column& c, const dem::DemSystem& dem) {
 class FlowControl {
  public:
   FlowControl(const Column& c, PeriodicBox& b, FluidParticleCoupler<double>& cp) : c_(c), b_(b), cp_(cp) {}
-  // `steps` steps at the target U; G_avg, U_avg: means over the last third (NaN: diverged).
+  // `steps` steps at the target U; G_avg, U_avg: means over the last Column::average of them
+  // (NaN: diverged).
   void advance(double U_target, int steps, double& G_avg, double& U_avg, WallLoad* load = nullptr) {
     const double V_box = c_.A * c_.Lz, dt = c_.dt;
     G_avg = 0;
     U_avg = 0;
     int m = 0;
+    const int first_averaged = steps - static_cast<int>(std::lround(c_.average * steps));
     for (int t = 0; t < steps; ++t) {
       cp_.set_imposed_pressure_gradient({0, 0, -G_});
       cp_.step();
@@ -165,7 +184,7 @@ class FlowControl {
       const double F = cp_.last_exchange().to_particles[2] / dt;
       G_ = F / V_box + kRhoF * (U_target - Um) / (10 * dt);
       if (!std::isfinite(G_)) { G_avg = NAN; return; }
-      if (3 * t >= 2 * steps) {
+      if (t >= first_averaged) {
         G_avg += G_;
         U_avg += Um;
         if (load) {
@@ -239,7 +258,7 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
   FluidizationResult r;
   r.substeps = std::max(1, static_cast<int>(std::ceil(col.dt / dem::auto_timestep(table, col.d / 2, 0.05).dt)));
   auto b = make_column(col, grain, r.substeps);
-  const std::size_t n = place_grains(col, *b.dem, quick);
+  const std::size_t n = place_grains(col, *b.dem);
   r.grains = n;
   r.weight_per_area = n * col.drho * col.V * kG / col.A;
   CouplerConfig cc;
@@ -251,20 +270,19 @@ FluidizationResult fluidization_run(const std::vector<double>& u_over_umf, bool 
   FlowControl flow(col, b, cp);
   // Settle with the flow held at zero.
   double g0, u0;
-  flow.advance(0, quick ? 600 : 1000, g0, u0);
+  flow.advance(0, col.settle_steps, g0, u0);
   double top = 0;
   bed_state(col, *b.dem, top, r.alpha_bed);
   r.bed_height = n * col.V / (col.A * r.alpha_bed);
   r.u_mf = minimum_fluidization(col, r.alpha_bed, r.bed_height, r.weight_per_area);
   r.re_mf = kRhoF * r.u_mf * col.d / col.mu;
-  const int level_steps = quick ? 400 : 600;
   for (double f : u_over_umf) {
     Level L;
     L.u_over_umf = f;
     L.U = f * r.u_mf;
     double Gm = 0;
     WallLoad load;
-    flow.advance(L.U, level_steps, Gm, L.U_measured, &load);
+    flow.advance(L.U, col.level_steps, Gm, L.U_measured, &load);
     L.plane_load = load.plane;
     L.side_friction_bound = load.side_friction_bound;
     L.dp = Gm * col.Lz;
