@@ -1,8 +1,9 @@
 // The quick sizes of the coupled verification problems (verify/coupled/) that meet their
 // targets must pass. settling_sphere meets its 2 % target only with the lattice-response
 // correction and kernels of 3 d or wider (docs/verification_coupled.md), whose calibrations cost
-// too much for the suite: `proppant verify settling_sphere` runs it, not asserted here; fluidization, which does not meet its target either, is held to its
-// measured state (below).
+// too much for the suite: `proppant verify settling_sphere` runs it, not asserted here.
+// fluidization meets its 3 % target above u_mf only at the full size (a 20 d bed, 78 s); its
+// quick size (an 8 d bed) is held to its measured state (below).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -53,10 +54,13 @@ TEST_CASE("verify quick: hindered_settling within 5 % of the drag law's own sett
   CHECK(hindered > 0.5);
 }
 
-// fluidization does not meet its target: this guards the measured state so that a change that
-// makes it worse fails (the bounds are the documented figures with a margin, not the target).
-// What the drop lacks rests on the DEM's distributor: the column's momentum balance closes.
-TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 6 % of the bed's buoyant weight (measured 4.4 %, target 3 %), with the distributor's load within 1 %, and at 0.5 u_mf above 0.70 of Ergun (measured 0.74)") {
+// fluidization's quick size does not meet the target: this guards its measured state so that a
+// change that makes it worse fails (the bounds are the documented figures with a margin, not the
+// target). What the drop lacks rests on the DEM's distributor: the column's momentum balance
+// closes, and the distributor's share is a bottom layer's weight, about the same per area at any
+// bed height (docs/verification_coupled.md "fluidization": 4 % of the 8 d bed, 1.6 % of the full
+// size's 20 d bed, which meets the target).
+TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 6 % of the bed's buoyant weight (measured 4.4 %, target 3 %, met by the full size), the distributor's load below 5 % (measured 3.8 %) and closing the balance within 1 %, and at 0.5 u_mf above 0.70 of Ergun (measured 0.74)") {
   const auto recs = quick_records("fluidization");
   const double above = metric(recs, "info:dp_over_weight", "U/u_mf=3");
   const double distributor = metric(recs, "info:distributor_load_over_weight", "U/u_mf=3");
@@ -64,6 +68,7 @@ TEST_CASE("verify quick: fluidization pressure drop at 3 u_mf within 6 % of the 
   INFO("at 3 u_mf: distributor load / weight = " << distributor << ", side-wall friction bound / weight = " << side);
   // dp + distributor + side-wall friction (between 0 and its bound) = weight, less the grains'
   // momentum change over the averaging window (docs/verification_coupled.md "fluidization").
+  CHECK(distributor < 0.05);
   CHECK(above + distributor > 0.99);
   CHECK(above + distributor + side < 1.01);
   const double below = metric(recs, "info:dp_over_weight", "U/u_mf=0.5");
