@@ -88,7 +88,8 @@ Column column(bool quick) {
   // bed at alpha_s = 0.64 at 3 u_mf (estimated at 0.6). S = 0.6 keeps the explicit reaction
   // stable; the default (implicit) reaction needs no bound. The full size takes S = 0.3: at 0.6
   // (tau - 1/2 = 0.0016) the free fluid over the bed at 3-4 u_mf grew lattice speeds from 0.09 to
-  // 0.4 and diverged within 0.17-0.7 s of a level; the quick levels (0.2 s) did not.
+  // 0.4 and diverged within 0.17-0.7 s of a level, at 0.3 the separable scheme's levels ran
+  // through (the pair scheme's 4 u_mf level still diverges); the quick levels (0.2 s) did not.
   const double S = quick ? 0.6 : 0.3;
   const double a_max = 0.64, e_max = 1 - a_max;
   const double u_est = c.drho * kG * c.d * c.d * std::pow(0.4, 3) / (150 * 0.6 * c.mu);
