@@ -12,6 +12,8 @@
 // explicit per cell, tau_0 the molecular relaxation time at this cell's strain.
 #include <cmath>
 
+#include "lbm/fast_math.hpp"
+
 namespace proppant::lbm {
 
 // R = 3 det(D) / (rho D:D) for the trace-free D = dev Pi1 given as its diagonal (d0, d1, d2) and
@@ -23,9 +25,11 @@ namespace proppant::lbm {
   return dd > 0.0 ? 3.0 * det / (rho * dd) : 0.0;
 }
 
-// Total tau from the molecular tau0, the invariant R and the constant C.
+// Total tau from the molecular tau0, the invariant R and the constant C. vmax, not std::fmax:
+// GCC calls libm's fmax (NaN rules) once per lane, which kept this loop of the kernel scalar;
+// the two agree on every finite R.
 [[gnu::always_inline]] inline double qr_tau(double tau0, double R, double c) {
-  return 0.5 * (tau0 + std::sqrt(tau0 * tau0 + 12.0 * c * std::fmax(R, 0.0)));
+  return 0.5 * (tau0 + std::sqrt(tau0 * tau0 + 12.0 * c * vmax(R, 0.0)));
 }
 
 }  // namespace proppant::lbm
