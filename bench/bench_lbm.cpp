@@ -89,6 +89,19 @@ struct Variant {
   double qr = 0;  // QR closure constant (central moment): the T's stable configuration, docs/stability.md
 };
 
+// The variants `bench lbm` times, in this order (--variant picks one).
+const std::vector<Variant> kVariants = {
+    {"bgk-newtonian-double", lbm::Collision::BGK, false, false},
+    {"bgk-newtonian-float", lbm::Collision::BGK, false, true},
+    {"trt-powerlaw-double", lbm::Collision::TRT, true, false},
+    {"trt-powerlaw-float", lbm::Collision::TRT, true, true},
+    {"regularized-powerlaw-double", lbm::Collision::Regularized, true, false},
+    {"regularized-powerlaw-float", lbm::Collision::Regularized, true, true},
+    {"recursive_regularized-powerlaw-double", lbm::Collision::RecursiveRegularized, true, false},
+    {"central_moment-powerlaw-double", lbm::Collision::CentralMoment, true, false},
+    {"central_moment-powerlaw-qr0.1-double", lbm::Collision::CentralMoment, true, false, 0.1},
+};
+
 template <class Real>
 std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge, const Variant& v,
                                                lbm::CellOrder order) {
@@ -102,8 +115,12 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
     // C = 0.1 (the setup that survives the 20 s runs, docs/stability.md) at lattice speed 0.05:
     // no variant diverged within a default bench run.
     // The QR variant is the configuration the thesis case files ship (central moment, QR at
-    // C = 0.1, trace relaxation 1), at their lattice speed.
-    else if (v.qr > 0) { t.cfg.qr = v.qr; t.cfg.bulk_relaxation = 1; }
+    // C = 0.1, trace relaxation 1, extrapolation outlets), at their lattice speed.
+    else if (v.qr > 0) {
+      t.cfg.qr = v.qr;
+      t.cfg.bulk_relaxation = 1;
+      t.cfg.outlet = lbm::OutletScheme::NonEquilibriumExtrapolation;
+    }
     else t.cfg.smagorinsky = kTSmagorinsky;
     auto s = std::make_unique<lbm::Solver<Real>>(t.grid, t.cfg);
     init_t_flow(*s, t.u_lat, v.power_law ? 0.727 : 1.0);
@@ -131,7 +148,7 @@ std::unique_ptr<lbm::Solver<Real>> make_solver(const std::string& geo, int edge,
 
 template <class Real>
 void bench_variant(const std::string& geo, int edge, const Variant& v, const std::vector<int>& threads,
-                   double bw_of(int), int repeats, double min_time, lbm::CellOrder order,
+                   double bw_of(int), int repeats, double min_time, lbm::CellOrder order, int t_warmup,
                    std::vector<BenchRecord>& out) {
   for (int th : threads) {
     // A fresh start per thread count: the T's TRT scene (closure on) diverged after ~220 steps,
@@ -145,36 +162,57 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     s->run(2);
     const double per_step = seconds_since(t0) / 2;
     std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
-    // The T's TRT scene diverges between 74 and 134 steps from its start even with the closure
-    // (docs/verification_lbm.md): its repetitions are kept short enough to time only the valid flow.
-    if (geo == "t1mm") steps = std::min<std::int64_t>(steps, kTMaxStepsPerRepeat);
-    double best = 0;
-    std::string all;
-    for (int r = 0; r < repeats; ++r) {
-      t0 = Clock::now();
-      s->run(steps);
-      const double m = static_cast<double>(s->num_fluid_cells()) * steps / seconds_since(t0) / 1e6;
-      best = std::max(best, m);
-      all += ' ';
-      all += std::to_string(m).substr(0, 6);
-    }
-    const auto d = s->check();
-    const std::string closure = geo == "t1mm" && v.power_law && v.qr == 0 ? "-smag0.1" : "";
-    if (!d.ok) std::cerr << "bench: " << d.message() << "\n";
+    // The T's scenes diverge within 74-134 steps of their start except the stable configuration
+    // (docs/verification_lbm.md): their repetitions are kept short enough to time only the valid flow.
+    const bool t_scene = geo == "t1mm";
+    if (t_scene) steps = std::min<std::int64_t>(steps, kTMaxStepsPerRepeat);
+    const std::string closure = t_scene && v.power_law && v.qr == 0 ? "-smag0.1" : "";
     const double roof = bw_of(th) * 1e9 / s->bytes_per_update() / 1e6;
-    std::cerr << "  " << v.name << closure << "-" << geo << " threads " << th << ": MLUPS" << all << " ("
-              << s->bytes_per_update() << " B/update, " << s->num_fluid_cells() << " cells, "
-              << s->mixed_block_fraction() * 100 << " % mixed blocks, " << steps << " steps each)\n";
-    // A run that diverged timed NaN arithmetic, not the kernel on a flow: the record says so.
-    out.push_back({"lbm", v.name + closure + "-" + geo + (d.ok ? "" : "-diverged"), th, best, "MLUPS", roof, best / roof});
+    auto timed = [&](const std::string& record) {
+      double best = 0;
+      std::string all;
+      for (int r = 0; r < repeats; ++r) {
+        const auto t1 = Clock::now();
+        s->run(steps);
+        const double m = static_cast<double>(s->num_fluid_cells()) * steps / seconds_since(t1) / 1e6;
+        best = std::max(best, m);
+        all += ' ';
+        all += std::to_string(m).substr(0, 6);
+      }
+      const auto d = s->check();
+      if (!d.ok) std::cerr << "bench: " << d.message() << "\n";
+      std::cerr << "  " << record << " threads " << th << ": MLUPS" << all << " (" << s->bytes_per_update()
+                << " B/update, " << s->num_fluid_cells() << " cells, " << s->mixed_block_fraction() * 100
+                << " % mixed blocks, " << steps << " steps each)\n";
+      // A run that diverged timed NaN arithmetic, not the kernel on a flow: the record says so.
+      out.push_back({"lbm", record + (d.ok ? "" : "-diverged"), th, best, "MLUPS", roof, best / roof});
+      return d.ok;
+    };
+    const std::string record = v.name + closure + "-" + geo;
+    if (!t_scene) {
+      timed(record);
+      continue;
+    }
+    if (v.qr == 0) {
+      timed(record + "-startup");
+      continue;
+    }
+    // The stable configuration runs on to a developed flow before the record that counts. Started
+    // from the slot profile, the T's junction and wings adjust for several hundred steps, and in
+    // that time many blocks take the power-law solve's bracketed retry (docs/lbm.md "Power law"):
+    // the first 50 steps run at 0.4-0.7 of the developed rate. The start-up rate is kept as a
+    // record of its own, because a run pays it once.
+    if (!timed(record + "-startup")) continue;
+    s->run(t_warmup);
+    timed(record);
   }
 }
 
 struct BenchOpts {
-  int threads = 0, edge = 128, repeats = 3;
+  int threads = 0, edge = 128, repeats = 3, t_warmup = 1000;
   double min_time = 0.6;
   bool json = false;
-  std::string geometry = "both", cell_order = "longest_run";
+  std::string geometry = "both", cell_order = "longest_run", variant;
 };
 
 double g_bw[3] = {0, 0, 0};
@@ -188,37 +226,29 @@ void run_bench(const BenchOpts& o) {
     out.push_back({"membw", "triad-3x320MB", th, g_bw[std::clamp(th, 1, 2)], "GB/s", std::nullopt, std::nullopt});
     std::cerr << "  triad threads " << th << ": " << g_bw[std::clamp(th, 1, 2)] << " GB/s\n";
   }
-  const std::vector<Variant> variants = {
-      {"bgk-newtonian-double", lbm::Collision::BGK, false, false},
-      {"bgk-newtonian-float", lbm::Collision::BGK, false, true},
-      {"trt-powerlaw-double", lbm::Collision::TRT, true, false},
-      {"trt-powerlaw-float", lbm::Collision::TRT, true, true},
-      {"regularized-powerlaw-double", lbm::Collision::Regularized, true, false},
-      {"regularized-powerlaw-float", lbm::Collision::Regularized, true, true},
-      {"recursive_regularized-powerlaw-double", lbm::Collision::RecursiveRegularized, true, false},
-      {"central_moment-powerlaw-double", lbm::Collision::CentralMoment, true, false},
-      {"central_moment-powerlaw-qr0.1-double", lbm::Collision::CentralMoment, true, false, 0.1},
-  };
   std::vector<std::string> geos;
   if (o.geometry == "box" || o.geometry == "both") geos.push_back("box" + std::to_string(o.edge));
   if (o.geometry == "t" || o.geometry == "both") geos.push_back("t1mm");
   const auto order = o.cell_order == "scan" ? lbm::CellOrder::Scan : lbm::CellOrder::LongestRun;
   for (const auto& geo : geos)
-    for (const auto& v : variants) {
-      if (v.single) bench_variant<float>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, order, out);
-      else bench_variant<double>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, order, out);
+    for (const auto& v : kVariants) {
+      if (!o.variant.empty() && v.name != o.variant) continue;
+      if (v.single) bench_variant<float>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, order, o.t_warmup, out);
+      else bench_variant<double>(geo, o.edge, v, threads, bw_lookup, o.repeats, o.min_time, order, o.t_warmup, out);
     }
   // The T's rate over the box's, per variant and thread count, from this run (issue target >= 0.8).
   const std::size_t n = out.size();
   for (std::size_t a = 0; a < n; ++a) {
     const auto& r = out[a];
-    if (r.bench != "lbm" || !r.variant.ends_with("-t1mm")) continue;
-    const std::string base = r.variant.substr(0, r.variant.find("-smag0.1-t1mm") != std::string::npos
-                                                     ? r.variant.find("-smag0.1-t1mm") : r.variant.size() - 5);
+    const bool startup = r.variant.ends_with("-t1mm-startup");
+    if (r.bench != "lbm" || !(startup || r.variant.ends_with("-t1mm"))) continue;
+    const std::string scene = startup ? "-t1mm-startup" : "-t1mm";
+    const auto cut = r.variant.find("-smag0.1-t1mm");
+    const std::string base = r.variant.substr(0, cut != std::string::npos ? cut : r.variant.size() - scene.size());
     for (std::size_t b = 0; b < n; ++b)
       if (out[b].bench == "lbm" && out[b].threads == r.threads &&
           out[b].variant == base + "-box" + std::to_string(o.edge))
-        out.push_back({"lbm", base + "-t1mm/box", r.threads, r.value / out[b].value, "ratio (target >= 0.8)",
+        out.push_back({"lbm", base + scene + "/box", r.threads, r.value / out[b].value, "ratio (target >= 0.8)",
                        std::nullopt, std::nullopt});
   }
   print_bench(std::cout, out, o.json);
@@ -392,6 +422,17 @@ void add_lbm_bench(CLI::App& bench) {
   cmd->add_option("--repeat", o->repeats, "Timed repetitions per variant (best is reported)")->check(CLI::Range(1, 50));
   cmd->add_option("--min-time", o->min_time, "Seconds per timed repetition")->check(CLI::PositiveNumber);
   cmd->add_option("--geometry", o->geometry, "box, t or both")->check(CLI::IsMember({"box", "t", "both"}));
+  std::string names;
+  for (const auto& v : kVariants) names += (names.empty() ? "" : ", ") + v.name;
+  cmd->add_option("--variant", o->variant, "Run this variant only: " + names)
+      ->check([](const std::string& n) {
+        for (const auto& v : kVariants)
+          if (v.name == n) return std::string();
+        return "not a variant of bench lbm: " + n;
+      });
+  cmd->add_option("--t-warmup", o->t_warmup,
+                  "Steps the T's stable configuration runs before its developed-flow record (default 1000)")
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--cell-order", o->cell_order, "Fluid cell numbering: longest_run (the product's) or scan (x fastest, for A/B)")
       ->check(CLI::IsMember({"longest_run", "scan"}));
   cmd->callback([o] { run_bench(*o); });
