@@ -119,19 +119,22 @@ template void ramp_boundaries(lbm::Solver<float>&, const Scene&, const Units&, l
 
 template <class Real>
 std::vector<io::Field> fluid_fields_si(const lbm::Solver<Real>& solver, const Units& u) {
-  const auto f = solver.grid_fields();
-  auto scaled = [](std::vector<double> v, auto fn) {
+  // Scaled in place and moved into the fields (an initializer list would copy every array):
+  // each array spans the whole grid, 8.8 M voxels for the thesis T.
+  auto f = solver.grid_fields();
+  auto scaled = [](std::vector<double>& v, auto fn) -> std::vector<double>&& {
     for (auto& x : v) x = fn(x);
-    return v;
+    return std::move(v);
   };
-  return {
-      {"velocity", 3, scaled(f.velocity, [&](double x) { return u.velocity_to_si(x); })},
-      {"pressure", 1, scaled(f.pressure, [&](double x) { return u.pressure_to_si(x); })},
-      {"viscosity", 1, scaled(f.viscosity, [&](double x) { return u.dynamic_viscosity_to_si(x); })},
-      {"shear_rate", 1, scaled(f.shear_rate, [&](double x) { return u.shear_rate_to_si(x); })},
-      {"epsilon", 1, f.epsilon},
-      {"labels", 1, f.label},
-  };
+  std::vector<io::Field> out;
+  out.reserve(6);
+  out.push_back({"velocity", 3, scaled(f.velocity, [&](double x) { return u.velocity_to_si(x); })});
+  out.push_back({"pressure", 1, scaled(f.pressure, [&](double x) { return u.pressure_to_si(x); })});
+  out.push_back({"viscosity", 1, scaled(f.viscosity, [&](double x) { return u.dynamic_viscosity_to_si(x); })});
+  out.push_back({"shear_rate", 1, scaled(f.shear_rate, [&](double x) { return u.shear_rate_to_si(x); })});
+  out.push_back({"epsilon", 1, std::move(f.epsilon)});
+  out.push_back({"labels", 1, std::move(f.label)});
+  return out;
 }
 
 template std::vector<io::Field> fluid_fields_si(const lbm::Solver<double>&, const Units&);
@@ -272,7 +275,7 @@ bool FluidRun<Real>::advance(long long t) {
   const int sig = checkpoint::stop_signal();
   const bool ckpt_due = ckpt_->due(t, progress_.wall(), sig != 0);
   if (t % check_every_ == 0 || t == iv_.steps || ckpt_due) {
-    const auto d = solver_.check();
+    const auto d = solver_.check(lbm::Solver<Real>::TauRange::on_failure);
     if (!d.ok) {
       r_.diverged = true;
       r_.diagnosis = d.message() + format_value(" at t = %.6g s (step %lld, dt = %.4g s, dx = %.4g m, collision %s)",

@@ -59,8 +59,10 @@ vtkSmartPointer<vtkDoubleArray> to_vtk(const Field& f, std::size_t tuples) {
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
   a->SetName(f.name.c_str());
   a->SetNumberOfComponents(f.components);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(tuples));
-  std::copy(f.values.begin(), f.values.end(), a->GetPointer(0));
+  // The field's own buffer, not a copy (save = 1: VTK neither frees nor, in a writer, modifies
+  // it; the field outlives the write). A fluid output of the thesis T is 8.8 M voxels x 8
+  // numbers: a copy was a further 560 MB to allocate, fault in and fill per output.
+  a->SetArray(const_cast<double*>(f.values.data()), static_cast<vtkIdType>(f.values.size()), 1);
   return a;
 }
 

@@ -441,8 +441,9 @@ GridFields Solver<Real>::grid_fields() const {
 }
 
 template <class Real>
-Diagnosis Solver<Real>::check() const {
+Diagnosis Solver<Real>::check(TauRange range) const {
   Diagnosis d;
+  const bool with_tau = range == TauRange::always;
   d.step = t_;
   const std::size_t nf = g_.n_fluid;
   std::size_t bad = nf;
@@ -462,19 +463,25 @@ Diagnosis Solver<Real>::check() const {
     const double mach = std::sqrt(3.0 * j2) / rho;
     const bool ok = finite && rho >= cfg_.rho_min && rho <= cfg_.rho_max && mach <= cfg_.mach_max;
     if (!ok) { bad = std::min(bad, x); continue; }
+    max_mach = std::max(max_mach, mach);
+    if (!with_tau) continue;
     // With the closure the relaxation time includes the eddy viscosity, which needs the cell's
-    // Pi^neq: the full state (check() runs at output intervals, not per step).
+    // Pi^neq: the full state.
     const double tau = smagorinsky_ || qr_ ? state_from(x, f).tau
                        : power_law_ ? 0.5 + 3.0 * pl_.viscosity(std::exp(double(log_gamma_[x])))
                                     : tau_;
-    max_mach = std::max(max_mach, mach);
     min_tau = std::min(min_tau, tau);
     max_tau = std::max(max_tau, tau);
   }
   d.max_mach = max_mach;
-  d.min_tau = min_tau;
-  d.max_tau = max_tau;
+  d.min_tau = with_tau ? min_tau : 0;
+  d.max_tau = with_tau ? max_tau : 0;
   if (bad == nf) return d;
+  if (!with_tau) {
+    const Diagnosis full = check(TauRange::always);
+    d.min_tau = full.min_tau;
+    d.max_tau = full.max_tau;
+  }
   d.ok = false;
   d.ijk = ijk_of(bad);
   double f[kQ];

@@ -68,7 +68,8 @@ struct Diagnosis {
   std::array<int, 3> ijk{-1, -1, -1};
   std::int64_t step = 0;
   double rho = 0, tau = 0, mach = 0, shear_rate = 0;   // at that cell
-  double max_mach = 0, min_tau = 0, max_tau = 0;        // over all (finite) fluid cells
+  double max_mach = 0, min_tau = 0, max_tau = 0;        // over all (finite) fluid cells; the tau
+                                                        // range only on failure with TauRange::on_failure
   std::string message() const;
 };
 
@@ -140,7 +141,12 @@ class Solver {
   // tau and shear_rate are left 0. (coupling/exchange: the drag laws take the fluid's viscosity)
   CellState cell_moments(std::size_t cell) const;
   GridFields grid_fields() const;
-  Diagnosis check() const;
+  // The divergence scan (NaN/Inf, density bounds, Mach) and the domain's tau range. With a
+  // closure the range needs each cell's Pi^neq and a scalar shear-rate solve, several times the
+  // scan: a run's guard, which checks every few hundred steps and reports the range only in a
+  // diagnosis, asks for it on failure only.
+  enum class TauRange { always, on_failure };
+  Diagnosis check(TauRange range = TauRange::always) const;
   double total_mass() const;
   // Mass leaving through each patch during the last step (inlets negative when fluid enters).
   double outlet_flux(int patch) const { return flux_[g_.n_inlets + patch]; }

@@ -240,7 +240,7 @@ bool CoupledRun<Real>::spin_up_fluid() {
       prev = std::move(cur);
       if (dmax <= o_.spinup_tol * umax) { ++k; break; }
     }
-    if (const auto d = solver_.check(); !d.ok) {
+    if (const auto d = solver_.check(lbm::Solver<Real>::TauRange::on_failure); !d.ok) {
       r_.diverged = true;
       r_.diagnosis = "fluid spin-up: " + d.message();
       finish(0);
@@ -339,7 +339,7 @@ template <class Real>
 std::string CoupledRun<Real>::blowup_diagnosis(long long t, bool check_fluid) {
   std::string why = grain_diagnosis(dem(), s_.grid, vmax_);
   if (why.empty() && check_fluid)
-    if (const auto d = solver_.check(); !d.ok) why = "fluid: " + d.message();
+    if (const auto d = solver_.check(lbm::Solver<Real>::TauRange::on_failure); !d.ok) why = "fluid: " + d.message();
   if (why.empty()) return why;
   // The explicit fluid-side drag is unstable above a stiffness of 2 (docs/coupling.md 5.4); a
   // fluid made unstable by it may first show as a grain it accelerates. The implicit one is

@@ -65,6 +65,26 @@ TEST_CASE("smagorinsky: solver reports the total viscosity nu_0 + C^2 gamma in a
   CHECK(d.min_tau == doctest::Approx(lo).epsilon(1e-12));
   CHECK(d.max_tau == doctest::Approx(hi).epsilon(1e-12));
   CHECK(d.max_tau > 0.51 * 1.001);
+  // A run's guard asks for the range on failure only: the same verdict and Mach, no range while
+  // the fluid is sound, and on failure the same diagnosis, range included, as the full check.
+  const auto quick = s.check(Solver<double>::TauRange::on_failure);
+  CHECK(quick.ok);
+  CHECK(quick.max_mach == d.max_mach);
+  CHECK(quick.min_tau == 0);
+  CHECK(quick.max_tau == 0);
+  s.initialize([](int, int j, int, double& rho, Vec3& u) {
+    rho = 1.0;
+    u = {j == 4 ? NAN : 0.01 * j, 0, 0};
+  });
+  const auto full_bad = s.check();
+  const auto quick_bad = s.check(Solver<double>::TauRange::on_failure);
+  REQUIRE_FALSE(full_bad.ok);
+  REQUIRE_FALSE(quick_bad.ok);
+  CHECK(quick_bad.message() == full_bad.message());
+  CHECK(quick_bad.ijk == std::array<int, 3>{0, 4, 0});
+  CHECK(quick_bad.min_tau == full_bad.min_tau);
+  CHECK(quick_bad.max_tau == full_bad.max_tau);
+  CHECK(full_bad.max_tau > 0.51);
 }
 
 TEST_CASE("smagorinsky: constant outside [0, 1] is refused") {
