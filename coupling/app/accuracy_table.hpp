@@ -28,18 +28,23 @@ struct AccuracyRow {
   // x = 0.1 m as a share of the profile's peak; the inlet-to-outlet pressure drop.
   double centre_dp, centre_u, profile, drop;
   double mlups;              // fluid-only `proppant run` of the T, 2 threads, quiet machine
-  double seconds_to_steady;  // simulated time after which the drop changes by < 0.1 %; 0: it does not settle
+  double seconds_to_steady;  // simulated time after which the drop changes by < 0.1 %; 0: it did not within the run
 };
 
 // Measured with the commands of docs/accuracy.md (fluid-only `proppant run` of the case file for
 // 20 s, then `proppant compare` against bench/openfoam/run.sh's finest mesh of that scene).
-inline constexpr std::array<AccuracyRow, 3> kAccuracyTable{{
+inline constexpr std::array<AccuracyRow, 4> kAccuracyTable{{
     {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33, "plug",
-     "thesis case 2 (T) at 0.33 m/s against the 24-cell FV", 2.6, 2.8, 3.8, 29, 17, 8},
+     "thesis case 2 (T) at 0.33 m/s against the 24-cell FV", 2.6, 2.8, 3.8, 29, 57, 8},
     {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.44, "plug",
-     "thesis case 2 (T) at 0.44 m/s against the 16-cell FV", 1.1, 4.1, 5.1, 25, 17, 0},
+     "thesis case 2 (T) at 0.44 m/s against the 16-cell FV", 1.1, 4.1, 5.1, 25, 57, 0},
     {"central_moment", 0.1, 0, 1, "extrapolation", 8, 0.142, 0.33, "plug",
-     "thesis case 1 (planar slot) at 0.33 m/s against the 24-cell FV", 0.95, 3.0, 3.8, 10, 17, 4},
+     "thesis case 1 (planar slot) at 0.33 m/s against the 24-cell FV", 0.95, 3.0, 3.8, 10, 57, 4},
+    // 8 s, not 20: the drop's mean over 6-8 s (it swings by +-1 % there); the profile from the
+    // FV's lines at 1 mm (tools/compare_lines.py); the rate is the 8-cell run's.
+    {"central_moment", 0.1, 0, 1, "extrapolation", 12, 0.142, 0.33, "power_law",
+     "thesis case 2 (T) at 0.33 m/s, developed inlet, against the 24-cell 1 mm FV (converged in N)", 4.4, 0.66, 1.5,
+     10.2, 57, 0},
 }};
 
 // The thesis fluid is FluidSpec's default (coupling/scene.hpp).

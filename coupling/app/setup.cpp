@@ -376,7 +376,7 @@ void print_cost(SetupLines& line, const Setup& st) {
          "(docs/accuracy.md)",
          std::string(r->scene).c_str(), r->centre_dp, r->centre_u, r->profile, r->drop, r->mlups,
          r->seconds_to_steady > 0 ? ("steady after " + format_value("%.2g", r->seconds_to_steady) + " s").c_str()
-                                  : "the drop does not settle to 0.1 % by 20 s");
+                                  : "the drop does not settle to 0.1 % within the run measured");
 }
 
 // The notes of the loader, and the verdict: within the stable range or each refusal.

@@ -23,7 +23,7 @@ inline constexpr std::array<LbmThroughput, 5> kLbmThroughput{{
     {"trt", 70.7, "the 128^3 box, power law; a fracture runs slower"},
     {"regularized", 69.0, "the 128^3 box, power law; a fracture runs slower"},
     {"recursive_regularized", 69.0, "not measured: the regularized operator's box rate"},
-    {"central_moment", 17.1, "the thesis T, power law with the QR closure"},
+    {"central_moment", 57.3, "the thesis T, power law with the QR closure, 3 s of `proppant run` with its outputs"},
 }};
 
 // The row of an operator (kLbmThroughput.size() if it has none); every operator of

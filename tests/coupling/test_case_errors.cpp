@@ -163,6 +163,10 @@ TEST_CASE("check prints the error measured against the FV at the shipped thesis 
   auto d = run_cli("check " + developed.string());
   CHECK(d.out.find("accuracy        not measured at these settings") != std::string::npos);
   CHECK(d.out.find("accuracy        measured") == std::string::npos);
+  // At 12 cells across the developed inlet has a row of its own.
+  auto d12 = run_cli("check " + developed.string() + " --set geometry.voxel_size=6.666666666666667e-4");
+  CHECK(d12.out.find("accuracy        measured on thesis case 2 (T) at 0.33 m/s, developed inlet") != std::string::npos);
+  CHECK(d12.out.find("within the run measured") != std::string::npos);
   fs::remove(developed);
 }
 
