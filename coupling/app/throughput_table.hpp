@@ -42,8 +42,9 @@ inline const LbmThroughput& lbm_throughput(std::string_view collision) {
 }
 
 // DEM: particle-steps per second of the dense settled slot of `proppant bench coupled` (20 000
-// grains, 2 threads; docs/coupled-run.md "Figures").
-inline constexpr double kDemParticleStepsPerS = 34.6e6;
+// grains, 2 threads; docs/coupled-run.md "Figures"): the slowest of five runs on the project's
+// current VM (43.1-57.7 M; the machine's speed moves by that much from one run to the next).
+inline constexpr double kDemParticleStepsPerS = 43.1e6;
 
 // Exchange (deposition, interpolation, drag, spreading): seconds per fluid cell and LBM step,
 // the quickstart's coupling time over its cell updates in `proppant bench coupled` (parcels of 3
