@@ -162,8 +162,9 @@ void bench_variant(const std::string& geo, int edge, const Variant& v, const std
     s->run(2);
     const double per_step = seconds_since(t0) / 2;
     std::int64_t steps = std::max<std::int64_t>(2, 2 * static_cast<std::int64_t>(min_time / per_step / 2));
-    // The T's scenes diverge within 74-134 steps of their start except the stable configuration
-    // (docs/verification_lbm.md): their repetitions are kept short enough to time only the valid flow.
+    // The T's power-law scenes other than the stable configuration are timed in their first steps
+    // only: TRT diverges between 74 and 134 steps from its start even with the closure
+    // (docs/verification_lbm.md), and the others were not shown to last longer.
     const bool t_scene = geo == "t1mm";
     if (t_scene) steps = std::min<std::int64_t>(steps, kTMaxStepsPerRepeat);
     const std::string closure = t_scene && v.power_law && v.qr == 0 ? "-smag0.1" : "";
